@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(formbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+# Keep assertions on in optimised builds: a wrong index must fail loudly, not skew a table.
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
+string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+
+option(FORMBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FORMBENCH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(FORMBENCH_TESTS "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FORMBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# Version and git commit, baked into the binary for manifests.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE FORMBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT FORMBENCH_GIT_COMMIT)
+  set(FORMBENCH_GIT_COMMIT "unknown")
+endif()
+
+# Libraries in dependency order; one target per concern (docs/architecture.md).
+foreach(unit core solvers scene sim costs planner control methods experiment)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${unit}/CMakeLists.txt)
+    add_subdirectory(lib/${unit})
+  endif()
+endforeach()
+
+add_subdirectory(apps/formbench)
+
+if(FORMBENCH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FORMBENCH_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,16 @@
+# The CLI is a thin shell: it parses flags into config structs and calls the library.
+set(FORMBENCH_CLI_SOURCES main.cpp cmd_env.cpp)
+foreach(extra cmd_trial.cpp cmd_run.cpp cmd_bench.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
+    list(APPEND FORMBENCH_CLI_SOURCES ${extra})
+  endif()
+endforeach()
+add_executable(formbench ${FORMBENCH_CLI_SOURCES})
+target_link_libraries(formbench PRIVATE formbench::scene CLI11::CLI11)
+foreach(lib sim costs planner control methods experiment)
+  if(TARGET formbench::${lib})
+    target_link_libraries(formbench PRIVATE formbench::${lib})
+  endif()
+endforeach()
+target_compile_definitions(formbench PRIVATE
+  FORMBENCH_VERSION="${PROJECT_VERSION}" FORMBENCH_GIT_COMMIT="${FORMBENCH_GIT_COMMIT}")

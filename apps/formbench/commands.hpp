@@ -1,0 +1,21 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app; the callbacks return the exit code.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace formbench::cli {
+
+/// Exit codes: 0 ok, 1 a check failed (compare drift, failed runs), 2 bad input, 3 internal error.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitCheckFailed = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+/// Set by a subcommand's callback; main returns it.
+using Action = std::function<int()>;
+void register_env_commands(CLI::App& app, Action& action);
+void register_trial_command(CLI::App& app, Action& action);
+void register_run_commands(CLI::App& app, Action& action);
+void register_bench_command(CLI::App& app, Action& action);
+
+}  // namespace formbench::cli

@@ -1,0 +1,30 @@
+# Every dependency comes from a Debian package; a missing one names the package to install.
+macro(formbench_require found pkg what)
+  if(NOT ${found})
+    message(FATAL_ERROR "formbench needs ${what}: install the Debian package '${pkg}' "
+                        "(apt-get install ${pkg}), or run ./scripts/test as root, which installs it.")
+  endif()
+endmacro()
+
+find_package(Eigen3 3.3 NO_MODULE QUIET)
+formbench_require(Eigen3_FOUND libeigen3-dev "Eigen 3")
+find_package(yaml-cpp QUIET)
+formbench_require(yaml-cpp_FOUND libyaml-cpp-dev "yaml-cpp")
+find_package(nlohmann_json 3 QUIET)
+formbench_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann-json")
+find_package(CLI11 QUIET)
+formbench_require(CLI11_FOUND libcli11-dev "CLI11")
+find_package(PkgConfig QUIET)
+formbench_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
+pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+formbench_require(IPOPT_FOUND coinor-libipopt-dev "Ipopt")
+find_package(Threads REQUIRED)
+if(FORMBENCH_TESTS)
+  find_package(Catch2 2 QUIET)
+  formbench_require(Catch2_FOUND catch2 "Catch2 v2")
+endif()
+
+# yaml-cpp 0.7 on Debian exports 'yaml-cpp' without a namespace.
+if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()

@@ -1,0 +1,97 @@
+#pragma once
+// YamlReader: strict, located reading of YAML config files.
+// Every value read is checked (type, finiteness, range) and recorded into a JSON object, so the
+// same field list serves YAML in and resolved-config JSON out. finish() rejects unknown keys:
+// a typo must never silently fall back to a default.
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "formbench/core/input_error.hpp"
+
+namespace formbench {
+
+/// Largest config or scene file we read; anything bigger is a mistake, not a config.
+inline constexpr std::uintmax_t kMaxInputFileBytes = 4u << 20;
+
+/// Parse a YAML file. Throws InputError naming the file (and line) on a missing file, a
+/// directory, an oversized file or a syntax error.
+YAML::Node load_yaml_file(const std::filesystem::path& file);
+
+/// Set `dotted.path` in `root` to the YAML value parsed from `value_text`. Intermediate maps
+/// are created. Throws InputError on an empty path or a path through a non-map.
+void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
+                         const std::string& value_text);
+
+class YamlReader {
+ public:
+  /// `file` names the source in errors; `prefix` is the dotted path of `node` in the document.
+  YamlReader(YAML::Node node, std::string file, std::string prefix = "",
+             std::shared_ptr<const std::set<std::string>> overridden = nullptr);
+
+  bool has(const std::string& key) const;
+
+  double number(const std::string& key, std::optional<double> fallback = std::nullopt);
+  /// number() that must lie in [lo, hi].
+  double number_in(const std::string& key, double lo, double hi,
+                   std::optional<double> fallback = std::nullopt);
+  long long integer(const std::string& key, long long lo, long long hi,
+                    std::optional<long long> fallback = std::nullopt);
+  bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  /// A string that must be one of `choices`.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices,
+                     std::optional<std::string> fallback = std::nullopt);
+  /// A fixed-length list of finite numbers (size 0 = any length).
+  std::vector<double> numbers(const std::string& key, std::size_t size = 0,
+                              std::optional<std::vector<double>> fallback = std::nullopt);
+  std::vector<std::string> strings(const std::string& key,
+                                   std::optional<std::vector<std::string>> fallback = std::nullopt);
+
+  /// A nested map. When absent and `optional`, returns a reader over an empty map so defaults apply.
+  YamlReader child(const std::string& key, bool optional = false);
+  /// A sequence of maps.
+  std::vector<YamlReader> children(const std::string& key);
+  /// Element `index` of a sequence this reader wraps (used by children()).
+  /// Raw access for free-form content (kept verbatim in the resolved JSON).
+  YAML::Node raw(const std::string& key);
+
+  /// Throws InputError for the first key that was never read.
+  void finish();
+
+  /// Throws InputError located at `key` (or at this node when the key is absent).
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  /// The location of `key`, or of this node.
+  SourceLocation location(const std::string& key = "") const;
+  std::string path(const std::string& key) const;
+  const std::string& file() const { return file_; }
+
+  /// Everything read so far, with defaults filled in.
+  const nlohmann::json& resolved() const { return *resolved_; }
+
+ private:
+  YamlReader(YAML::Node node, std::string file, std::string prefix,
+             std::shared_ptr<const std::set<std::string>> overridden,
+             std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at);
+  YAML::Node get(const std::string& key);
+  void record(const std::string& key, nlohmann::json value);
+
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+  std::shared_ptr<const std::set<std::string>> overridden_;
+  std::shared_ptr<nlohmann::json> resolved_;
+  nlohmann::json::json_pointer at_;
+  std::set<std::string> used_;
+};
+
+/// Convert a YAML node to JSON (scalars become numbers/bools where they parse as such).
+nlohmann::json yaml_to_json(const YAML::Node& node);
+
+}  // namespace formbench

@@ -1,0 +1,358 @@
+#include "formbench/core/yaml_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace formbench {
+namespace fs = std::filesystem;
+
+YAML::Node load_yaml_file(const fs::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (ec || !fs::exists(status)) throw InputError({name}, "", "file does not exist");
+  if (fs::is_directory(status)) throw InputError({name}, "", "is a directory, expected a YAML file");
+  if (!fs::is_regular_file(status)) throw InputError({name}, "", "is not a regular file");
+  const auto size = fs::file_size(file, ec);
+  if (ec) throw InputError({name}, "", "cannot read file size: " + ec.message());
+  if (size > kMaxInputFileBytes)
+    throw InputError({name}, "", "file is " + std::to_string(size) + " bytes, larger than the " +
+                                     std::to_string(kMaxInputFileBytes) + "-byte limit for inputs");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError({name}, "", "cannot open file for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    YAML::Node root = YAML::Load(text.str());
+    if (!root.IsDefined() || root.IsNull()) throw InputError({name, 1, 1}, "", "file is empty");
+    if (!root.IsMap()) throw InputError({name, root.Mark().line + 1, root.Mark().column + 1}, "",
+                                        "top level must be a map of keys");
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "",
+                     "YAML syntax error: " + e.msg);
+  }
+}
+
+void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
+                         const std::string& value_text) {
+  if (dotted_path.empty()) throw InputError({}, "--set", "empty key path (expected key.path=value)");
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = dotted_path.find('.', start);
+    parts.push_back(dotted_path.substr(start, dot - start));
+    if (parts.back().empty()) throw InputError({}, dotted_path, "empty component in key path");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(value_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({}, dotted_path, "value '" + value_text + "' is not valid YAML: " + e.msg);
+  }
+  // yaml-cpp nodes are handles: walk with fresh handles so assignment never rebinds a parent.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node cur = chain.back();
+    if (!cur.IsMap() && !cur.IsNull())
+      throw InputError({}, dotted_path, "'" + parts[i - (i > 0 ? 1 : 0)] + "' is not a map");
+    const YAML::Node& ccur = cur;
+    if (!ccur[parts[i]].IsDefined() || ccur[parts[i]].IsNull())
+      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = cur[parts[i]];
+    if (!next.IsMap()) throw InputError({}, dotted_path, "'" + parts[i] + "' is not a map");
+    chain.push_back(next);
+  }
+  chain.back()[parts.back()] = value;
+}
+
+YamlReader::YamlReader(YAML::Node node, std::string file, std::string prefix,
+                       std::shared_ptr<const std::set<std::string>> overridden)
+    : YamlReader(std::move(node), std::move(file), std::move(prefix), std::move(overridden),
+                 std::make_shared<nlohmann::json>(nlohmann::json::object()),
+                 nlohmann::json::json_pointer()) {}
+
+YamlReader::YamlReader(YAML::Node node, std::string file, std::string prefix,
+                       std::shared_ptr<const std::set<std::string>> overridden,
+                       std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      prefix_(std::move(prefix)),
+      overridden_(std::move(overridden)),
+      resolved_(std::move(resolved)),
+      at_(std::move(at)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+    fail("", "expected a map of keys");
+  if (resolved_->is_null() || !resolved_->contains(at_)) (*resolved_)[at_] = nlohmann::json::object();
+}
+
+std::string YamlReader::path(const std::string& key) const {
+  if (key.empty()) return prefix_;
+  return prefix_.empty() ? key : prefix_ + "." + key;
+}
+
+SourceLocation YamlReader::location(const std::string& key) const {
+  const std::string full = path(key);
+  if (overridden_ && overridden_->count(full)) return {"--set " + full, 0, 0};
+  // Never reassign a YAML::Node: operator= writes through to the referenced node.
+  const YAML::Node& map = node_;
+  YAML::Mark mark = node_.Mark();
+  if (!key.empty() && map.IsMap() && map[key].IsDefined()) mark = map[key].Mark();
+  if (mark.is_null()) return {file_, 0, 0};
+  return {file_, mark.line + 1, mark.column + 1};
+}
+
+void YamlReader::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(location(key), path(key), reason);
+}
+
+bool YamlReader::has(const std::string& key) const {
+  const YAML::Node& map = node_;
+  return map.IsMap() && map[key].IsDefined() && !map[key].IsNull();
+}
+
+YAML::Node YamlReader::get(const std::string& key) {
+  used_.insert(key);
+  if (!node_.IsMap()) return YAML::Node();
+  const YAML::Node& map = node_;  // const access: never inserts the key
+  YAML::Node n = map[key];
+  if (n.IsDefined() && n.IsNull()) return YAML::Node();  // `key:` with nothing = absent
+  return n;
+}
+
+void YamlReader::record(const std::string& key, nlohmann::json value) {
+  (*resolved_)[at_ / key] = std::move(value);
+}
+
+namespace {
+bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  std::string t = s;
+  // YAML spellings of non-finite values: parse them so we can say "must be finite".
+  if (t == ".nan" || t == ".NaN" || t == ".NAN" || t == "nan" || t == "NaN") { out = NAN; return true; }
+  if (t == ".inf" || t == ".Inf" || t == "+.inf" || t == "inf") { out = INFINITY; return true; }
+  if (t == "-.inf" || t == "-.Inf" || t == "-inf") { out = -INFINITY; return true; }
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(t.c_str(), &end);
+  return end && *end == '\0';
+}
+}  // namespace
+
+double YamlReader::number(const std::string& key, std::optional<double> fallback) {
+  YAML::Node n = get(key);
+  double v = 0;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required number");
+    v = *fallback;
+  } else {
+    if (!n.IsScalar()) fail(key, "expected a number");
+    if (!parse_double(n.Scalar(), v)) fail(key, "expected a number, got '" + n.Scalar() + "'");
+    if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n.Scalar() + "'");
+  }
+  record(key, v);
+  return v;
+}
+
+double YamlReader::number_in(const std::string& key, double lo, double hi,
+                             std::optional<double> fallback) {
+  const double v = number(key, fallback);
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << "must lie in [" << lo << ", " << hi << "], got " << v;
+    fail(key, os.str());
+  }
+  return v;
+}
+
+long long YamlReader::integer(const std::string& key, long long lo, long long hi,
+                              std::optional<long long> fallback) {
+  YAML::Node n = get(key);
+  long long v = 0;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required integer");
+    v = *fallback;
+  } else {
+    if (!n.IsScalar()) fail(key, "expected an integer");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    v = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || !end || *end != '\0' || errno == ERANGE)
+      fail(key, "expected an integer, got '" + s + "'");
+  }
+  if (v < lo || v > hi)
+    fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  std::to_string(v));
+  record(key, v);
+  return v;
+}
+
+bool YamlReader::boolean(const std::string& key, std::optional<bool> fallback) {
+  YAML::Node n = get(key);
+  bool v = false;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required boolean");
+    v = *fallback;
+  } else {
+    const std::string s = n.IsScalar() ? n.Scalar() : "";
+    if (s == "true" || s == "True" || s == "yes" || s == "on") v = true;
+    else if (s == "false" || s == "False" || s == "no" || s == "off") v = false;
+    else fail(key, "expected true or false, got '" + s + "'");
+  }
+  record(key, v);
+  return v;
+}
+
+std::string YamlReader::string(const std::string& key, std::optional<std::string> fallback) {
+  YAML::Node n = get(key);
+  std::string v;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required string");
+    v = *fallback;
+  } else {
+    if (!n.IsScalar()) fail(key, "expected a string");
+    v = n.Scalar();
+  }
+  record(key, v);
+  return v;
+}
+
+std::string YamlReader::choice(const std::string& key, const std::vector<std::string>& choices,
+                               std::optional<std::string> fallback) {
+  const std::string v = string(key, fallback);
+  for (const auto& c : choices)
+    if (c == v) return v;
+  std::string known;
+  for (const auto& c : choices) known += (known.empty() ? "" : ", ") + c;
+  fail(key, "unknown value '" + v + "' (known: " + known + ")");
+}
+
+std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size,
+                                        std::optional<std::vector<double>> fallback) {
+  YAML::Node n = get(key);
+  std::vector<double> v;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required list of numbers");
+    v = *fallback;
+  } else {
+    if (!n.IsSequence()) fail(key, "expected a list of numbers");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const YAML::Node e = n[i];
+      double d = 0;
+      const std::string field = path(key) + "[" + std::to_string(i) + "]";
+      const SourceLocation loc{file_, e.Mark().line + 1, e.Mark().column + 1};
+      if (!e.IsScalar() || !parse_double(e.Scalar(), d))
+        throw InputError(loc, field, "expected a number");
+      if (!std::isfinite(d)) throw InputError(loc, field, "must be a finite number");
+      v.push_back(d);
+    }
+  }
+  if (size != 0 && v.size() != size)
+    fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+  record(key, v);
+  return v;
+}
+
+std::vector<std::string> YamlReader::strings(const std::string& key,
+                                             std::optional<std::vector<std::string>> fallback) {
+  YAML::Node n = get(key);
+  std::vector<std::string> v;
+  if (!n.IsDefined()) {
+    if (!fallback) fail(key, "missing required list of strings");
+    v = *fallback;
+  } else {
+    if (!n.IsSequence()) fail(key, "expected a list of strings");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      if (!n[i].IsScalar())
+        throw InputError({file_, n[i].Mark().line + 1, n[i].Mark().column + 1},
+                         path(key) + "[" + std::to_string(i) + "]", "expected a string");
+      v.push_back(n[i].Scalar());
+    }
+  }
+  record(key, v);
+  return v;
+}
+
+YamlReader YamlReader::child(const std::string& key, bool optional) {
+  YAML::Node n = get(key);
+  if (!n.IsDefined()) {
+    if (!optional) fail(key, "missing required section");
+    n.reset(YAML::Node(YAML::NodeType::Map));
+  } else if (!n.IsMap()) {
+    fail(key, "expected a map of keys");
+  }
+  return YamlReader(n, file_, path(key), overridden_, resolved_, at_ / key);
+}
+
+std::vector<YamlReader> YamlReader::children(const std::string& key) {
+  YAML::Node n = get(key);
+  if (!n.IsDefined()) fail(key, "missing required list");
+  if (!n.IsSequence()) fail(key, "expected a list");
+  record(key, nlohmann::json::array());
+  std::vector<YamlReader> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = path(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap())
+      throw InputError({file_, n[i].Mark().line + 1, n[i].Mark().column + 1}, p,
+                       "expected a map of keys");
+    out.push_back(YamlReader(n[i], file_, p, overridden_, resolved_, at_ / key / i));
+  }
+  return out;
+}
+
+YAML::Node YamlReader::raw(const std::string& key) {
+  YAML::Node n = get(key);
+  if (n.IsDefined()) record(key, yaml_to_json(n));
+  return n;
+}
+
+void YamlReader::finish() {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (used_.count(key)) continue;
+    std::string known;
+    for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+    const YAML::Mark m = kv.first.Mark();
+    SourceLocation loc{file_, m.line + 1, m.column + 1};
+    if (overridden_ && overridden_->count(path(key))) loc = {"--set " + path(key), 0, 0};
+    throw InputError(loc, path(key), "unknown key (known keys here: " + known + ")");
+  }
+}
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      return nullptr;
+    case YAML::NodeType::Scalar: {
+      const std::string& s = node.Scalar();
+      if (s == "true") return true;
+      if (s == "false") return false;
+      char* end = nullptr;
+      const long long i = std::strtoll(s.c_str(), &end, 10);
+      if (!s.empty() && end && *end == '\0') return i;
+      const double d = std::strtod(s.c_str(), &end);
+      if (!s.empty() && end && *end == '\0' && std::isfinite(d)) return d;
+      return s;
+    }
+    case YAML::NodeType::Sequence: {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& e : node) a.push_back(yaml_to_json(e));
+      return a;
+    }
+    case YAML::NodeType::Map: {
+      nlohmann::json o = nlohmann::json::object();
+      for (const auto& kv : node) o[kv.first.as<std::string>()] = yaml_to_json(kv.second);
+      return o;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace formbench

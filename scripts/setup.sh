@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Shared set-up for ./scripts/test and ./scripts/reproduce: install missing Debian packages
+# (when root), configure and build. Idempotent: a second run does almost nothing.
+# Usage: source scripts/setup.sh [--sanitize]; sets FORMBENCH_BUILD_DIR.
+set -euo pipefail
+FORMBENCH_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+FORMBENCH_SANITIZE=OFF
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) FORMBENCH_SANITIZE=ON ;;
+  esac
+done
+
+packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev
+          nlohmann-json3-dev libcli11-dev catch2 python3 python3-matplotlib python3-numpy)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -eq 0 ]]; then
+    echo "formbench setup: installing ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -q >/dev/null || true
+    apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
+  else
+    echo "formbench setup: missing Debian packages: ${missing[*]}" >&2
+    echo "  run as root, or: sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+if [[ $FORMBENCH_SANITIZE == ON ]]; then
+  FORMBENCH_BUILD_DIR="$FORMBENCH_ROOT/build-sanitize"
+else
+  FORMBENCH_BUILD_DIR="$FORMBENCH_ROOT/build"
+fi
+jobs=$(nproc 2>/dev/null || echo 2)
+if [[ ! -f "$FORMBENCH_BUILD_DIR/CMakeCache.txt" ]]; then
+  cmake -S "$FORMBENCH_ROOT" -B "$FORMBENCH_BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DFORMBENCH_SANITIZE="$FORMBENCH_SANITIZE" >/dev/null
+fi
+cmake --build "$FORMBENCH_BUILD_DIR" -j "$jobs"
+export FORMBENCH_BUILD_DIR
+FORMBENCH_BIN="$FORMBENCH_BUILD_DIR/apps/formbench/formbench"
+export FORMBENCH_BIN
