@@ -1,0 +1,1 @@
+formbench_add_test(scene_test SOURCES scene_io_test.cpp scene_generator_test.cpp LIBS formbench::scene)
