@@ -39,7 +39,7 @@ void register_env_commands(CLI::App& app, Action& action) {
 
   auto* gen = env->add_subcommand("generate", "write a seeded paper-style scene");
   static SceneGeneratorOptions opts;
-  static std::string out;
+  static std::string out, description;
   gen->add_option("--seed", opts.seed, "generator seed")->required();
   gen->add_option("--agents", opts.agents, "number of agents")->capture_default_str();
   gen->add_option("--threats", opts.threats, "number of threats")->capture_default_str();
@@ -48,6 +48,7 @@ void register_env_commands(CLI::App& app, Action& action) {
   gen->add_option("--clearance", opts.path_clearance_m,
                   "min distance of threats/obstacles to the leader's path [m]")->capture_default_str();
   gen->add_option("--name", opts.name, "scene name (default: the output file's stem)");
+  gen->add_option("--description", description, "free-text description written into the file");
   gen->add_option("--out", out, "output YAML file")->required();
   gen->callback([&action] {
     action = [] {
@@ -61,6 +62,7 @@ void register_env_commands(CLI::App& app, Action& action) {
       } catch (const std::invalid_argument& e) {
         throw InputError({}, "env generate", e.what());
       }
+      if (!description.empty()) s.description = description + " (" + s.description + ")";
       write_file_atomically(out, scene_to_yaml(s));
       load_scene(out);  // the file we wrote must load back
       std::cout << "wrote " << out << "\n";

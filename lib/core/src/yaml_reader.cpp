@@ -279,13 +279,14 @@ std::vector<std::string> YamlReader::strings(const std::string& key,
 }
 
 YamlReader YamlReader::child(const std::string& key, bool optional) {
-  YAML::Node n = get(key);
+  const YAML::Node n = get(key);
   if (!n.IsDefined()) {
     if (!optional) fail(key, "missing required section");
-    n.reset(YAML::Node(YAML::NodeType::Map));
-  } else if (!n.IsMap()) {
-    fail(key, "expected a map of keys");
+    // A fresh empty map (never assign through `n`: it may be a zombie handle).
+    return YamlReader(YAML::Node(YAML::NodeType::Map), file_, path(key), overridden_, resolved_,
+                      at_ / key);
   }
+  if (!n.IsMap()) fail(key, "expected a map of keys");
   return YamlReader(n, file_, path(key), overridden_, resolved_, at_ / key);
 }
 

@@ -1,0 +1,145 @@
+// formbench run | merge | tables | compare
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "commands.hpp"
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/experiment/compare.hpp"
+#include "formbench/experiment/output_folder.hpp"
+#include "formbench/experiment/trial_runner.hpp"
+
+namespace formbench::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) { g_stop.store(true); }
+
+int default_jobs() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+}  // namespace
+
+void register_run_commands(CLI::App& app, Action& action) {
+  // ---- run
+  auto* run = app.add_subcommand("run", "run every trial of an experiment and write its tables");
+  static std::string config;
+  static int jobs = 0;
+  static std::vector<std::string> sets;
+  static std::string out, shard = "0/1";
+  static bool force = false, quiet = false;
+  run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required();
+  run->add_option("--jobs,-j", jobs, "worker threads (default: all cores)");
+  run->add_option("--set", sets, "override a value: key.path=value (repeatable)");
+  run->add_option("--out", out, "output folder (default: the config's output)");
+  run->add_option("--shard", shard, "run only shard K of N (K/N, 0-based): runs K, K+N, ...");
+  run->add_flag("--force", force, "replace results of a different config in the output folder");
+  run->add_flag("--quiet,-q", quiet, "no progress line and no tables on stdout");
+  run->callback([&action] {
+    action = [] {
+      const Experiment e = load_experiment(config, sets);
+      RunExperimentOptions o;
+      o.jobs = jobs > 0 ? jobs : default_jobs();
+      o.shard = parse_shard(shard);
+      o.force = force;
+      o.progress = !quiet && ::isatty(STDERR_FILENO);
+      if (!out.empty()) o.output = out;
+      o.stop = &g_stop;
+      std::signal(SIGINT, on_sigint);
+      const RunExperimentResult r = run_experiment(e, make_run_function(e), o);
+      std::signal(SIGINT, SIG_DFL);
+      std::cerr << "formbench run: " << r.batch.ran << " run(s) done, " << r.batch.skipped
+                << " already finished, " << r.failed_runs << " failed in " << r.output.string()
+                << " (" << r.batch.wall_s << " s)\n";
+      if (g_stop.load() && r.batch.not_started > 0) {
+        std::cerr << "formbench run: interrupted; " << r.batch.not_started
+                  << " run(s) not started. Resume with the same command: finished runs are kept.\n";
+        return 130;
+      }
+      if (!r.complete) {
+        std::cerr << "formbench run: shard " << o.shard.index << "/" << o.shard.count
+                  << " finished; join the shards with: formbench merge SHARD_DIR... --out DIR\n";
+      } else if (!quiet) {
+        std::cout << tables_to_markdown(*r.tables);
+      }
+      if (r.failed_runs > 0) {
+        std::cerr << "formbench run: " << r.failed_runs
+                  << " run(s) failed; their reasons are in runs/<id>.json (exit code 1)\n";
+        return kExitCheckFailed;
+      }
+      return kExitOk;
+    };
+  });
+
+  // ---- merge
+  auto* merge = app.add_subcommand("merge", "join shard folders of one config and write the tables");
+  static std::vector<std::string> shards;
+  static std::string merge_out;
+  merge->add_option("shards", shards, "shard output folders")->required();
+  merge->add_option("--out", merge_out, "merged output folder")->required();
+  merge->callback([&action] {
+    action = [] {
+      std::vector<std::filesystem::path> dirs(shards.begin(), shards.end());
+      const Tables t = merge_folders(dirs, merge_out);
+      std::cout << tables_to_markdown(t);
+      return kExitOk;
+    };
+  });
+
+  // ---- tables
+  auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables of an output folder");
+  static std::string tables_dir;
+  tables->add_option("folder", tables_dir, "output folder")->required();
+  tables->callback([&action] {
+    action = [] {
+      const Tables t = tables_from_folder(tables_dir);
+      write_tables(tables_dir, t);
+      std::cout << tables_to_markdown(t);
+      return kExitOk;
+    };
+  });
+
+  // ---- compare
+  auto* compare = app.add_subcommand("compare", "exit 1 when a relative cost or total moved");
+  static std::string current, baseline;
+  static double tolerance = 0.05;
+  compare->add_option("current", current, "output folder or tables.csv")->required();
+  compare->add_option("baseline", baseline, "output folder or tables.csv")->required();
+  compare->add_option("--tolerance", tolerance,
+                      "allowed change: |cur - base| <= tol * max(1, |base|)")->capture_default_str();
+  compare->callback([&action] {
+    action = [] {
+      auto load = [](const std::string& p) {
+        std::filesystem::path f(p);
+        if (std::filesystem::is_directory(f)) f /= "tables.csv";
+        if (!std::filesystem::is_regular_file(f)) throw InputError({f.string()}, "", "no tables.csv here");
+        try {
+          return tables_from_csv(read_file(f));
+        } catch (const InputError&) {
+          throw;
+        } catch (const std::exception& e) {
+          throw InputError({f.string()}, "", e.what());
+        }
+      };
+      if (!(tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");
+      const auto drifts = compare_tables(load(current), load(baseline), tolerance);
+      for (const auto& d : drifts)
+        std::cout << d.true_cost << "," << d.environment << "," << d.method << ": " << d.what << "\n";
+      if (drifts.empty()) {
+        std::cout << "compare: no cell moved more than " << tolerance << "\n";
+        return kExitOk;
+      }
+      std::cout << "compare: " << drifts.size() << " cell(s) moved more than " << tolerance << "\n";
+      return kExitCheckFailed;
+    };
+  });
+}
+
+}  // namespace formbench::cli

@@ -1,0 +1,72 @@
+// formbench trial: one trial of one method in one scene, summary as JSON on stdout.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/core/random.hpp"
+#include "formbench/core/yaml_reader.hpp"
+#include "formbench/costs/true_costs.hpp"
+#include "formbench/experiment/experiment_config.hpp"
+#include "formbench/methods/trial.hpp"
+#include "formbench/scene/scene_io.hpp"
+
+namespace formbench::cli {
+
+void register_trial_command(CLI::App& app, Action& action) {
+  auto* trial = app.add_subcommand("trial", "run one trial and print its JSON summary");
+  static std::string env, method, true_cost, trace;
+  static std::uint64_t seed = 1;
+  static int steps = 3000;
+  static std::vector<std::string> sets;
+  trial->add_option("--env", env, "scene YAML")->required();
+  trial->add_option("--method", method, "method YAML (configs/methods/*.yaml)")->required();
+  trial->add_option("--true-cost", true_cost,
+                    "the true cost a method like FP-AW observes: protection, obstacle or violation");
+  trial->add_option("--seed", seed, "trial seed")->capture_default_str();
+  trial->add_option("--steps", steps, "simulation steps")->capture_default_str();
+  trial->add_option("--trace", trace, "write one CSV row per step to this file");
+  trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)");
+  trial->callback([&action] {
+    action = [] {
+      const Scene scene = load_scene(env);
+      std::vector<std::pair<std::string, std::string>> overrides;
+      for (const auto& s : sets) overrides.push_back(parse_override(s));
+      const MethodConfig m = load_method_config(method, overrides);
+      if (steps < 1) throw InputError({}, "--steps", "must be >= 1");
+      if (m.observes_true_cost) {
+        if (true_cost.empty())
+          throw InputError({m.source_file}, "--true-cost",
+                           "method '" + m.name + "' observes a true cost: give --true-cost protection|obstacle|violation");
+        const auto& names = true_cost_names();
+        if (std::find(names.begin(), names.end(), true_cost) == names.end())
+          throw InputError({}, "--true-cost", "unknown true cost '" + true_cost + "' (known: protection, obstacle, violation)");
+      }
+      if (!trace.empty()) {
+        const auto parent = std::filesystem::absolute(trace).parent_path();
+        if (!std::filesystem::is_directory(parent))
+          throw InputError({trace}, "--trace", "the folder of the trace file does not exist");
+      }
+      TrialSettings settings;
+      TrialRequest request;
+      request.steps = steps;
+      request.seed = seed;
+      request.observed_true_cost = m.observes_true_cost ? true_cost : "";
+      request.trace_csv = trace;
+      const auto t0 = std::chrono::steady_clock::now();
+      nlohmann::json summary = run_trial(scene, m, settings, request);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      nlohmann::json out = {{"environment", scene.name}, {"method", m.name}, {"kind", m.kind},
+                            {"true_cost", request.observed_true_cost.empty() ? "all" : request.observed_true_cost},
+                            {"seed", seed}};
+      out.update(summary);
+      out["wall_s"] = wall;
+      out["steps_per_s"] = wall > 0 ? steps / wall : 0.0;
+      std::cout << out.dump(2) << "\n";
+      return summary["status"] == "ok" ? kExitOk : kExitCheckFailed;
+    };
+  });
+}
+
+}  // namespace formbench::cli

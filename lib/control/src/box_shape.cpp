@@ -1,0 +1,99 @@
+#include "formbench/control/box_shape.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace formbench {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+}  // namespace
+
+const char* to_string(BoxOrientation orientation) {
+  switch (orientation) {
+    case BoxOrientation::kWorldFixed: return "world_fixed";
+    case BoxOrientation::kLeaderHeading: return "leader_heading";
+  }
+  return "unknown";
+}
+
+BoxOrientation box_orientation_from_string(std::string_view name) {
+  if (name == "world_fixed") return BoxOrientation::kWorldFixed;
+  if (name == "leader_heading") return BoxOrientation::kLeaderHeading;
+  throw std::invalid_argument("box orientation: unknown name '" + std::string(name) +
+                              "' (known: world_fixed, leader_heading)");
+}
+
+void BoxShapeConfig::validate() const {
+  if (!(std::isfinite(half_length_m) && half_length_m > 0.0)) {
+    throw std::invalid_argument("box shape: half_length_m must be finite and > 0, got " +
+                                std::to_string(half_length_m));
+  }
+  if (!(std::isfinite(half_width_m) && half_width_m > 0.0)) {
+    throw std::invalid_argument("box shape: half_width_m must be finite and > 0, got " +
+                                std::to_string(half_width_m));
+  }
+  if (!(std::isfinite(heading_min_speed_m_s) && heading_min_speed_m_s >= 0.0)) {
+    throw std::invalid_argument("box shape: heading_min_speed_m_s must be finite and >= 0, got " +
+                                std::to_string(heading_min_speed_m_s));
+  }
+  if (!(std::isfinite(heading_time_constant_s) && heading_time_constant_s >= 0.0)) {
+    throw std::invalid_argument("box shape: heading_time_constant_s must be finite and >= 0, got " +
+                                std::to_string(heading_time_constant_s));
+  }
+}
+
+double BoxShapeConfig::min_slot_separation_m() const {
+  return std::min({2.0 * half_length_m, 2.0 * half_width_m, std::hypot(half_length_m, half_width_m)});
+}
+
+Eigen::Matrix<double, 2, kBoxCorners> box_corner_offsets(const BoxShapeConfig& config) {
+  const double a = config.half_length_m;
+  const double b = config.half_width_m;
+  Eigen::Matrix<double, 2, kBoxCorners> offsets;
+  offsets << a, a, -a, -a,  //
+      b, -b, -b, b;
+  return offsets;
+}
+
+Eigen::Matrix<double, 2, kBoxCorners + 1> box_nominal_configuration(const BoxShapeConfig& config) {
+  Eigen::Matrix<double, 2, kBoxCorners + 1> nominal;
+  nominal.col(0).setZero();
+  nominal.rightCols<kBoxCorners>() = box_corner_offsets(config);
+  return nominal;
+}
+
+BoxShape::BoxShape(BoxShapeConfig config, double initial_heading_rad) : config_(config) {
+  config_.validate();
+  offsets_ = box_corner_offsets(config_);
+  reset(initial_heading_rad);
+}
+
+void BoxShape::reset(double heading_rad) {
+  heading_rad_ = config_.orientation == BoxOrientation::kWorldFixed ? 0.0
+                                                                     : std::remainder(heading_rad, kTwoPi);
+}
+
+void BoxShape::update_heading(const Vec2& leader_velocity, double dt_s) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("box shape: update_heading needs dt_s > 0");
+  if (config_.orientation == BoxOrientation::kWorldFixed) return;
+  if (leader_velocity.norm() <= config_.heading_min_speed_m_s) return;
+  const double target = std::atan2(leader_velocity.y(), leader_velocity.x());
+  const double gap = std::remainder(target - heading_rad_, kTwoPi);  // the short way round
+  const double fraction = config_.heading_time_constant_s > 0.0
+                              ? 1.0 - std::exp(-dt_s / config_.heading_time_constant_s)
+                              : 1.0;
+  heading_rad_ = std::remainder(heading_rad_ + fraction * gap, kTwoPi);
+}
+
+Eigen::Matrix<double, 2, kBoxCorners> BoxShape::slots(const Vec2& leader) const {
+  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(heading_rad_).toRotationMatrix();
+  Eigen::Matrix<double, 2, kBoxCorners> world = rotation * offsets_;
+  world.colwise() += leader;
+  return world;
+}
+
+}  // namespace formbench

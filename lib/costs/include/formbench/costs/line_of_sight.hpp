@@ -1,0 +1,28 @@
+#pragma once
+// Line of sight, eq. (cos_theta): los(a, b) = a^T b / (|a|_2 |b|_2) = cos(theta_ab).
+//
+// The cosine is undefined when a or b is zero (an agent on a threat or on the payload), and its
+// gradient grows like 1/|a| near there. We therefore evaluate the smoothed form
+//     los_eps(a, b) = a^T b / (n_eps(a) n_eps(b)),   n_eps(v) = sqrt(|v|^2 + eps^2),
+// which is C-infinity for eps > 0, equals the cosine up to a relative error of about
+// eps^2 / (2 min(|a|,|b|)^2), and goes smoothly to 0 (the "no information" value) as a or b
+// shrinks. With eps = 0 it is the exact cosine, defined as 0 when a or b is exactly zero.
+// The true costs use eps = 0 by default (exact, value only); the basis functions use eps > 0.
+#include "formbench/scene/scene.hpp"
+
+namespace formbench {
+
+/// Default smoothing length for the basis functions [m]: 1 mm, far below the robot radius
+/// (0.055 m), so at any physically reachable configuration los_eps differs from the cosine by
+/// less than 2e-4 relative, while the gradient stays bounded by about 1/eps.
+inline constexpr double kDefaultLosEpsilonM = 1e-3;
+
+/// los_eps(a, b) as above; epsilon_m >= 0. Returns 0 when the denominator is exactly 0.
+double line_of_sight(const Vec2& a, const Vec2& b, double epsilon_m = 0.0);
+
+/// los_eps(a, b) and its partial derivatives d los / d a and d los / d b. Requires epsilon_m > 0
+/// or both a and b nonzero; at an exactly zero denominator it returns 0 with zero derivatives.
+double line_of_sight_with_gradient(const Vec2& a, const Vec2& b, double epsilon_m, Vec2& d_a,
+                                   Vec2& d_b);
+
+}  // namespace formbench

@@ -1,0 +1,49 @@
+#include "formbench/costs/neighbour_weight.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace formbench {
+
+std::string to_string(NeighbourKind kind) {
+  switch (kind) {
+    case NeighbourKind::all: return "all";
+    case NeighbourKind::within_radius: return "within_radius";
+  }
+  return "unknown";
+}
+
+NeighbourKind neighbour_kind_from_string(const std::string& text) {
+  if (text == "all") return NeighbourKind::all;
+  if (text == "within_radius") return NeighbourKind::within_radius;
+  throw std::invalid_argument("unknown neighbour set '" + text + "'; known: all, within_radius");
+}
+
+void NeighbourSpec::validate() const {
+  if (kind != NeighbourKind::within_radius) return;
+  if (!std::isfinite(radius_m) || radius_m <= 0.0) {
+    throw std::invalid_argument("neighbours.radius_m must be a finite value > 0, got " +
+                                std::to_string(radius_m));
+  }
+  if (!std::isfinite(cutoff_width_m) || cutoff_width_m <= 0.0 || cutoff_width_m >= radius_m) {
+    throw std::invalid_argument(
+        "neighbours.cutoff_width_m must satisfy 0 < cutoff_width_m < radius_m (a hard cut makes "
+        "the basis function discontinuous), got " + std::to_string(cutoff_width_m) +
+        " with radius_m " + std::to_string(radius_m));
+  }
+}
+
+NeighbourWeight neighbour_weight(const NeighbourSpec& spec, double distance_m) {
+  if (spec.kind == NeighbourKind::all) return {1.0, 0.0};
+  const double inner = spec.radius_m - spec.cutoff_width_m;
+  if (distance_m <= inner) return {1.0, 0.0};
+  if (distance_m >= spec.radius_m) return {0.0, 0.0};
+  const double s = (spec.radius_m - distance_m) / spec.cutoff_width_m;
+  const double weight = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+  // dw/ds = 30 s^2 (1 - s)^2 and ds/dd = -1/h.
+  const double one_minus_s = 1.0 - s;
+  const double derivative = -30.0 * s * s * one_minus_s * one_minus_s / spec.cutoff_width_m;
+  return {weight, derivative};
+}
+
+}  // namespace formbench

@@ -1,0 +1,13 @@
+add_library(formbench_experiment
+  src/run_record.cpp
+  src/tables.cpp
+  src/compare.cpp
+  src/batch_runner.cpp
+  src/experiment_config.cpp
+  src/output_folder.cpp
+  src/trial_runner.cpp)
+add_library(formbench::experiment ALIAS formbench_experiment)
+target_include_directories(formbench_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(formbench_experiment PUBLIC formbench::methods formbench::core Threads::Threads)
+set_source_files_properties(src/output_folder.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FORMBENCH_VERSION=\"${PROJECT_VERSION}\";FORMBENCH_GIT_COMMIT=\"${FORMBENCH_GIT_COMMIT}\"")

@@ -1,0 +1,11 @@
+#pragma once
+// The RunFunction of an experiment: one RunSpec -> its run record (spec + trial outcome).
+#include "formbench/experiment/batch_runner.hpp"
+#include "formbench/experiment/experiment_config.hpp"
+
+namespace formbench {
+
+nlohmann::json run_one(const Experiment& experiment, const RunSpec& spec);
+RunFunction make_run_function(const Experiment& experiment);
+
+}  // namespace formbench

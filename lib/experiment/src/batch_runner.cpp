@@ -1,0 +1,106 @@
+#include "formbench/experiment/batch_runner.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "formbench/core/atomic_file.hpp"
+
+namespace formbench {
+namespace fs = std::filesystem;
+
+nlohmann::json failed_record(const RunSpec& spec, const std::string& reason) {
+  nlohmann::json r = to_json(spec);
+  r["status"] = "failed";
+  r["reason"] = reason;
+  return r;
+}
+
+namespace {
+std::string format_duration(double s) {
+  char buf[32];
+  const long t = static_cast<long>(s + 0.5);
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+}  // namespace
+
+BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>& already_done,
+                       const RunFunction& run, const fs::path& output_dir, const BatchOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  fs::create_directories(output_dir / "runs");
+  fs::create_directories(output_dir / "timing");
+  BatchSummary summary;
+  summary.total = static_cast<int>(runs.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (i < already_done.size() && already_done[i]) ++summary.skipped;
+    else todo.push_back(i);
+  }
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;  // guards summary counters and the progress line
+  int done = 0;
+  std::string write_error;
+  std::atomic<bool> local_stop{false};
+  auto report = [&] {
+    if (!options.progress) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double eta = done > 0 ? elapsed / done * (static_cast<double>(todo.size()) - done) : 0.0;
+    std::fprintf(stderr, "\r[%d/%zu] runs done, elapsed %s, eta %s, %d failed   ", done, todo.size(),
+                 format_duration(elapsed).c_str(), done > 0 ? format_duration(eta).c_str() : "?",
+                 summary.failed);
+    std::fflush(stderr);
+  };
+  auto worker = [&] {
+    while (true) {
+      if ((options.stop && options.stop->load()) || local_stop.load()) return;
+      const std::size_t k = next.fetch_add(1);
+      if (k >= todo.size()) return;
+      const RunSpec& spec = runs[todo[k]];
+      const auto t0 = Clock::now();
+      nlohmann::json record;
+      try {
+        record = run(spec);
+      } catch (const std::exception& e) {
+        record = failed_record(spec, e.what());
+      } catch (...) {
+        record = failed_record(spec, "unknown exception");
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      const bool failed = record.value("status", std::string("failed")) != "ok";
+      try {
+        write_file_atomically(output_dir / "timing" / (spec.id + ".json"),
+                              nlohmann::json({{"id", spec.id}, {"wall_s", wall}}).dump() + "\n");
+        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), record.dump(1) + "\n");
+      } catch (const std::exception& e) {
+        // An output that cannot be written stops the batch: later runs would be lost too.
+        std::lock_guard<std::mutex> lock(mutex);
+        if (write_error.empty()) write_error = e.what();
+        local_stop = true;
+        return;
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      ++summary.ran;
+      if (failed) ++summary.failed;
+      report();
+    }
+  };
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))));
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (options.progress && !todo.empty()) std::fprintf(stderr, "\n");
+  if (!write_error.empty()) throw std::runtime_error("cannot write run output: " + write_error);
+  summary.not_started = static_cast<int>(todo.size()) - summary.ran;
+  summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace formbench

@@ -1,0 +1,268 @@
+#include "formbench/experiment/output_folder.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <set>
+
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+
+#ifndef FORMBENCH_VERSION
+#define FORMBENCH_VERSION "0.0.0"
+#endif
+#ifndef FORMBENCH_GIT_COMMIT
+#define FORMBENCH_GIT_COMMIT "unknown"
+#endif
+
+namespace formbench {
+namespace fs = std::filesystem;
+
+std::string formbench_version() { return FORMBENCH_VERSION; }
+std::string formbench_git_commit() { return FORMBENCH_GIT_COMMIT; }
+
+ShardSelection parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  ShardSelection s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing");
+    const std::string n = text.substr(slash + 1);
+    s.count = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError({}, "--shard", "expected K/N with integers, got '" + text + "'");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw InputError({}, "--shard", "needs 0 <= K < N, got '" + text + "'");
+  return s;
+}
+
+namespace {
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::optional<nlohmann::json> read_json(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return std::nullopt;
+  try {
+    return nlohmann::json::parse(read_file(p));
+  } catch (const std::exception&) {
+    return std::nullopt;  // never trust a file we cannot parse: the run is redone
+  }
+}
+
+std::vector<std::string> names_of(const nlohmann::json& list) {
+  return list.get<std::vector<std::string>>();
+}
+
+void ensure_writable_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError({dir.string()}, "output", "cannot create the output folder: " + ec.message());
+  if (!fs::is_directory(dir)) throw InputError({dir.string()}, "output", "exists and is not a folder");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError({dir.string()}, "output", "the output folder is not writable");
+}
+
+}  // namespace
+
+nlohmann::json make_manifest(const Experiment& e, const std::vector<RunSpec>& runs,
+                             const ShardSelection& shard) {
+  nlohmann::json run_list = nlohmann::json::array();
+  for (const RunSpec& r : runs) run_list.push_back(to_json(r));
+  std::vector<std::string> env_names, method_names;
+  for (const auto& s : e.environments) env_names.push_back(s.name);
+  for (const auto& m : e.methods) method_names.push_back(m.name);
+  return {{"schema", "formbench.manifest/1"},
+          {"tool", {{"name", "formbench"}, {"version", formbench_version()}, {"commit", formbench_git_commit()}}},
+          {"host", host_name()},
+          {"start_time", now_utc()},
+          {"experiment", e.name},
+          {"source_file", e.source_file},
+          {"config_digest", e.digest},
+          {"shard", {{"index", shard.index}, {"count", shard.count}}},
+          {"true_costs", e.true_costs},
+          {"environments", env_names},
+          {"methods", method_names},
+          {"config", e.resolved},
+          {"runs", run_list}};
+}
+
+void write_tables(const fs::path& folder, const Tables& t) {
+  write_file_atomically(folder / "tables.csv", tables_to_csv(t));
+  write_file_atomically(folder / "tables.json", tables_to_json(t));
+  write_file_atomically(folder / "tables.md", tables_to_markdown(t));
+}
+
+namespace {
+
+/// Outcomes of every run listed in `manifest` that has a whole record of the same digest.
+std::vector<RunOutcome> collect_outcomes(const fs::path& folder, const nlohmann::json& manifest,
+                                         std::vector<std::string>* missing) {
+  std::vector<RunOutcome> out;
+  const std::string digest = manifest.at("config_digest");
+  for (const auto& r : manifest.at("runs")) {
+    const std::string id = r.at("id");
+    if (!is_safe_file_component(id))
+      throw InputError({(folder / "manifest.json").string()}, "runs", "unsafe run id '" + id + "'");
+    auto rec = read_json(folder / "runs" / (id + ".json"));
+    if (!rec || rec->value("config_digest", std::string()) != digest) {
+      if (missing) missing->push_back(id);
+      continue;
+    }
+    out.push_back(run_outcome_from_json(*rec));
+  }
+  return out;
+}
+
+Tables tables_for(const nlohmann::json& manifest, const std::vector<RunOutcome>& outcomes) {
+  return build_tables(names_of(manifest.at("true_costs")), names_of(manifest.at("environments")),
+                      names_of(manifest.at("methods")), outcomes);
+}
+
+nlohmann::json read_manifest(const fs::path& folder) {
+  const fs::path p = folder / "manifest.json";
+  auto m = read_json(p);
+  if (!m) throw InputError({p.string()}, "", "missing or unreadable manifest: not a formbench output folder");
+  for (const char* key : {"config_digest", "runs", "true_costs", "environments", "methods"})
+    if (!m->contains(key)) throw InputError({p.string()}, key, "missing in manifest");
+  return *m;
+}
+
+}  // namespace
+
+RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
+                                   const RunExperimentOptions& o) {
+  RunExperimentResult result;
+  result.output = o.output ? *o.output : e.output;
+  const fs::path& out = result.output;
+  const std::vector<RunSpec> all_runs = enumerate_runs(e);
+
+  // Refuse to mix configs in one folder (checked before anything is written).
+  if (auto old = read_json(out / "manifest.json")) {
+    const std::string old_digest = old->value("config_digest", std::string());
+    if (old_digest != e.digest) {
+      if (!o.force)
+        throw InputError({out.string()}, "output",
+                         "holds results of a different config (digest " + old_digest + ", now " +
+                             e.digest + "); use --force to replace them, or --out for another folder");
+      for (const char* sub : {"runs", "timing"}) fs::remove_all(out / sub);
+      for (const char* f : {"manifest.json", "tables.csv", "tables.json", "tables.md"}) fs::remove(out / f);
+    }
+  }
+  ensure_writable_folder(out);
+
+  std::vector<RunSpec> mine;
+  for (std::size_t i = 0; i < all_runs.size(); ++i)
+    if (static_cast<int>(i % o.shard.count) == o.shard.index) mine.push_back(all_runs[i]);
+  const nlohmann::json manifest = make_manifest(e, all_runs, o.shard);
+  write_file_atomically(out / "manifest.json", manifest.dump(1) + "\n");
+
+  std::vector<bool> done(mine.size(), false);
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    auto rec = read_json(out / "runs" / (mine[i].id + ".json"));
+    done[i] = rec && rec->value("config_digest", std::string()) == e.digest;
+  }
+  RunFunction stamped = [&](const RunSpec& spec) {
+    nlohmann::json r = run(spec);
+    r["config_digest"] = e.digest;
+    return r;
+  };
+  BatchOptions bo;
+  bo.jobs = o.jobs;
+  bo.progress = o.progress;
+  bo.stop = o.stop;
+  result.batch = run_batch(mine, done, [&](const RunSpec& spec) {
+    try {
+      return stamped(spec);
+    } catch (const std::exception& ex) {
+      nlohmann::json f = failed_record(spec, ex.what());
+      f["config_digest"] = e.digest;
+      return f;
+    }
+  }, out, bo);
+
+  std::vector<std::string> missing;
+  const std::vector<RunOutcome> outcomes = collect_outcomes(out, manifest, &missing);
+  for (const auto& r : outcomes) result.failed_runs += r.ok ? 0 : 1;
+  result.complete = missing.empty();
+  if (result.complete) {
+    result.tables = tables_for(manifest, outcomes);
+    write_tables(out, *result.tables);
+  }
+  return result;
+}
+
+Tables tables_from_folder(const fs::path& folder) {
+  const nlohmann::json manifest = read_manifest(folder);
+  std::vector<std::string> missing;
+  const auto outcomes = collect_outcomes(folder, manifest, &missing);
+  if (!missing.empty())
+    throw InputError({folder.string()}, "runs",
+                     std::to_string(missing.size()) + " run(s) have no finished record, e.g. " +
+                         missing.front() + " (resume with formbench run, or merge the other shards)");
+  return tables_for(manifest, outcomes);
+}
+
+Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output) {
+  if (shards.empty()) throw InputError({}, "merge", "no shard folders given");
+  std::vector<nlohmann::json> manifests;
+  for (const auto& s : shards) manifests.push_back(read_manifest(s));
+  const std::string digest = manifests.front().at("config_digest");
+  for (std::size_t i = 1; i < shards.size(); ++i)
+    if (manifests[i].at("config_digest") != digest)
+      throw InputError({(shards[i] / "manifest.json").string()}, "config_digest",
+                       "comes from a different config than " + shards.front().string() + " (" +
+                           manifests[i].at("config_digest").get<std::string>() + " vs " + digest + ")");
+  // Find each run's record in whichever shard has it; every run must be somewhere.
+  nlohmann::json merged = manifests.front();
+  std::vector<std::pair<fs::path, std::string>> sources;  // (shard, id)
+  for (const auto& r : merged.at("runs")) {
+    const std::string id = r.at("id");
+    bool found = false;
+    for (const auto& s : shards) {
+      auto rec = read_json(s / "runs" / (id + ".json"));
+      if (rec && rec->value("config_digest", std::string()) == digest) {
+        sources.push_back({s, id});
+        found = true;
+        break;
+      }
+    }
+    if (!found) throw InputError({}, "merge", "run " + id + " is in none of the shard folders");
+  }
+  ensure_writable_folder(output);
+  fs::create_directories(output / "runs");
+  fs::create_directories(output / "timing");
+  for (const auto& [s, id] : sources) {
+    write_file_atomically(output / "runs" / (id + ".json"), read_file(s / "runs" / (id + ".json")));
+    if (fs::exists(s / "timing" / (id + ".json")))
+      write_file_atomically(output / "timing" / (id + ".json"), read_file(s / "timing" / (id + ".json")));
+  }
+  merged["shard"] = {{"index", 0}, {"count", 1}};
+  nlohmann::json from = nlohmann::json::array();
+  for (const auto& s : shards) from.push_back(s.string());
+  merged["merged_from"] = from;
+  write_file_atomically(output / "manifest.json", merged.dump(1) + "\n");
+  Tables t = tables_from_folder(output);
+  write_tables(output, t);
+  return t;
+}
+
+}  // namespace formbench

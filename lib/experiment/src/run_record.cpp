@@ -1,0 +1,31 @@
+#include "formbench/experiment/run_record.hpp"
+
+#include <stdexcept>
+
+namespace formbench {
+
+nlohmann::json to_json(const RunSpec& s) {
+  return {{"id", s.id},           {"environment", s.environment_name}, {"method", s.method_name},
+          {"true_cost", s.true_cost}, {"trial", s.trial},                 {"seed", s.seed}};
+}
+
+RunOutcome run_outcome_from_json(const nlohmann::json& r) {
+  RunOutcome o;
+  try {
+    o.id = r.at("id").get<std::string>();
+    o.environment = r.at("environment").get<std::string>();
+    o.method = r.at("method").get<std::string>();
+    o.true_cost = r.at("true_cost").get<std::string>();
+    o.trial = r.at("trial").get<int>();
+    const std::string status = r.at("status").get<std::string>();
+    o.ok = status == "ok";
+    if (!o.ok && status != "failed") throw std::runtime_error("status must be ok or failed");
+    o.reason = r.value("reason", std::string());
+    if (o.ok) o.means = r.at("means");
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("malformed run record: ") + e.what());
+  }
+  return o;
+}
+
+}  // namespace formbench

@@ -1,0 +1,24 @@
+#include "formbench/experiment/trial_runner.hpp"
+
+#include "formbench/methods/trial.hpp"
+
+namespace formbench {
+
+nlohmann::json run_one(const Experiment& e, const RunSpec& spec) {
+  TrialRequest request;
+  request.steps = e.steps;
+  request.seed = spec.seed;
+  request.observed_true_cost = spec.true_cost == kAllTrueCosts ? "" : spec.true_cost;
+  nlohmann::json record = to_json(spec);
+  record["schema"] = "formbench.run/1";
+  const nlohmann::json outcome = run_trial(e.environments.at(spec.environment),
+                                           e.methods.at(spec.method), e.trial, request);
+  record.update(outcome);
+  return record;
+}
+
+RunFunction make_run_function(const Experiment& e) {
+  return [&e](const RunSpec& spec) { return run_one(e, spec); };
+}
+
+}  // namespace formbench

@@ -1,0 +1,37 @@
+#pragma once
+// MethodConfig: one formation system as configured in configs/methods/<name>.yaml.
+// kind selects the system (fp-aw, fp, fs, af); `parameters` holds its typed settings.
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace formbench {
+
+struct MethodParameters;  // method_parameters.hpp
+
+/// The method kinds formbench knows, in the order they are listed in errors.
+const std::vector<std::string>& known_method_kinds();
+
+struct MethodConfig {
+  std::string name;          ///< label in tables and run ids ("FP-AW"); a safe file-name component
+  std::string kind;          ///< one of known_method_kinds()
+  bool observes_true_cost = false;  ///< FP-AW: runs once per true cost
+  std::string source_file;
+  nlohmann::json resolved;   ///< every value used, defaults filled in
+  std::shared_ptr<const MethodParameters> parameters;
+};
+
+/// Parse a method config document. `overridden` lists dotted paths (relative to the method
+/// document) set from the command line, so their errors point at --set. Throws InputError.
+MethodConfig parse_method_config(const YAML::Node& root, const std::string& file,
+                                 std::shared_ptr<const std::set<std::string>> overridden = nullptr);
+
+/// Load and parse a method config file (with optional key=value overrides of its own keys).
+MethodConfig load_method_config(const std::string& file,
+                                const std::vector<std::pair<std::string, std::string>>& overrides = {});
+
+}  // namespace formbench

@@ -1,0 +1,53 @@
+#pragma once
+// Adam (Kingma & Ba 2014), the optimiser of eq. (formation_planning). For gradient g_t of the
+// objective at x_{t-1}, t = 1, 2, ...:
+//     m_t = beta1 m_{t-1} + (1 - beta1) g_t            (first moment)
+//     v_t = beta2 v_{t-1} + (1 - beta2) g_t .* g_t     (second moment)
+//     x_t = x_{t-1} - lr (m_t / (1 - beta1^t)) ./ (sqrt(v_t / (1 - beta2^t)) + epsilon)
+// with m_0 = v_0 = 0. The step is invariant to the gradient's scale, and each coordinate moves
+// by at most about lr per iteration, so lr is a length [m] when x holds positions.
+#include <Eigen/Dense>
+
+namespace formbench {
+
+struct AdamConfig {
+  /// Step size [m per iteration]: 5 mm, below the 6.6 mm a robot drives in one 0.033 s step at
+  /// 0.2 m/s, so the plan does not jitter by more than the robots can follow.
+  double learning_rate = 0.005;
+  double beta1 = 0.9;      ///< Adam's default decay of the first moment
+  double beta2 = 0.999;    ///< Adam's default decay of the second moment
+  double epsilon = 1e-8;   ///< Adam's default guard in the denominator
+  /// Adam steps per planning call: 100 x 5 mm reach 0.5 m, the size of the formation (agents
+  /// start 0.25-0.35 m from the leader), so a cold start can rearrange the whole formation.
+  int iterations = 100;
+  /// Start each planning call from the previous plan (true) or from the agents' current
+  /// positions (false). Warm starts carry the optimisation across simulation steps.
+  bool warm_start_from_previous_plan = true;
+  /// Throws std::invalid_argument naming the bad field.
+  void validate() const;
+};
+
+class Adam {
+ public:
+  /// Throws std::invalid_argument for a bad config.
+  explicit Adam(const AdamConfig& config);
+
+  /// Zero moments and step count for an n-dimensional problem. Allocates only when n changes.
+  void reset(Eigen::Index n);
+  /// One update of x in place from the gradient at x (both of the size given to reset).
+  /// Does not allocate.
+  void step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient);
+
+  int steps() const { return steps_; }
+  const AdamConfig& config() const { return config_; }
+
+ private:
+  AdamConfig config_;
+  Eigen::VectorXd first_moment_;
+  Eigen::VectorXd second_moment_;
+  double beta1_power_ = 1.0;  // beta1^t, kept as a running product
+  double beta2_power_ = 1.0;
+  int steps_ = 0;
+};
+
+}  // namespace formbench

@@ -1,0 +1,120 @@
+#pragma once
+// WeightFitter: the constrained least-squares fit of the surrogate weights, paper eq.
+// (adaptive_weights), stated as a DenseQp from RankOneStatistics and solved by Ipopt or by an
+// exact active-set enumeration. Three fits, all with weights on the simplex
+// (sum a = 1, a_i >= l, l = weight_lower_bound > 0 in place of the paper's a > 0):
+//
+//   simplex  min_a ||F a - c*||_W^2                       (as printed)
+//   scaled   min_{a, s>0} ||F (s a) - c*||_W^2             (free positive scale s)
+//   affine   min_{a, s>0, k} ||F (s a) + k 1 - c*||_W^2    (scale and intercept k)
+//
+// Scaled and affine are made convex by b = s a: the constraints become b_i >= l * sum(b) and
+// sum(b) >= s_min > 0, and a = b / sum(b), s = sum(b) afterwards. With x = a, b or (b, k),
+//   ||.||_W^2 = x^T H x - 2 g^T x + y,  H = R  or  [[R, q], [q^T, S0]],  g = p  or  [p; z],
+// (eq. (expanded_cost_function) with the sign of the linear term corrected). H may be singular
+// (few samples, collinear basis values), so a Tikhonov term delta ||x||^2 is added with
+// delta = regularization * trace(H) / n, which makes the minimiser unique for both solvers.
+// The QP handed to a solver is that objective divided by 2 trace(H)/n (unit mean curvature).
+#include <Eigen/Dense>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "formbench/planner/rank_one_statistics.hpp"
+#include "formbench/solvers/dense_qp.hpp"
+#include "formbench/solvers/ipopt_qp.hpp"
+
+namespace formbench {
+
+/// Largest number of basis functions the exact solver's fixed-size workspace holds.
+inline constexpr int kMaxWeightBasis = 8;
+
+enum class FitMode { kSimplex, kScaled, kAffine };
+const char* to_string(FitMode mode);
+/// "simplex", "scaled", "affine"; nullopt for anything else.
+std::optional<FitMode> fit_mode_from_string(std::string_view name);
+
+enum class WeightsSolverKind { kIpopt, kExact };
+const char* to_string(WeightsSolverKind kind);
+/// "ipopt", "exact"; nullopt for anything else.
+std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name);
+
+struct WeightFitConfig {
+  FitMode fit = FitMode::kSimplex;
+  WeightsSolverKind solver = WeightsSolverKind::kExact;
+  /// l: every weight a_i >= l; in (0, 1), and N * l < 1 for N basis functions.
+  double weight_lower_bound = 1e-3;
+  /// s_min: lower bound on the scale of the scaled and affine fits (cost units per unit weight).
+  double min_scale = 1e-6;
+  /// Relative Tikhonov weight: delta = regularization * trace(H) / n; >= 0 (0 can fail on
+  /// rank-deficient data with kSolverFailed).
+  double regularization = 1e-7;
+  /// Options for weights_solver: ipopt.
+  IpoptOptions ipopt = default_ipopt_options();
+
+  /// Throws std::invalid_argument saying which field is wrong.
+  void validate() const;
+  /// validate() plus the checks that need the basis count: 1 <= N <= kMaxWeightBasis, N l < 1.
+  void validate_for(int num_basis) const;
+};
+
+enum class WeightFitStatus {
+  kNotSet,
+  kOptimal,
+  kInsufficientData,  ///< no sample weight left, or every basis value (and intercept) is zero
+  kSolverFailed,      ///< the solver did not return an optimum (message says why)
+};
+const char* to_string(WeightFitStatus status);
+
+struct WeightFitResult {
+  WeightFitStatus status = WeightFitStatus::kNotSet;
+  Eigen::VectorXd weights;  ///< a on the simplex (N)
+  double scale = 1.0;       ///< s (1 for the simplex fit)
+  double intercept = 0.0;   ///< k (0 unless affine)
+  double residual = 0.0;    ///< ||F (s a) + k 1 - c*||_W^2 from the statistics (no Tikhonov term)
+  double objective = 0.0;   ///< residual + delta ||x||^2: what was minimised
+  double tikhonov = 0.0;    ///< delta actually added to the diagonal of H
+  std::string solver_message;  ///< Ipopt's return status, or the exact solver's outcome
+  int iterations = 0;       ///< Ipopt iterations, or active sets examined by the exact solver
+  bool ok() const { return status == WeightFitStatus::kOptimal; }
+};
+
+/// The fit's QP in the variables x (a, b or (b, k); see the header comment), normalised to unit
+/// mean curvature. Returns delta (the Tikhonov weight in the units of H), or nullopt when there
+/// is nothing to fit (zero total weight or trace(H) == 0); `qp` is then left unchanged.
+/// Reuses qp's storage when its sizes already match. Throws if config.validate_for(N) fails.
+std::optional<double> build_weight_fit_qp(const RankOneStatistics& statistics,
+                                          const WeightFitConfig& config, DenseQp& qp);
+
+class WeightFitter {
+ public:
+  /// Throws std::invalid_argument if config.validate() fails.
+  explicit WeightFitter(WeightFitConfig config);
+  ~WeightFitter();
+  WeightFitter(const WeightFitter& other);
+  WeightFitter& operator=(const WeightFitter& other);
+  WeightFitter(WeightFitter&&) noexcept;
+  WeightFitter& operator=(WeightFitter&&) noexcept;
+
+  /// Fit the weights to the statistics. Throws std::invalid_argument if the basis count does
+  /// not suit the config (see WeightFitConfig::validate_for); data problems are statuses.
+  WeightFitResult fit(const RankOneStatistics& statistics);
+  /// As fit(), writing into `out` and reusing its storage: with the exact solver and a fixed
+  /// basis count, no allocation after the first call.
+  void fit(const RankOneStatistics& statistics, WeightFitResult& out);
+
+  const WeightFitConfig& config() const { return config_; }
+
+ private:
+  struct ExactSolver;
+  void fit_exact(WeightFitResult& out);
+  void fit_ipopt(WeightFitResult& out);
+
+  WeightFitConfig config_;
+  DenseQp qp_;
+  Eigen::VectorXd x_;
+  std::unique_ptr<ExactSolver> exact_;
+};
+
+}  // namespace formbench

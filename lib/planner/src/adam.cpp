@@ -1,0 +1,57 @@
+#include "formbench/planner/adam.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace formbench {
+
+void AdamConfig::validate() const {
+  if (!std::isfinite(learning_rate) || learning_rate <= 0.0) {
+    throw std::invalid_argument("adam.learning_rate must be a finite value > 0, got " +
+                                std::to_string(learning_rate));
+  }
+  if (!std::isfinite(beta1) || beta1 < 0.0 || beta1 >= 1.0) {
+    throw std::invalid_argument("adam.beta1 must lie in [0, 1), got " + std::to_string(beta1));
+  }
+  if (!std::isfinite(beta2) || beta2 < 0.0 || beta2 >= 1.0) {
+    throw std::invalid_argument("adam.beta2 must lie in [0, 1), got " + std::to_string(beta2));
+  }
+  if (!std::isfinite(epsilon) || epsilon <= 0.0) {
+    throw std::invalid_argument("adam.epsilon must be a finite value > 0, got " +
+                                std::to_string(epsilon));
+  }
+  if (iterations < 1) {
+    throw std::invalid_argument("adam.iterations must be >= 1, got " + std::to_string(iterations));
+  }
+}
+
+Adam::Adam(const AdamConfig& config) : config_(config) { config_.validate(); }
+
+void Adam::reset(Eigen::Index n) {
+  first_moment_.setZero(n);
+  second_moment_.setZero(n);
+  beta1_power_ = 1.0;
+  beta2_power_ = 1.0;
+  steps_ = 0;
+}
+
+void Adam::step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient) {
+  assert(x.size() == first_moment_.size() && gradient.size() == first_moment_.size());
+  ++steps_;
+  beta1_power_ *= config_.beta1;
+  beta2_power_ *= config_.beta2;
+  const double first_correction = 1.0 / (1.0 - beta1_power_);
+  const double second_correction = 1.0 / (1.0 - beta2_power_);
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double g = gradient(i);
+    first_moment_(i) = config_.beta1 * first_moment_(i) + (1.0 - config_.beta1) * g;
+    second_moment_(i) = config_.beta2 * second_moment_(i) + (1.0 - config_.beta2) * g * g;
+    const double m_hat = first_moment_(i) * first_correction;
+    const double v_hat = second_moment_(i) * second_correction;
+    x(i) -= config_.learning_rate * m_hat / (std::sqrt(v_hat) + config_.epsilon);
+  }
+}
+
+}  // namespace formbench

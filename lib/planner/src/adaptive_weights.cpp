@@ -1,0 +1,80 @@
+#include "formbench/planner/adaptive_weights.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace formbench {
+
+void AdaptiveWeightsConfig::validate() const {
+  fit.validate();
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  need(tau_c >= 0 && std::isfinite(tau_c), "tau_c must be >= 0");
+  need(tau_x_m >= 0 && std::isfinite(tau_x_m), "tau_x_m must be >= 0");
+  need(tau_e > 0 && std::isfinite(tau_e), "tau_e must be > 0");
+  need(forgetting > 0 && forgetting <= 1, "forgetting must lie in (0, 1]");
+  need(forgetting_range[0] > 0 && forgetting_range[0] <= forgetting_range[1] && forgetting_range[1] <= 1,
+       "forgetting_range must satisfy 0 < low <= high <= 1");
+  need(tau_x_range_m[0] >= 0 && tau_x_range_m[0] <= tau_x_range_m[1],
+       "tau_x_range_m must satisfy 0 <= low <= high");
+}
+
+AdaptiveWeights::AdaptiveWeights(Eigen::VectorXd initial_weights, AdaptiveWeightsConfig config)
+    : config_(std::move(config)),
+      weights_(std::move(initial_weights)),
+      statistics_(static_cast<int>(weights_.size())),
+      fitter_(config_.fit),
+      forgetting_(config_.forgetting),
+      tau_x_(config_.tau_x_m) {
+  config_.validate();
+  config_.fit.validate_for(static_cast<int>(weights_.size()));
+}
+
+void AdaptiveWeights::observe(double true_cost, const Eigen::Ref<const Eigen::VectorXd>& basis_values,
+                              const Eigen::Ref<const Eigen::Matrix2Xd>& positions) {
+  ++stats_.steps;
+  current_true_cost_ = true_cost;
+  const bool unique = has_previous_ && std::fabs(true_cost - previous_true_cost_) > config_.tau_c &&
+                      (positions - previous_positions_).norm() > tau_x_;
+  if (active_ && unique) {  // line 1
+    ++stats_.gate_open;
+    statistics_.add(basis_values, true_cost, forgetting_);  // line 2
+    fitter_.fit(statistics_, fit_);                          // line 3
+    ++fits_;                                                 // line 4
+    stats_.last_status = to_string(fit_.status);
+    stats_.last_solver_message = fit_.solver_message;
+    if (fit_.ok()) {
+      ++stats_.fits_ok;
+      stats_.last_residual = statistics_.mean_residual(fit_.weights, fit_.scale, fit_.intercept);
+      stats_.last_scale = fit_.scale;
+      stats_.last_intercept = fit_.intercept;
+      if (fits_ > weights_.size() && stats_.last_residual < config_.tau_e) {  // line 5
+        weights_ = fit_.weights;
+        ++stats_.adopted;
+      }
+    } else {
+      ++stats_.fits_failed;
+      if (fit_.status == WeightFitStatus::kSolverFailed && config_.fail_on_solver_failure)
+        throw std::runtime_error("weight fit failed: " + std::string(to_string(fit_.status)) + " (" +
+                                 fit_.solver_message + ")");
+    }
+  }
+  previous_true_cost_ = true_cost;
+  previous_positions_ = positions;
+  has_previous_ = true;
+}
+
+void AdaptiveWeights::validate(double surrogate_now, double true_cost_next, double surrogate_next,
+                               Rng& rng) {
+  if (true_cost_next >= current_true_cost_ && surrogate_next <= surrogate_now) {  // line 12
+    forgetting_ = rng.uniform(config_.forgetting_range[0], config_.forgetting_range[1]);
+    tau_x_ = rng.uniform(config_.tau_x_range_m[0], config_.tau_x_range_m[1]);
+    active_ = true;
+    ++stats_.redraws;
+  } else {
+    active_ = false;
+  }
+}
+
+}  // namespace formbench

@@ -1,0 +1,110 @@
+#include "formbench/planner/formation_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace formbench {
+
+void FormationPlannerConfig::validate() const {
+  adam.validate();
+  if (!std::isfinite(arena_margin_m) || arena_margin_m < 0.0) {
+    throw std::invalid_argument("arena_margin_m must be a finite distance >= 0, got " +
+                                std::to_string(arena_margin_m));
+  }
+}
+
+FormationPlanner::FormationPlanner(const FormationPlannerConfig& config, BasisSet basis,
+                                   const Arena& arena, int num_agents)
+    : config_(config),
+      basis_(std::move(basis)),
+      arena_(arena),
+      num_agents_(num_agents),
+      adam_(config.adam) {
+  config_.validate();
+  if (num_agents < 1) {
+    throw std::invalid_argument("the formation planner needs at least one agent, got " +
+                                std::to_string(num_agents));
+  }
+  if (2.0 * config_.arena_margin_m >= arena.width() ||
+      2.0 * config_.arena_margin_m >= arena.height()) {
+    throw std::invalid_argument("arena_margin_m " + std::to_string(config_.arena_margin_m) +
+                                " leaves no room in a " + std::to_string(arena.width()) + " x " +
+                                std::to_string(arena.height()) + " m arena");
+  }
+  const Eigen::Index n = 2 * static_cast<Eigen::Index>(num_agents);
+  const Eigen::Index basis_count = basis_.size();
+  x_.setZero(n);
+  gradient_.setZero(n);
+  values_.setZero(basis_count);
+  basis_gradients_.setZero(n, basis_count);
+  previous_plan_.setZero(2, num_agents);
+  plan_.positions.setZero(2, num_agents);
+  plan_.basis_values.setZero(basis_count);
+  adam_.reset(n);
+}
+
+void FormationPlanner::project_into_arena(Eigen::Ref<Eigen::VectorXd> x) const {
+  const double margin = config_.arena_margin_m;
+  for (Eigen::Index i = 0; i < x.size(); i += 2) {
+    x(i) = std::clamp(x(i), arena_.x_min + margin, arena_.x_max - margin);
+    x(i + 1) = std::clamp(x(i + 1), arena_.y_min + margin, arena_.y_max - margin);
+  }
+}
+
+const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                                            const CostContext& context,
+                                            const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  if (agents.cols() != num_agents_) {
+    throw std::invalid_argument("formation planner built for " + std::to_string(num_agents_) +
+                                " agents was given " + std::to_string(agents.cols()));
+  }
+  if (weights.size() != basis_.size()) {
+    throw std::invalid_argument("formation planner has " + std::to_string(basis_.size()) +
+                                " basis functions but was given " +
+                                std::to_string(weights.size()) + " weights");
+  }
+  for (Eigen::Index i = 0; i < weights.size(); ++i) {
+    if (!std::isfinite(weights(i)) || weights(i) < 0.0) {
+      throw std::invalid_argument("formation planner weight " + std::to_string(i) +
+                                  " must be finite and >= 0, got " + std::to_string(weights(i)));
+    }
+  }
+
+  const Eigen::Index n = x_.size();
+  const bool warm = config_.adam.warm_start_from_previous_plan && has_previous_plan_;
+  if (warm) {
+    x_ = Eigen::Map<const Eigen::VectorXd>(previous_plan_.data(), n);
+  } else {
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) x_.segment<2>(2 * j) = agents.col(j);
+  }
+  project_into_arena(x_);
+  adam_.reset(n);
+
+  const Eigen::Map<const Eigen::Matrix2Xd> x_positions(x_.data(), 2, num_agents_);
+  double best = std::numeric_limits<double>::infinity();
+  const int iterations = config_.adam.iterations;
+  for (int k = 0; k <= iterations; ++k) {
+    basis_.values_and_gradients(x_positions, context, values_, basis_gradients_);
+    const double surrogate = weights.dot(values_);
+    if (k == 0 || surrogate < best) {
+      best = surrogate;
+      plan_.positions = x_positions;
+      plan_.basis_values = values_;
+      plan_.surrogate = surrogate;
+      plan_.best_iteration = k;
+    }
+    if (k == iterations) break;
+    gradient_.noalias() = basis_gradients_ * weights;
+    adam_.step(x_, gradient_);
+    project_into_arena(x_);
+  }
+  previous_plan_ = plan_.positions;
+  has_previous_plan_ = true;
+  return plan_;
+}
+
+}  // namespace formbench

@@ -1,0 +1,46 @@
+#pragma once
+// WaypointLeader: how the leader drives through the scene's waypoints in every method (paper
+// Sec. exp_and_results: "the leader will return to the first waypoint and start again").
+//
+//   if |xi - w_k| <= switch_radius:  k = k + 1 (after the last waypoint: k = 0, laps += 1)
+//   u = si_position_control(xi, w_k, gain, speed_limit)
+//
+// xi is the leader's look-ahead point; u its SI velocity (mapped to (v, w) by the caller). At most
+// one waypoint is passed per call, so reaching a waypoint costs one step of its own.
+#include <vector>
+
+#include "formbench/scene/scene.hpp"
+
+namespace formbench {
+
+struct WaypointLeaderConfig {
+  double gain = 1.0;               ///< SI position-controller gain (1/s)
+  double speed_limit_m_s = 0.1;    ///< magnitude limit of the SI velocity
+  double switch_radius_m = 0.05;   ///< a waypoint counts as reached within this distance
+  void validate() const;
+};
+
+class WaypointLeader {
+ public:
+  /// Throws std::invalid_argument for an empty waypoint list, a non-finite waypoint or an
+  /// invalid config.
+  explicit WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig cfg = {});
+
+  /// Advance to the next waypoint if the current one is reached, then return the SI velocity.
+  Vec2 velocity(const Vec2& lookahead_point);
+
+  int current_index() const { return index_; }
+  /// How many times the last waypoint has been passed (the route restarted).
+  int laps() const { return laps_; }
+  const Vec2& current_waypoint() const { return waypoints_[static_cast<std::size_t>(index_)]; }
+  const std::vector<Vec2>& waypoints() const { return waypoints_; }
+  const WaypointLeaderConfig& config() const { return cfg_; }
+
+ private:
+  std::vector<Vec2> waypoints_;
+  WaypointLeaderConfig cfg_;
+  int index_ = 0;
+  int laps_ = 0;
+};
+
+}  // namespace formbench

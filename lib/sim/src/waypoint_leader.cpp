@@ -1,0 +1,42 @@
+#include "formbench/sim/waypoint_leader.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "formbench/sim/si_position_controller.hpp"
+
+namespace formbench {
+
+void WaypointLeaderConfig::validate() const {
+  auto positive = [](double value, const char* name) {
+    if (!(std::isfinite(value) && value > 0.0))
+      throw std::invalid_argument(std::string("WaypointLeaderConfig.") + name +
+                                  " must be positive and finite, got " + std::to_string(value));
+  };
+  positive(gain, "gain");
+  positive(speed_limit_m_s, "speed_limit_m_s");
+  positive(switch_radius_m, "switch_radius_m");
+}
+
+WaypointLeader::WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig cfg)
+    : waypoints_(std::move(waypoints)), cfg_(cfg) {
+  cfg_.validate();
+  if (waypoints_.empty()) throw std::invalid_argument("WaypointLeader: no waypoints");
+  for (std::size_t k = 0; k < waypoints_.size(); ++k)
+    if (!waypoints_[k].allFinite())
+      throw std::invalid_argument("WaypointLeader: waypoint " + std::to_string(k) + " is not finite");
+}
+
+Vec2 WaypointLeader::velocity(const Vec2& lookahead_point) {
+  if ((lookahead_point - current_waypoint()).norm() <= cfg_.switch_radius_m) {
+    ++index_;
+    if (index_ == static_cast<int>(waypoints_.size())) {
+      index_ = 0;
+      ++laps_;
+    }
+  }
+  return si_position_control(lookahead_point, current_waypoint(), cfg_.gain, cfg_.speed_limit_m_s);
+}
+
+}  // namespace formbench

@@ -1,0 +1,203 @@
+// True costs, eqs. (protection_cost), (obstacle_cost), (violation_cost): hand-computed cases,
+// the normalisation, the floor and crossing count, the registry, and no allocation per call.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "allocation_counter.hpp"
+#include "formbench/core/random.hpp"
+#include "formbench/costs/true_costs.hpp"
+
+using namespace formbench;
+
+namespace {
+
+Eigen::Matrix2Xd agents_at(std::initializer_list<Vec2> points) {
+  Eigen::Matrix2Xd agents(2, static_cast<Eigen::Index>(points.size()));
+  Eigen::Index j = 0;
+  for (const Vec2& p : points) agents.col(j++) = p;
+  return agents;
+}
+
+}  // namespace
+
+TEST_CASE("an agent exactly between threat and payload covers it: los = -1", "[true_costs]") {
+  const std::vector<Vec2> threats{Vec2(1.0, 0.0)};
+  const std::vector<Vec2> obstacles;
+  const CostContext context{Vec2(0.0, 0.0), &threats, &obstacles};
+  const TrueCostValues values =
+      evaluate_true_costs(agents_at({Vec2(0.4, 0.0)}), context, TrueCostConfig{});
+  CHECK(values.protection_raw == Approx(-1.0));
+  CHECK(values.protection == Approx(0.0).margin(1e-15));
+  CHECK(values.violation == 0.0);  // -1 <= tau_p: covered
+  CHECK(values.obstacle == 0.0);
+}
+
+TEST_CASE("an agent behind the payload leaves the threat uncovered: los = +1", "[true_costs]") {
+  const std::vector<Vec2> threats{Vec2(1.0, 0.0)};
+  const CostContext context{Vec2(0.0, 0.0), &threats, nullptr};
+  const TrueCostValues values =
+      evaluate_true_costs(agents_at({Vec2(-0.5, 0.0)}), context, TrueCostConfig{});
+  CHECK(values.protection_raw == Approx(1.0));
+  CHECK(values.protection == Approx(1.0));
+  CHECK(values.violation == 1.0);
+}
+
+TEST_CASE("protection takes the best agent per threat and sums over threats", "[true_costs]") {
+  // Payload at the origin; threat A at (1, 0), threat B at (0, 1).
+  // Agent 1 at (0, -1): to A (1, 1), to payload (0, 1): cos = 1/sqrt(2); to B (0, 2) vs (0, 1): 1.
+  // Agent 2 at (0.5, 0.5): to A (0.5, -0.5), to payload (-0.5, -0.5): cos = 0;
+  //                         to B (-0.5, 0.5) vs (-0.5, -0.5): cos = 0.
+  // min for A = 0 (agent 2), min for B = 0 (agent 2): c1 = 0, normalised (0 + 2) / 4 = 0.5.
+  const std::vector<Vec2> threats{Vec2(1, 0), Vec2(0, 1)};
+  const CostContext context{Vec2(0, 0), &threats, nullptr};
+  TrueCostValues values =
+      evaluate_true_costs(agents_at({Vec2(0, -1), Vec2(0.5, 0.5)}), context, TrueCostConfig{});
+  CHECK(values.protection_raw == Approx(0.0).margin(1e-15));
+  CHECK(values.protection == Approx(0.5));
+  CHECK(values.violation == 2.0);  // both minima (0) exceed tau_p = -0.5
+  // Without agent 2, A's best is 1/sqrt(2) and B's is 1.
+  values = evaluate_true_costs(agents_at({Vec2(0, -1)}), context, TrueCostConfig{});
+  CHECK(values.protection_raw == Approx(std::sqrt(0.5) + 1.0));
+  CHECK(values.protection == Approx((std::sqrt(0.5) + 1.0 + 2.0) / 4.0));
+}
+
+TEST_CASE("protection normalisation edge cases", "[true_costs]") {
+  const std::vector<Vec2> none;
+  const std::vector<Vec2> threats{Vec2(1, 0), Vec2(-1, 0), Vec2(0, 1)};
+  SECTION("no threats gives 0") {
+    const CostContext context{Vec2(0, 0), &none, &none};
+    const TrueCostValues values =
+        evaluate_true_costs(agents_at({Vec2(0.3, 0.2)}), context, TrueCostConfig{});
+    CHECK(values.protection == 0.0);
+    CHECK(values.protection_raw == 0.0);
+    CHECK(values.violation == 0.0);
+  }
+  SECTION("no agents covers nothing") {
+    const CostContext context{Vec2(0, 0), &threats, &none};
+    const TrueCostValues values =
+        evaluate_true_costs(Eigen::Matrix2Xd(2, 0), context, TrueCostConfig{});
+    CHECK(values.protection_raw == 3.0);
+    CHECK(values.protection == 1.0);
+    CHECK(values.violation == 3.0);
+  }
+  SECTION("random configurations stay in [0, 1] and match (c1 + T) / 2T") {
+    Rng rng(77);
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::Matrix2Xd agents(2, 4);
+      for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+        agents(0, j) = rng.uniform(-1.6, 1.6);
+        agents(1, j) = rng.uniform(-1.0, 1.0);
+      }
+      const CostContext context{Vec2(rng.uniform(-1, 1), 0.0), &threats, &none};
+      const TrueCostValues values = evaluate_true_costs(agents, context, TrueCostConfig{});
+      REQUIRE(values.protection >= 0.0);
+      REQUIRE(values.protection <= 1.0);
+      REQUIRE(values.protection == Approx((values.protection_raw + 3.0) / 6.0));
+    }
+  }
+}
+
+TEST_CASE("an agent on the payload or on a threat contributes los = 0", "[true_costs]") {
+  const std::vector<Vec2> threats{Vec2(1, 0)};
+  const CostContext context{Vec2(0, 0), &threats, nullptr};
+  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), context, {}).protection_raw == 0.0);
+  CHECK(evaluate_true_costs(agents_at({Vec2(1, 0)}), context, {}).protection_raw == 0.0);
+}
+
+TEST_CASE("obstacle cost sums inverse distances with a floor and counts crossings",
+          "[true_costs]") {
+  const std::vector<Vec2> obstacles{Vec2(0, 0), Vec2(1, 0)};
+  const CostContext context{Vec2(5, 5), nullptr, &obstacles};
+  TrueCostConfig config;
+  // Agent at (0.5, 0): 1/0.5 + 1/0.5 = 4. Agent at (1.01, 0): 1/1.01 + 1/max(0.01, 0.055).
+  const TrueCostValues values =
+      evaluate_true_costs(agents_at({Vec2(0.5, 0), Vec2(1.01, 0)}), context, config);
+  CHECK(values.obstacle == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.055));
+  CHECK(values.obstacle_crossings == 1);
+  // tau_o = 0.2: only the (1.01, 0)-(1, 0) pair is closer.
+  CHECK(values.violation == 1.0);
+  config.obstacle_distance_floor_m = 0.005;
+  const TrueCostValues finer =
+      evaluate_true_costs(agents_at({Vec2(0.5, 0), Vec2(1.01, 0)}), context, config);
+  CHECK(finer.obstacle == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.01));
+  CHECK(finer.obstacle_crossings == 0);
+}
+
+TEST_CASE("violation uses strict inequalities and configurable thresholds", "[true_costs]") {
+  // Agent at (0, -1), threat (1, 0), payload origin: min los = 1/sqrt(2) ~ 0.707.
+  const std::vector<Vec2> threats{Vec2(1, 0)};
+  const std::vector<Vec2> obstacles{Vec2(0, -1.3)};
+  const CostContext context{Vec2(0, 0), &threats, &obstacles};
+  const Eigen::Matrix2Xd agents = agents_at({Vec2(0, -1)});
+  TrueCostConfig config;
+  CHECK(evaluate_true_costs(agents, context, config).violation == 1.0);  // 0.707 > -0.5
+  config.protection_threshold_tau_p = 0.8;  // now covered enough
+  CHECK(evaluate_true_costs(agents, context, config).violation == 0.0);      // 0.3 m >= 0.2 m
+  config.obstacle_threshold_tau_o_m = 0.31;
+  CHECK(evaluate_true_costs(agents, context, config).violation == 1.0);
+  // A threat exactly at tau_p is covered (the bracket is strict).
+  config = TrueCostConfig{};
+  const std::vector<Vec2> threat_at_120{Vec2(std::cos(2.0 * std::numbers::pi / 3.0), std::sin(2.0 * std::numbers::pi / 3.0))};
+  const CostContext exact{Vec2(1, 0), &threat_at_120, nullptr};
+  // Agent at the origin: angle between threat direction (120 deg) and payload direction (0 deg).
+  const TrueCostValues at_threshold = evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config);
+  REQUIRE(at_threshold.protection_raw == Approx(-0.5));
+  config.protection_threshold_tau_p = at_threshold.protection_raw;
+  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config).violation == 0.0);
+}
+
+TEST_CASE("true cost registry by name", "[true_costs]") {
+  REQUIRE(true_cost_names() == std::vector<std::string>{"protection", "obstacle", "violation"});
+  const std::vector<Vec2> threats{Vec2(1, 0.2), Vec2(-0.7, 0.5)};
+  const std::vector<Vec2> obstacles{Vec2(0.3, -0.4), Vec2(-0.2, 0.1)};
+  const CostContext context{Vec2(0.1, 0.05), &threats, &obstacles};
+  const Eigen::Matrix2Xd agents = agents_at({Vec2(0.4, 0.1), Vec2(-0.3, 0.3), Vec2(0.2, -0.25)});
+  const TrueCostConfig config;
+  const TrueCostValues all = evaluate_true_costs(agents, context, config);
+  for (const std::string& name : true_cost_names()) {
+    const auto cost = make_true_cost(name, config);
+    CHECK(cost->name() == name);
+    CHECK(cost->value(agents, context) == true_cost_value(all, name));
+  }
+  try {
+    make_true_cost("protecton", config);
+    FAIL("an unknown name must throw");
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    CHECK(message.find("protecton") != std::string::npos);
+    CHECK(message.find("protection, obstacle, violation") != std::string::npos);
+  }
+  CHECK_THROWS_AS(true_cost_value(all, "speed"), std::invalid_argument);
+}
+
+TEST_CASE("true cost config validation names the field", "[true_costs]") {
+  TrueCostConfig config;
+  CHECK_NOTHROW(config.validate());
+  config.obstacle_distance_floor_m = 0.0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_distance_floor_m"));
+  config = TrueCostConfig{};
+  config.protection_threshold_tau_p = -1.5;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("protection_threshold_tau_p"));
+  config = TrueCostConfig{};
+  config.obstacle_threshold_tau_o_m = std::nan("");
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_threshold_tau_o_m"));
+  config = TrueCostConfig{};
+  config.los_epsilon_m = -1.0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("los_epsilon_m"));
+  CHECK_THROWS_AS(make_true_cost("obstacle", config), std::invalid_argument);
+}
+
+TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {
+  const std::vector<Vec2> threats{Vec2(1, 0.2), Vec2(-0.7, 0.5), Vec2(0.0, -0.8)};
+  const std::vector<Vec2> obstacles{Vec2(0.3, -0.4), Vec2(-0.2, 0.1)};
+  const CostContext context{Vec2(0.1, 0.05), &threats, &obstacles};
+  const Eigen::Matrix2Xd agents = agents_at({Vec2(0.4, 0.1), Vec2(-0.3, 0.3), Vec2(0.2, -0.25)});
+  const auto violation = make_true_cost("violation", TrueCostConfig{});
+  const formbench_test::AllocationCounter counter;
+  const TrueCostValues values = evaluate_true_costs(agents, context, TrueCostConfig{});
+  const double v = violation->value(agents, context);
+  CHECK(counter.allocations() == 0);
+  CHECK(v == values.violation);
+}

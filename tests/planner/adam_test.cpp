@@ -1,0 +1,364 @@
+// Adam and the formation planner, eq. (formation_planning): Adam against the closed-form
+// minimiser of convex quadratics, the planner's behaviour on single-basis problems whose answer
+// is known, the arena projection, warm starts, determinism, and no allocation per call.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+// tests/planner/CMakeLists.txt compiles only the *_test.cpp files, so the allocation counter's
+// definitions (malloc interposition, one copy per executable) come in through this include.
+#include "../costs/allocation_counter.cpp"
+#include "formbench/core/random.hpp"
+#include "formbench/costs/true_costs.hpp"
+#include "formbench/planner/formation_planner.hpp"
+#include "formbench/scene/scene_generator.hpp"
+
+using namespace formbench;
+
+namespace {
+
+BasisSpec basis_named(const std::string& name) {
+  BasisSpec spec;
+  spec.name = name;
+  return spec;
+}
+
+std::vector<BasisSpec> paper_basis() {
+  std::vector<BasisSpec> specs;
+  for (const std::string& name : basis_function_names()) specs.push_back(basis_named(name));
+  return specs;
+}
+
+Eigen::Matrix2Xd box_around(const Vec2& centre, double half) {
+  Eigen::Matrix2Xd agents(2, 4);
+  agents << centre.x() - half, centre.x() + half, centre.x() + half, centre.x() - half,
+            centre.y() - half, centre.y() - half, centre.y() + half, centre.y() + half;
+  return agents;
+}
+
+bool bitwise_equal(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("Adam's first step moves every coordinate by the learning rate", "[adam]") {
+  AdamConfig config;
+  config.learning_rate = 0.02;
+  Adam adam(config);
+  adam.reset(3);
+  Eigen::VectorXd x(3), g(3);
+  x << 1.0, -2.0, 0.5;
+  g << 40.0, -1e-3, 0.0;
+  const Eigen::VectorXd start = x;
+  adam.step(x, g);
+  // Bias correction makes m_hat = g and v_hat = g^2 at t = 1: the step is lr g / (|g| + eps).
+  CHECK(x(0) == Approx(start(0) - 0.02 * 40.0 / (40.0 + 1e-8)));
+  CHECK(x(1) == Approx(start(1) + 0.02 * 1e-3 / (1e-3 + 1e-8)));
+  CHECK(x(2) == start(2));
+  CHECK(adam.steps() == 1);
+  adam.reset(3);
+  CHECK(adam.steps() == 0);
+}
+
+TEST_CASE("Adam converges to the minimiser of random convex quadratics", "[adam]") {
+  // f(x) = x^T Q x / 2 - b^T x with Q symmetric positive definite: x* = Q^{-1} b.
+  Rng rng(derive_seed(7, {"planner", "adam-quadratic"}));
+  AdamConfig config;
+  config.learning_rate = 0.01;
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const int n = 2 + static_cast<int>(rng.below(7));
+    Eigen::MatrixXd root(n, n);
+    for (int c = 0; c < n; ++c)
+      for (int r = 0; r < n; ++r) root(r, c) = rng.normal();
+    const Eigen::MatrixXd q = root * root.transpose() + 0.5 * Eigen::MatrixXd::Identity(n, n);
+    Eigen::VectorXd b(n);
+    for (int i = 0; i < n; ++i) b(i) = rng.normal();
+    const Eigen::VectorXd minimiser = q.ldlt().solve(b);
+    Adam adam(config);
+    adam.reset(n);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(n), gradient(n);
+    for (int k = 0; k < 10000; ++k) {
+      gradient.noalias() = q * x - b;
+      adam.step(x, gradient);
+    }
+    worst = std::max(worst, (x - minimiser).norm() / std::max(1.0, minimiser.norm()));
+  }
+  std::printf("[adam quadratic] 100 problems, n in [2, 8], 10000 steps at lr 0.01: "
+              "max relative error %.2e\n", worst);
+  CHECK(worst < 1e-4);
+}
+
+TEST_CASE("Adam config validation names the field", "[adam]") {
+  AdamConfig config;
+  CHECK_NOTHROW(config.validate());
+  config.learning_rate = 0.0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.learning_rate"));
+  config = AdamConfig{};
+  config.beta1 = 1.0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.beta1"));
+  config = AdamConfig{};
+  config.beta2 = -0.1;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.beta2"));
+  config = AdamConfig{};
+  config.epsilon = std::nan("");
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.epsilon"));
+  config = AdamConfig{};
+  config.iterations = 0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.iterations"));
+  CHECK_THROWS_AS(Adam(config), std::invalid_argument);
+}
+
+TEST_CASE("the planner with the proximity basis moves agents to the payload", "[planner]") {
+  const Vec2 payload(0.2, 0.1);
+  const CostContext context{payload, nullptr, nullptr};
+  const Eigen::Matrix2Xd agents = box_around(Vec2(-0.6, -0.3), 0.3);
+  Eigen::VectorXd weights(1);
+  weights << 1.0;
+  SECTION("default settings: every agent gets closer") {
+    FormationPlanner planner(FormationPlannerConfig{}, BasisSet({basis_named("proximity")}),
+                             Arena{}, 4);
+    const FormationPlan& plan = planner.plan(agents, context, weights);
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      CHECK((plan.positions.col(j) - payload).norm() < (agents.col(j) - payload).norm() - 0.1);
+    }
+  }
+  SECTION("enough iterations: every agent reaches the payload") {
+    FormationPlannerConfig config;
+    config.adam.iterations = 1000;
+    FormationPlanner planner(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+    const FormationPlan& plan = planner.plan(agents, context, weights);
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      INFO("agent " << j << " ends " << (plan.positions.col(j) - payload).norm() << " m away");
+      CHECK((plan.positions.col(j) - payload).norm() < 1e-3);
+    }
+    CHECK(plan.surrogate < 4e-6);
+  }
+}
+
+TEST_CASE("planned positions stay inside the arena minus the margin", "[planner]") {
+  FormationPlannerConfig config;
+  config.arena_margin_m = 0.15;
+  const Arena arena;
+  SECTION("a payload outside the arena pulls the agents into the nearest corner") {
+    const CostContext context{Vec2(3.0, 2.5), nullptr, nullptr};
+    config.adam.iterations = 300;  // the far agent needs 0.65 m
+    FormationPlanner planner(config, BasisSet({basis_named("proximity")}), arena, 4);
+    Eigen::VectorXd weights(1);
+    weights << 1.0;
+    const FormationPlan& plan = planner.plan(box_around(Vec2(1.0, 0.5), 0.2), context, weights);
+    for (Eigen::Index j = 0; j < 4; ++j) {
+      CHECK(plan.positions(0, j) == arena.x_max - 0.15);
+      CHECK(plan.positions(1, j) == arena.y_max - 0.15);
+    }
+  }
+  SECTION("random scenes, weights and start points, some outside the arena") {
+    Rng rng(derive_seed(11, {"planner", "projection"}));
+    FormationPlanner planner(config, BasisSet(paper_basis()), arena, 4);
+    std::vector<Vec2> threats(3), obstacles(3);
+    for (int trial = 0; trial < 40; ++trial) {
+      for (Vec2& t : threats) t = Vec2(rng.uniform(-2.0, 2.0), rng.uniform(-1.4, 1.4));
+      for (Vec2& o : obstacles) o = Vec2(rng.uniform(-2.0, 2.0), rng.uniform(-1.4, 1.4));
+      const Vec2 payload(rng.uniform(-1.7, 1.7), rng.uniform(-1.1, 1.1));
+      Eigen::Matrix2Xd agents = box_around(payload, rng.uniform(0.1, 0.6));
+      Eigen::VectorXd weights(5);
+      for (int i = 0; i < 5; ++i) weights(i) = rng.uniform(0.01, 1.0);
+      const FormationPlan& plan =
+          planner.plan(agents, CostContext{payload, &threats, &obstacles}, weights);
+      for (Eigen::Index j = 0; j < 4; ++j) {
+        REQUIRE(arena.contains(plan.positions.col(j), config.arena_margin_m));
+      }
+    }
+  }
+}
+
+TEST_CASE("the plan reports f and the surrogate at the plan, never worse than the start",
+          "[planner]") {
+  Rng rng(derive_seed(13, {"planner", "report"}));
+  FormationPlannerConfig config;
+  config.adam.warm_start_from_previous_plan = false;
+  const BasisSet reference(paper_basis());
+  FormationPlanner planner(config, BasisSet(paper_basis()), Arena{}, 4);
+  std::vector<Vec2> threats(3), obstacles(3);
+  for (int trial = 0; trial < 30; ++trial) {
+    for (Vec2& t : threats) t = Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-0.9, 0.9));
+    for (Vec2& o : obstacles) o = Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-0.9, 0.9));
+    const Vec2 payload(rng.uniform(-1.0, 1.0), rng.uniform(-0.5, 0.5));
+    const CostContext context{payload, &threats, &obstacles};
+    const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
+    Eigen::VectorXd weights(5);
+    for (int i = 0; i < 5; ++i) weights(i) = rng.uniform(0.01, 1.0);
+    weights /= weights.sum();
+    Eigen::VectorXd at_start(5), at_plan(5);
+    reference.values(agents, context, at_start);
+    const FormationPlan& plan = planner.plan(agents, context, weights);
+    reference.values(plan.positions, context, at_plan);
+    CHECK(plan.basis_values == at_plan);
+    CHECK(plan.surrogate == Approx(weights.dot(at_plan)).epsilon(1e-14));
+    CHECK(plan.surrogate <= weights.dot(at_start));
+  }
+}
+
+TEST_CASE("the planner puts an agent between a threat and the payload", "[planner]") {
+  // One threat, one agent starting off to the side: protection pulls it onto the line of sight,
+  // payload avoidance keeps it off the payload.
+  const std::vector<Vec2> threats{Vec2(1.0, 0.3)};
+  const CostContext context{Vec2(0.0, 0.0), &threats, nullptr};
+  FormationPlannerConfig config;
+  config.adam.iterations = 300;
+  FormationPlanner planner(
+      config, BasisSet({basis_named("protection"), basis_named("payload_avoidance")}), Arena{}, 1);
+  Eigen::Matrix2Xd agent(2, 1);
+  agent << -0.1, 0.35;
+  Eigen::VectorXd weights(2);
+  weights << 0.7, 0.3;
+  const TrueCostConfig true_config;
+  const double before = evaluate_true_costs(agent, context, true_config).protection_raw;
+  const FormationPlan& plan = planner.plan(agent, context, weights);
+  const double after = evaluate_true_costs(plan.positions, context, true_config).protection_raw;
+  INFO("los before " << before << ", after " << after << ", plan " << plan.positions.transpose());
+  CHECK(before > 0.0);
+  CHECK(after < -0.95);
+}
+
+TEST_CASE("warm starts continue from the previous plan; cold starts repeat", "[planner]") {
+  const Vec2 payload(0.5, 0.2);
+  const CostContext context{payload, nullptr, nullptr};
+  const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
+  Eigen::VectorXd weights(1);
+  weights << 1.0;
+  FormationPlannerConfig config;
+  config.adam.iterations = 20;  // 0.1 m per call: far from converged after one call
+  config.adam.warm_start_from_previous_plan = false;
+  FormationPlanner cold(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+  const Eigen::Matrix2Xd cold_first = cold.plan(agents, context, weights).positions;
+  const Eigen::Matrix2Xd cold_second = cold.plan(agents, context, weights).positions;
+  CHECK(bitwise_equal(cold_first, cold_second));
+  config.adam.warm_start_from_previous_plan = true;
+  FormationPlanner warm(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+  const Eigen::Matrix2Xd warm_first = warm.plan(agents, context, weights).positions;
+  CHECK(bitwise_equal(warm_first, cold_first));
+  const Eigen::Matrix2Xd warm_second = warm.plan(agents, context, weights).positions;
+  for (Eigen::Index j = 0; j < 4; ++j) {
+    CHECK((warm_second.col(j) - payload).norm() < (cold_second.col(j) - payload).norm() - 0.05);
+  }
+  warm.reset();
+  CHECK_FALSE(warm.has_previous_plan());
+  CHECK(bitwise_equal(warm.plan(agents, context, weights).positions, cold_first));
+}
+
+TEST_CASE("same inputs give bit-identical plans", "[planner]") {
+  const std::vector<Vec2> threats{Vec2(1.0, 0.5), Vec2(-0.8, 0.6), Vec2(0.3, -0.7)};
+  const std::vector<Vec2> obstacles{Vec2(0.4, 0.1), Vec2(-0.3, -0.4)};
+  Eigen::VectorXd weights(5);
+  weights << 0.05, 0.5, 0.2, 0.15, 0.1;
+  FormationPlannerConfig config;
+  FormationPlanner first(config, BasisSet(paper_basis()), Arena{}, 4);
+  FormationPlanner second(config, BasisSet(paper_basis()), Arena{}, 4);
+  // A short moving-leader sequence with warm starts: the whole history must match.
+  for (int step = 0; step < 20; ++step) {
+    const Vec2 payload(-0.5 + 0.02 * step, 0.01 * step);
+    const CostContext context{payload, &threats, &obstacles};
+    const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
+    const FormationPlan& a = first.plan(agents, context, weights);
+    const FormationPlan& b = second.plan(agents, context, weights);
+    REQUIRE(bitwise_equal(a.positions, b.positions));
+    REQUIRE(bitwise_equal(a.basis_values, b.basis_values));
+    REQUIRE(std::memcmp(&a.surrogate, &b.surrogate, sizeof(double)) == 0);
+  }
+}
+
+TEST_CASE("with the default settings, warm starts track a moving leader's optimum",
+          "[planner]") {
+  // The leader drives 5 mm per step toward a waypoint; the agents follow the plan at the
+  // Robotarium's 0.2 m/s (6.6 mm per 0.033 s step). Every 10 steps the plan is compared with a
+  // slow, long local refinement of it: the remaining surrogate gap shows the plan has converged.
+  SceneGeneratorOptions options;
+  options.seed = 3;
+  const Scene scene = generate_scene(options);
+  Eigen::Matrix2Xd agents(2, scene.num_agents());
+  for (int j = 0; j < scene.num_agents(); ++j) agents.col(j) = scene.agents[j].head<2>();
+  Vec2 payload = scene.leader.head<2>();
+  const Vec2 waypoint = scene.waypoints[0];
+  Eigen::VectorXd weights(5);
+  weights << 0.1, 0.4, 0.2, 0.15, 0.15;
+  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), scene.arena,
+                           scene.num_agents());
+  FormationPlannerConfig refine_config;
+  refine_config.adam.learning_rate = 0.0005;
+  refine_config.adam.iterations = 3000;
+  refine_config.adam.warm_start_from_previous_plan = false;
+  FormationPlanner refine(refine_config, BasisSet(paper_basis()), scene.arena, scene.num_agents());
+  double worst_gap = 0.0;
+  for (int step = 0; step < 200; ++step) {
+    const Vec2 to_waypoint = waypoint - payload;
+    if (to_waypoint.norm() > 0.005) payload += 0.005 * to_waypoint.normalized();
+    const CostContext context = make_cost_context(scene, payload);
+    const FormationPlan& plan = planner.plan(agents, context, weights);
+    if (step >= 50 && step % 10 == 0) {
+      const double refined = refine.plan(plan.positions, context, weights).surrogate;
+      worst_gap = std::max(worst_gap, plan.surrogate - refined);
+    }
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      Vec2 move = plan.positions.col(j) - agents.col(j);
+      if (move.norm() > 0.0066) move *= 0.0066 / move.norm();
+      agents.col(j) += move;
+    }
+  }
+  std::printf("[planner tracking] scene seed 3, 200 steps: worst surrogate gap to a refined plan "
+              "%.2e\n", worst_gap);
+  CHECK(worst_gap < 1e-3);
+}
+
+TEST_CASE("planner input errors", "[planner]") {
+  FormationPlannerConfig config;
+  FormationPlanner planner(config, BasisSet(paper_basis()), Arena{}, 4);
+  const CostContext context{Vec2(0, 0), nullptr, nullptr};
+  Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
+  CHECK_THROWS_WITH(planner.plan(Eigen::Matrix2Xd::Zero(2, 3), context, weights),
+                    Catch::Contains("4 agents"));
+  CHECK_THROWS_WITH(planner.plan(box_around(Vec2(0, 0), 0.2), context, Eigen::VectorXd::Ones(4)),
+                    Catch::Contains("5 basis functions"));
+  weights(2) = -0.1;
+  CHECK_THROWS_WITH(planner.plan(box_around(Vec2(0, 0), 0.2), context, weights),
+                    Catch::Contains("weight 2"));
+  weights(2) = std::nan("");
+  CHECK_THROWS_AS(planner.plan(box_around(Vec2(0, 0), 0.2), context, weights),
+                  std::invalid_argument);
+  config.arena_margin_m = 1.0;  // the 2 m high arena has no room left
+  CHECK_THROWS_WITH(FormationPlanner(config, BasisSet(paper_basis()), Arena{}, 4),
+                    Catch::Contains("arena_margin_m"));
+  config = FormationPlannerConfig{};
+  config.arena_margin_m = -0.1;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("arena_margin_m"));
+  config = FormationPlannerConfig{};
+  CHECK_THROWS_AS(FormationPlanner(config, BasisSet(paper_basis()), Arena{}, 0),
+                  std::invalid_argument);
+}
+
+TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
+  const std::vector<Vec2> threats{Vec2(1.0, 0.5), Vec2(-0.8, 0.6), Vec2(0.3, -0.7)};
+  const std::vector<Vec2> obstacles{Vec2(0.4, 0.1), Vec2(-0.3, -0.4), Vec2(0.9, -0.2)};
+  const Vec2 payload(0.05, -0.02);
+  const CostContext context{payload, &threats, &obstacles};
+  const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
+  Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
+  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), Arena{}, 4);
+  const formbench_test::AllocationCounter counter;
+  const auto start = std::chrono::steady_clock::now();
+  const int calls = 50;
+  double checksum = 0.0;
+  for (int call = 0; call < calls; ++call) checksum += planner.plan(agents, context, weights).surrogate;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::size_t allocations = counter.allocations();
+  std::printf("[planner timing] 4 agents, 3 threats, 3 obstacles, 5 bases, %d Adam iterations: "
+              "%.1f us per planning call\n",
+              planner.config().adam.iterations, 1e6 * seconds / calls);
+  CHECK(allocations == 0);
+  CHECK(std::isfinite(checksum));
+}

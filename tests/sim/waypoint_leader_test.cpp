@@ -1,0 +1,54 @@
+// The leader's waypoint controller: switching at the radius, looping after the last waypoint.
+#include <catch2/catch.hpp>
+
+#include "formbench/sim/waypoint_leader.hpp"
+
+namespace formbench {
+
+TEST_CASE("waypoint leader switches within the radius and loops", "[sim][leader]") {
+  const std::vector<Vec2> route{{0.5, 0.0}, {0.5, 0.5}, {-0.5, 0.5}};
+  WaypointLeader leader(route);
+  REQUIRE(leader.current_index() == 0);
+  Vec2 p(0.0, 0.0);
+  std::vector<int> visited{0};
+  const double dt = 0.033;
+  for (int step = 0; step < 4000; ++step) {
+    const Vec2 u = leader.velocity(p);
+    CHECK(u.norm() <= leader.config().speed_limit_m_s + 1e-12);
+    // Always heads straight for the current waypoint.
+    const Vec2 to_goal = leader.current_waypoint() - p;
+    CHECK(u.dot(to_goal) >= 0.0);
+    CHECK(std::abs(u.x() * to_goal.y() - u.y() * to_goal.x()) < 1e-12);
+    if (leader.current_index() != visited.back()) visited.push_back(leader.current_index());
+    p += dt * u;
+  }
+  // 4000 steps at <= 0.1 m/s cover <= 13.2 m; one lap is 0.5 + 0.5 + 1.0 + |(-0.5,0.5)-(0.5,0)|.
+  REQUIRE(visited.size() >= 7);
+  const std::vector<int> expected_start{0, 1, 2, 0, 1, 2, 0};
+  CHECK(std::vector<int>(visited.begin(), visited.begin() + 7) == expected_start);
+  CHECK(leader.laps() >= 2);
+}
+
+TEST_CASE("waypoint leader switch radius and config checks", "[sim][leader]") {
+  WaypointLeader leader({{1.0, 0.0}, {2.0, 0.0}});
+  leader.velocity({1.0 - 0.051, 0.0});
+  CHECK(leader.current_index() == 0);
+  const Vec2 u = leader.velocity({1.0 - 0.049, 0.0});
+  CHECK(leader.current_index() == 1);
+  CHECK(u.x() == Approx(0.1));  // now heading for (2, 0), capped at 0.1 m/s
+  leader.velocity({2.0, 0.0});
+  CHECK(leader.current_index() == 0);
+  CHECK(leader.laps() == 1);
+  // A gain below the saturation: u = gain (w - p).
+  WaypointLeaderConfig slow;
+  slow.gain = 0.5;
+  WaypointLeader near({{0.1, 0.0}}, slow);
+  CHECK(near.velocity({0.0, 0.0}).x() == Approx(0.05));
+  CHECK_THROWS_AS(WaypointLeader({}), std::invalid_argument);
+  WaypointLeaderConfig bad;
+  bad.switch_radius_m = 0.0;
+  CHECK_THROWS_AS(bad.validate(), std::invalid_argument);
+  CHECK_THROWS_AS(WaypointLeader({{0.0, 0.0}}, bad), std::invalid_argument);
+}
+
+}  // namespace formbench
