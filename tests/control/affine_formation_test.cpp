@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
@@ -179,7 +181,7 @@ TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} ta
     CHECK(max_speed == Approx(0.2));  // the clip was active
     CHECK(late_slot_error < 1e-5);
   }
-  WARN(table.str());
+  if (std::getenv("FORMBENCH_VERBOSE") != nullptr) std::cout << table.str();
 }
 
 TEST_CASE("AF with A = R(psi_L): the box turns with a leader on a circle", "[control][affine]") {

@@ -66,7 +66,9 @@ TEST_CASE("complete-graph stress of the box equals the note's matrix for every b
   for (auto [a, b] : {std::pair{0.3, 0.25}, std::pair{0.25, 0.25}, std::pair{0.5, 0.1}}) {
     const Eigen::Matrix2Xd r = box_nominal(a, b);
     CHECK((complete_graph_stress(r, 5.0) - note_stress()).cwiseAbs().maxCoeff() < 1e-12);
-    CHECK((design_stress_matrix(r, UndirectedGraph::complete(5)) - note_stress() / 5.0).cwiseAbs().maxCoeff() < 1e-12);
+    const StressDesign design = design_stress(r, UndirectedGraph::complete(5));
+    CHECK(design.method == StressDesignMethod::kClosedForm);
+    CHECK((design.omega - note_stress() / 5.0).cwiseAbs().maxCoeff() < 1e-12);
   }
 }
 
@@ -152,7 +154,9 @@ TEST_CASE("alternative box graphs of §5.2 pass every check", "[control][stress]
   }
   SECTION("spokes + diagonals (6 edges)") {
     const UndirectedGraph graph = spokes_and_diagonals();
-    const Eigen::MatrixXd omega = design_stress_matrix(r, graph);
+    const StressDesign design = design_stress(r, graph);
+    CHECK(design.method == StressDesignMethod::kIdentityProjection);
+    const Eigen::MatrixXd& omega = design.omega;
     CHECK(check_stress_matrix(omega, r, graph, leaders).ok());
     CHECK(omega(kFL, kFR) == 0.0);
     CHECK(omega(kRR, kRL) == 0.0);
@@ -254,29 +258,41 @@ TEST_CASE("each stress check can fail and names itself", "[control][stress]") {
 }
 
 TEST_CASE("sparse designs on random configurations are valid stresses", "[control][stress]") {
-  // Complete graphs minus a few random edges on 6-7 generic points: whenever the design succeeds
-  // it must pass every check; it must also agree with the closed form when nothing is removed.
+  // Complete graphs minus random edges on 5-8 generic points. Whichever step produced a design,
+  // it must pass every check; a rejection must name psd_rank. Every step must be exercised.
   Rng rng(22);
-  int designed = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const int n = 6 + static_cast<int>(rng.below(2));
+  int closed_form = 0, projection = 0, search = 0, rejected = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 5 + static_cast<int>(rng.below(4));
     const Eigen::Matrix2Xd r = random_configuration(rng, n);
     UndirectedGraph graph = UndirectedGraph::complete(n);
-    const int removals = static_cast<int>(rng.below(4));
+    const int removals = static_cast<int>(rng.below(static_cast<std::uint64_t>(n) + 1));
     for (int k = 0; k < removals; ++k) {
-      const auto& edge = graph.edges()[rng.below(static_cast<std::uint64_t>(graph.num_edges()))];
+      const auto edge = graph.edges()[rng.below(static_cast<std::uint64_t>(graph.num_edges()))];
       graph.remove_edge(edge.first, edge.second);
     }
     try {
-      const Eigen::MatrixXd omega = design_stress_matrix(r, graph);
-      CHECK(check_stress_matrix(omega, r, graph, {}).ok());
-      if (removals == 0) CHECK((omega - complete_graph_stress(r)).cwiseAbs().maxCoeff() < 1e-12);
-      ++designed;
+      const StressDesign design = design_stress(r, graph);
+      CHECK(check_stress_matrix(design.omega, r, graph, {}).ok());
+      CHECK(sorted_eigenvalues(design.omega)(n - 1) == Approx(1.0));
+      switch (design.method) {
+        case StressDesignMethod::kClosedForm:
+          ++closed_form;
+          CHECK(removals == 0);
+          CHECK((design.omega - complete_graph_stress(r)).cwiseAbs().maxCoeff() < 1e-12);
+          break;
+        case StressDesignMethod::kIdentityProjection: ++projection; break;
+        case StressDesignMethod::kMinEigenvalueSearch: ++search; break;
+      }
     } catch (const std::invalid_argument& error) {
-      CHECK_THAT(error.what(), Catch::Contains("psd_rank"));
+      ++rejected;
+      CHECK_THAT(error.what(), Catch::Contains("'psd_rank' failed"));
     }
   }
-  CHECK(designed >= 30);
+  CHECK(closed_form >= 10);
+  CHECK(projection >= 10);
+  CHECK(search >= 10);
+  CHECK(rejected >= 10);
 }
 
 TEST_CASE("min-eigenvalue maximiser agrees with a grid search on 2-D subspaces", "[control][stress]") {

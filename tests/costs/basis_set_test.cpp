@@ -1,5 +1,11 @@
 // BasisSet: f(x) and the Theorem 1 matrix A agree with the individual functions, sigma_min(A)
 // against a closed form, degenerate sets, and no allocation per call.
+// GCC 12 reports a false -Wmaybe-uninitialized inside Eigen 3.4's blocked Householder code
+// (TriangularMatrixVector.h), which the SVD and eigen solver here instantiate; silence it for
+// this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <catch2/catch.hpp>
 #include <cmath>
 

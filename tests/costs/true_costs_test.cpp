@@ -201,3 +201,32 @@ TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {
   CHECK(counter.allocations() == 0);
   CHECK(v == values.violation);
 }
+
+TEST_CASE("a cost context from a scene, and the agents taken from robot poses", "[context]") {
+  Scene scene;
+  scene.threats = {Vec2(1, 0), Vec2(0, 1)};
+  scene.obstacles = {Vec2(-1, 0)};
+  const CostContext context = make_cost_context(scene, Vec2(0.2, 0.3));
+  CHECK(context.payload == Vec2(0.2, 0.3));
+  CHECK(context.threat_positions().size() == 2);
+  CHECK(context.obstacle_positions()[0] == Vec2(-1, 0));
+  CHECK(CostContext{}.threat_positions().empty());
+
+  Eigen::Matrix3Xd poses(3, 4);
+  poses << 0.0, 1.0, 2.0, 3.0,
+           0.5, 1.5, 2.5, 3.5,
+           0.1, 0.2, 0.3, 0.4;
+  Eigen::Matrix2Xd agents(2, 3);
+  {
+    const formbench_test::AllocationCounter counter;
+    copy_agent_positions(poses, agents);
+    const std::size_t allocations = counter.allocations();
+    CHECK(allocations == 0);
+  }
+  Eigen::Matrix2Xd expected(2, 3);
+  expected << 1.0, 2.0, 3.0,
+              1.5, 2.5, 3.5;
+  CHECK(agents == expected);
+  Eigen::Matrix2Xd wrong(2, 2);
+  CHECK_THROWS_AS(copy_agent_positions(poses, wrong), std::invalid_argument);
+}

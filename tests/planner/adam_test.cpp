@@ -65,11 +65,12 @@ TEST_CASE("Adam's first step moves every coordinate by the learning rate", "[ada
 }
 
 TEST_CASE("Adam converges to the minimiser of random convex quadratics", "[adam]") {
-  // f(x) = x^T Q x / 2 - b^T x with Q symmetric positive definite: x* = Q^{-1} b.
+  // f(x) = x^T Q x / 2 - b^T x with Q symmetric positive definite: x* = Q^{-1} b. With a
+  // constant rate Adam hovers within about lr of x* (its steps are normalised), so we run a
+  // step-decay schedule lr = 1e-2, 1e-3, 1e-4 (fresh moments each phase) and require the
+  // distance to x* to fall below the phase's rate after each phase.
   Rng rng(derive_seed(7, {"planner", "adam-quadratic"}));
-  AdamConfig config;
-  config.learning_rate = 0.01;
-  double worst = 0.0;
+  double worst_final = 0.0;
   for (int trial = 0; trial < 100; ++trial) {
     const int n = 2 + static_cast<int>(rng.below(7));
     Eigen::MatrixXd root(n, n);
@@ -79,18 +80,23 @@ TEST_CASE("Adam converges to the minimiser of random convex quadratics", "[adam]
     Eigen::VectorXd b(n);
     for (int i = 0; i < n; ++i) b(i) = rng.normal();
     const Eigen::VectorXd minimiser = q.ldlt().solve(b);
-    Adam adam(config);
-    adam.reset(n);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(n), gradient(n);
-    for (int k = 0; k < 10000; ++k) {
-      gradient.noalias() = q * x - b;
-      adam.step(x, gradient);
+    for (double rate : {1e-2, 1e-3, 1e-4}) {
+      AdamConfig config;
+      config.learning_rate = rate;
+      Adam adam(config);
+      adam.reset(n);
+      for (int k = 0; k < 5000; ++k) {
+        gradient.noalias() = q * x - b;
+        adam.step(x, gradient);
+      }
+      INFO("trial " << trial << ", n = " << n << ", rate " << rate);
+      REQUIRE((x - minimiser).norm() < rate);
     }
-    worst = std::max(worst, (x - minimiser).norm() / std::max(1.0, minimiser.norm()));
+    worst_final = std::max(worst_final, (x - minimiser).norm());
   }
-  std::printf("[adam quadratic] 100 problems, n in [2, 8], 10000 steps at lr 0.01: "
-              "max relative error %.2e\n", worst);
-  CHECK(worst < 1e-4);
+  std::printf("[adam quadratic] 100 problems, n in [2, 8], lr 1e-2/1e-3/1e-4 x 5000 steps: "
+              "max |x - x*| %.2e\n", worst_final);
 }
 
 TEST_CASE("Adam config validation names the field", "[adam]") {
@@ -347,7 +353,13 @@ TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
   const CostContext context{payload, &threats, &obstacles};
   const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
   Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
+  if (!formbench_test::allocation_counting_available()) {
+    WARN("allocation counting is off in this build (sanitizer)");
+    return;
+  }
+  const formbench_test::AllocationCounter construction;
   FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), Arena{}, 4);
+  REQUIRE(construction.allocations() > 0);  // the counter does see the buffers being made
   const formbench_test::AllocationCounter counter;
   const auto start = std::chrono::steady_clock::now();
   const int calls = 50;

@@ -166,7 +166,6 @@ TEST_CASE("certificate at N = 50 is the exact QP optimum", "[sim][barrier]") {
   IpoptOptions ipopt = default_ipopt_options();
   ipopt["tol"] = 1e-12;
   ipopt["bound_relax_factor"] = 0.0;
-  ipopt["print_level"] = 5;
   Eigen::Matrix2Xd certified;
   double max_ipopt = 0.0, max_dense = 0.0, max_violation = 0.0;
   for (int trial = 0; trial < 3; ++trial) {
@@ -179,12 +178,22 @@ TEST_CASE("certificate at N = 50 is the exact QP optimum", "[sim][barrier]") {
     max_violation = std::max(max_violation, max_row_violation(certificate.last_rows(), certified));
     const DenseQp qp = barrier_certificate_qp(cfg, arena, points, nominal, obstacles);
     const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(certified.data(), 100);
-    const QpResult ref = solve_qp_ipopt(qp, ipopt);
-    REQUIRE(ref.ok());
-    max_ipopt = std::max(max_ipopt, (x - ref.x).cwiseAbs().maxCoeff());
     const QpResult& gi = dense.solve(qp);
     REQUIRE(gi.ok());
     max_dense = std::max(max_dense, (x - gi.x).cwiseAbs().maxCoeff());
+    // Ipopt (dense Jacobian) on all 1475 rows takes a minute, so it gets the rows with a small
+    // right-hand side only (near pairs, near walls). Its optimum of that relaxation satisfies
+    // every dropped row too, so it is the optimum of the full QP.
+    std::vector<ProjectionRow> near_rows;
+    for (const ProjectionRow& row : certificate.last_rows())
+      if (row.rhs < 2.0) near_rows.push_back(row);
+    Eigen::Matrix2Xd scaled;
+    scale_to_magnitude(nominal, cfg.magnitude_limit_m_s, scaled);
+    const QpResult ref = solve_qp_ipopt(ProjectionQpSolver::to_dense(near_rows, scaled), ipopt);
+    REQUIRE(ref.ok());
+    CHECK(qp.max_violation(ref.x) < 1e-9);
+    CHECK(near_rows.size() < certificate.last_rows().size() / 2);
+    max_ipopt = std::max(max_ipopt, (x - ref.x).cwiseAbs().maxCoeff());
     std::printf("N = 50 case %d: %zu active rows, %d iterations\n", trial,
                 certificate.last_active_rows().size(), certificate.last_iterations());
     CHECK(certificate.last_active_rows().size() >= 3);

@@ -1,6 +1,7 @@
 #include "formbench/control/stress_matrix.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -102,7 +103,20 @@ MinEigenvalueMaximum maximise_min_eigenvalue(const std::vector<Eigen::MatrixXd>&
   return best;
 }
 
+const char* to_string(StressDesignMethod method) {
+  switch (method) {
+    case StressDesignMethod::kClosedForm: return "closed_form";
+    case StressDesignMethod::kIdentityProjection: return "identity_projection";
+    case StressDesignMethod::kMinEigenvalueSearch: return "min_eigenvalue_search";
+  }
+  return "unknown";
+}
+
 Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const UndirectedGraph& graph) {
+  return design_stress(nominal, graph).omega;
+}
+
+StressDesign design_stress(const Eigen::Matrix2Xd& nominal, const UndirectedGraph& graph) {
   const int n = static_cast<int>(nominal.cols());
   if (graph.num_nodes() != n) {
     throw std::invalid_argument("stress matrix: the graph has " + std::to_string(graph.num_nodes()) +
@@ -111,6 +125,7 @@ Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const Undi
   const Eigen::MatrixXd v = affine_dependency_basis(nominal);
   const int k = static_cast<int>(v.cols());
   Eigen::MatrixXd c;
+  StressDesignMethod method = StressDesignMethod::kClosedForm;
   if (graph.is_complete()) {
     c = Eigen::MatrixXd::Identity(k, k);
   } else {
@@ -152,20 +167,24 @@ Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const Undi
     }
     const Eigen::VectorXd coefficients = kernel.transpose() * identity;
     c = matrix_from_weighted_vech(kernel * coefficients, k);
+    method = StressDesignMethod::kIdentityProjection;
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
     if (!(eig.eigenvalues()(0) > kStressRelativeTolerance * eig.eigenvalues()(k - 1))) {
       std::vector<Eigen::MatrixXd> basis;
       for (int q = 0; q < free_dims; ++q) basis.push_back(matrix_from_weighted_vech(kernel.col(q), k));
       const MinEigenvalueMaximum best = maximise_min_eigenvalue(basis, coefficients);
       if (!(best.min_eigenvalue > kStressRelativeTolerance)) {
+        std::ostringstream reached;
+        reached.precision(3);
+        reached << best.min_eigenvalue;
         throw std::invalid_argument(
             "stress matrix check 'psd_rank' failed: no equilibrium stress on graph [" +
-            graph.describe() + "] is positive semidefinite with rank n - d - 1 = " +
-            std::to_string(k) + " (best smallest nonzero-block eigenvalue " +
-            std::to_string(best.min_eigenvalue) +
-            " <= 0); for the box with its centre both diagonals are required");
+            graph.describe() + "] that is positive semidefinite with rank n - d - 1 = " +
+            std::to_string(k) + " was found (the smallest eigenvalue of C reached only " +
+            reached.str() + "); add edges (e.g. the box with its centre needs both diagonals)");
       }
       c = combine(basis, best.coefficients);
+      method = StressDesignMethod::kMinEigenvalueSearch;
     }
   }
   Eigen::MatrixXd omega = v * c * v.transpose();
@@ -177,7 +196,7 @@ Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const Undi
   }
   omega /= Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega, Eigen::EigenvaluesOnly).eigenvalues()(n - 1);
   require_valid_stress_matrix(omega, nominal, graph, {});
-  return omega;
+  return {omega, method};
 }
 
 Eigen::MatrixXd stress_from_edge_weights(const UndirectedGraph& graph,

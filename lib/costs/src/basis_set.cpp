@@ -1,3 +1,8 @@
+// GCC 12 reports a false -Wmaybe-uninitialized inside Eigen 3.4's blocked Householder code
+// (TriangularMatrixVector.h), which the SVD below instantiates; silence it for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "formbench/costs/basis_set.hpp"
 
 #include <cassert>

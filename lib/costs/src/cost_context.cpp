@@ -1,6 +1,7 @@
 #include "formbench/costs/cost_context.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace formbench {
 
@@ -12,12 +13,15 @@ CostContext make_cost_context(const Scene& scene, const Vec2& payload) {
   return context;
 }
 
-Eigen::Matrix2Xd agent_positions(const Eigen::Ref<const Eigen::MatrixXd>& robots) {
-  if (robots.rows() < 2 || robots.cols() < 1) {
-    throw std::invalid_argument("agent_positions: expected a 2 x (1 + M) or 3 x (1 + M) matrix "
-                                "with the leader in column 0");
+void copy_agent_positions(const Eigen::Ref<const Eigen::MatrixXd>& robots,
+                          Eigen::Ref<Eigen::Matrix2Xd> out) {
+  if (robots.rows() < 2 || robots.cols() != out.cols() + 1) {
+    throw std::invalid_argument(
+        "copy_agent_positions: expected a 2 x (1 + M) or 3 x (1 + M) matrix with the leader in "
+        "column 0 and a 2 x M output, got " + std::to_string(robots.rows()) + " x " +
+        std::to_string(robots.cols()) + " for " + std::to_string(out.cols()) + " agents");
   }
-  return robots.block(0, 1, 2, robots.cols() - 1);
+  out = robots.block(0, 1, 2, out.cols());
 }
 
 }  // namespace formbench

@@ -168,10 +168,11 @@ std::string tables_to_markdown(const Tables& t) {
     s << std::fixed << std::setprecision(2) << *v;
     return s.str();
   };
-  auto header = [&](const std::string& first) {
+  auto header = [&](const std::string& first, int leading = 1) {
     os << "| " << first << " |";
     for (const auto& m : t.methods) os << ' ' << m << " |";
-    os << "\n|---|";
+    os << "\n|";
+    for (int i = 0; i < leading; ++i) os << "---|";
     for (std::size_t i = 0; i < t.methods.size(); ++i) os << "---:|";
     os << '\n';
   };
@@ -203,7 +204,7 @@ std::string tables_to_markdown(const Tables& t) {
     os << '\n';
   }
   os << "### Relative cost over every true cost (Table 2 layout)\n\n";
-  header("environment | true cost");
+  header("environment | true cost", 2);
   for (const std::string& e : t.environments)
     for (const std::string& cost : t.true_costs) {
       os << "| " << e << " | " << cost << " |";

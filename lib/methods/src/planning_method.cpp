@@ -35,6 +35,7 @@ PlanningMethod::PlanningMethod(const MethodParameters& params, const Scene& scen
   svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(2 * m, n);
   trace_.desired.resize(2, m);
   trace_.weights = weights;
+  trace_.basis = Eigen::VectorXd::Constant(n, NAN);
 }
 
 void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
@@ -81,6 +82,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     trace_.sigma_min = sigma;
     trace_.surrogate = plan.surrogate;
     trace_.weights = w;
+    trace_.basis = basis_now_;  // f(plan), from values_and_gradients above
     trace_.observed_true_cost = observed_now;
   }
   trace_.desired = plan_;

@@ -25,6 +25,7 @@ class TraceWriter {
     for (int i = 0; i < agents; ++i) out_ << ",agent" << i << "_x,agent" << i << "_y";
     for (int i = 0; i < agents; ++i) out_ << ",planned" << i << "_x,planned" << i << "_y";
     for (int k = 0; k < weights; ++k) out_ << ",w" << k;
+    for (int k = 0; k < weights; ++k) out_ << ",f" << k;
     out_ << ",surrogate,observed_true_cost,protection,protection_raw,obstacle,violation,sigma_min\n";
   }
   void row(int step, double t, const Eigen::Matrix3Xd& poses, const MethodTraceValues& m,
@@ -43,6 +44,7 @@ class TraceWriter {
       num(has ? m.desired(1, i) : NAN);
     }
     for (int k = 0; k < weights_; ++k) num(k < m.weights.size() ? m.weights[k] : NAN);
+    for (int k = 0; k < weights_; ++k) num(k < m.basis.size() ? m.basis[k] : NAN);
     num(m.surrogate);
     num(m.observed_true_cost);
     num(c.protection);
@@ -144,7 +146,7 @@ nlohmann::json run_trial(const Scene& scene, const MethodConfig& method,
     record["final_poses"] = nlohmann::json::array();
     for (int i = 0; i < n; ++i)
       record["final_poses"].push_back({poses(0, i), poses(1, i), poses(2, i)});
-    record["method"] = formation->summary();
+    record["method_summary"] = formation->summary();
     if (trace) write_file_atomically(request.trace_csv, trace->text());
   } catch (const std::exception& e) {
     record["status"] = "failed";

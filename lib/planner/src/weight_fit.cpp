@@ -25,12 +25,15 @@ using MatRR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRows,
 using VecV = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxVars, 1>;
 using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
 
-// Feasibility and multiplier tolerances of the active-set test, in the normalised QP's units
-// (unit mean curvature), plus a round-off allowance proportional to the terms summed.
-constexpr double kKktTolerance = 1e-9;
-constexpr double kRoundOff = 1e-12;
-// Fallback pass: a candidate counts as feasible within this (looser) tolerance.
-constexpr double kFallbackTolerance = 1e-7;
+// Acceptance tolerances of the active-set test, in the normalised QP's units (unit mean
+// curvature). They must stay near round-off: a multiplier accepted at -eps, or a constraint
+// accepted as violated by eps, moves x by up to ~eps / lambda_min(H) along a direction the
+// data barely determine, and lambda_min can be as small as the regularization.
+constexpr double kKktTolerance = 1e-12;
+// Round-off allowance per unit of the magnitudes summed into a constraint value.
+constexpr double kRoundOff = 1e-14;
+// Fallback pass (no set passed the test): feasibility tolerance for the least-objective pick.
+constexpr double kFallbackTolerance = 1e-9;
 // A Cholesky pivot below this fraction of the largest diagonal entry means "singular".
 constexpr double kPivotRatio = 1e-13;
 

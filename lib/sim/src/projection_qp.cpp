@@ -103,35 +103,42 @@ QpStatus ProjectionQpSolver::solve(const std::vector<ProjectionRow>& rows,
   const double tol = options_.feasibility_tolerance;
   const double dep = options_.dependence_tolerance;
 
-  // Most violated row (violation per unit row norm) among `candidates` or, when null, all rows.
-  auto most_violated = [&](const std::vector<int>* candidates) {
+  // Most violated row (violation per unit row norm) among the candidates or, with
+  // `scan_all`, among all rows; a full scan also makes every violated row a candidate, so most
+  // later choices look at a few rows instead of all of them.
+  candidates_.clear();
+  if (hint != nullptr) candidates_.assign(hint->begin(), hint->end());
+  auto most_violated = [&](bool scan_all) {
     const double u_max = n_robots > 0 ? out.cwiseAbs().maxCoeff() : 0.0;
     int best = -1;
     double worst = 0.0;
-    auto consider = [&](int k) {
-      if (is_active_[static_cast<std::size_t>(k)]) return;
+    auto violated = [&](int k) {
+      if (is_active_[static_cast<std::size_t>(k)]) return false;
       const ProjectionRow& row = rows[static_cast<std::size_t>(k)];
       const double norm = row_norm_[static_cast<std::size_t>(k)];
       const double violation = row.dot(out) - row.rhs;
-      if (!(violation > tol * (1.0 + std::abs(row.rhs) + norm * u_max))) return;
+      if (!(violation > tol * (1.0 + std::abs(row.rhs) + norm * u_max))) return false;
       const double score = violation / std::max(norm, 1e-300);
       if (score > worst) {
         worst = score;
         best = k;
       }
+      return true;
     };
-    if (candidates != nullptr) {
-      for (int k : *candidates) consider(k);
+    if (scan_all) {
+      candidates_.clear();
+      for (int k = 0; k < m; ++k)
+        if (violated(k)) candidates_.push_back(k);
     } else {
-      for (int k = 0; k < m; ++k) consider(k);
+      for (int k : candidates_) violated(k);
     }
     return best;
   };
 
   for (;;) {
     if (iterations_ >= max_iterations) return QpStatus::kIterationLimit;
-    int p = hint != nullptr ? most_violated(hint) : -1;
-    if (p < 0) p = most_violated(nullptr);
+    int p = most_violated(false);
+    if (p < 0) p = most_violated(true);
     if (p < 0) return QpStatus::kOptimal;
 
     const ProjectionRow& row = rows[static_cast<std::size_t>(p)];

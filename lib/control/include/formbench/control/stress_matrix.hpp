@@ -29,9 +29,20 @@ Eigen::MatrixXd affine_dependency_basis(const Eigen::Matrix2Xd& nominal);
 /// Omega = scale (I - Pbar Pbar^+): the complete-graph stress (scale > 0).
 Eigen::MatrixXd complete_graph_stress(const Eigen::Matrix2Xd& nominal, double scale = 1.0);
 
+/// Which step of the procedure above produced a design.
+enum class StressDesignMethod { kClosedForm, kIdentityProjection, kMinEigenvalueSearch };
+const char* to_string(StressDesignMethod method);
+
+struct StressDesign {
+  Eigen::MatrixXd omega;  ///< n x n, largest eigenvalue 1
+  StressDesignMethod method = StressDesignMethod::kClosedForm;
+};
+
 /// A stress matrix for `graph` on `nominal` (procedure above), largest eigenvalue 1, validated by
 /// check_stress_matrix without leaders. Throws std::invalid_argument naming the failed check
-/// ("psd_rank" when no positive semidefinite stress of rank n - 3 exists on the graph).
+/// ("psd_rank" when the search finds no positive semidefinite stress of rank n - 3 on the graph).
+StressDesign design_stress(const Eigen::Matrix2Xd& nominal, const UndirectedGraph& graph);
+/// design_stress(nominal, graph).omega
 Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const UndirectedGraph& graph);
 
 /// Omega from edge weights omega_ij given in graph.edges() order: Omega_ij = -omega_ij,

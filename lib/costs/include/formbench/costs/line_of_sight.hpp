@@ -12,9 +12,10 @@
 
 namespace formbench {
 
-/// Default smoothing length for the basis functions [m]: 1 mm, far below the robot radius
-/// (0.055 m), so at any physically reachable configuration los_eps differs from the cosine by
-/// less than 2e-4 relative, while the gradient stays bounded by about 1/eps.
+/// Default smoothing length for the basis functions [m]: 1 mm, far below the robot radius. Each
+/// vector at least 0.055 m long (the robot radius) shifts los_eps from the cosine by at most
+/// eps^2 / (2 |v|^2) = 1.7e-4 relative (4e-5 at 0.11 m, one robot diameter), while the gradient
+/// stays bounded by about 1/eps.
 inline constexpr double kDefaultLosEpsilonM = 1e-3;
 
 /// los_eps(a, b) as above; epsilon_m >= 0. Returns 0 when the denominator is exactly 0.

@@ -25,6 +25,7 @@ struct MethodStepInput {
 struct MethodTraceValues {
   Eigen::Matrix2Xd desired;        ///< 2 x M desired agent positions (plan or shape slots)
   Eigen::VectorXd weights;         ///< surrogate weights (empty for FS, AF)
+  Eigen::VectorXd basis;           ///< basis values f(plan), so sum_k w_k f_k = surrogate
   double surrogate = NAN;          ///< weighted surrogate value at the plan
   double sigma_min = NAN;          ///< Theorem 1 diagnostic: smallest singular value of A
   double observed_true_cost = NAN; ///< the true cost FP-AW observed this step

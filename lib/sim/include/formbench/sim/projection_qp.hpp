@@ -12,8 +12,10 @@
 //   partial step t1 = min over r_j > 0 of lambda_j / r_j (drop row j).
 // Rows are never stored densely: a Gram entry or a product touches at most four 2-vectors, so an
 // iteration costs O(q^2 + number of rows) and nothing depends on N x rows.
-// A hint (e.g. the previous step's active set) only changes which violated row is added first;
-// every solve still ends with a full check of all rows, so the answer is the exact optimum.
+// Which violated row to add is free in Goldfarb-Idnani; this solver looks first at candidate rows
+// (a hint such as the previous step's active set, then the rows found violated by the last full
+// scan) and scans all rows only when no candidate is violated. Every solve ends with a full scan
+// that finds no violated row, so the answer is the exact optimum whatever the hint.
 #include <Eigen/Dense>
 #include <vector>
 
@@ -75,6 +77,7 @@ class ProjectionQpSolver {
   std::vector<int> active_;       ///< row index per active position
   std::vector<double> u_;         ///< multiplier per active position (objective 1/2 |U - U_hat|^2)
   std::vector<char> is_active_;
+  std::vector<int> candidates_;    ///< rows checked before a full scan
   std::vector<double> row_norm_;
   Eigen::MatrixXd L_;             ///< lower-triangular Cholesky factor of the active Gram matrix
   Eigen::VectorXd v_, w_, r_;
