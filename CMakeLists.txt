@@ -32,7 +32,7 @@ if(NOT FORMBENCH_GIT_COMMIT)
 endif()
 
 # Libraries in dependency order; one target per concern (docs/architecture.md).
-foreach(unit core solvers scene sim costs planner control methods experiment)
+foreach(unit core solvers scene sim costs planner control methods experiment bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${unit}/CMakeLists.txt)
     add_subdirectory(lib/${unit})
   endif()

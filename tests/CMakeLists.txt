@@ -19,7 +19,7 @@ function(formbench_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" ${props})
 endfunction()
 
-foreach(unit core scene sim solvers costs planner control methods experiment cli scripts slurm)
+foreach(unit core scene sim solvers costs planner control methods experiment bench cli scripts slurm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()

@@ -1,1 +1,1 @@
-formbench_add_test(experiment_test SOURCES tables_test.cpp experiment_config_test.cpp LIBS formbench::experiment)
+formbench_add_test(experiment_test SOURCES tables_test.cpp experiment_config_test.cpp run_outputs_test.cpp results_schema_test.cpp LIBS formbench::experiment)

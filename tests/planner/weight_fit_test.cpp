@@ -92,7 +92,6 @@ WeightFitConfig config_for(FitMode mode, WeightsSolverKind solver) {
 Samples random_problem(Rng& rng, int kind, FitMode mode) {
   const int n = 2 + static_cast<int>(rng.below(5));  // 2..6 basis functions
   Samples s;
-  const double lb = WeightFitConfig{}.weight_lower_bound;
   const Eigen::VectorXd a_true = random_simplex(rng, n, 0.0);
   Eigen::VectorXd sparse = a_true;  // a few weights zero: lower bounds active
   for (int i = 0; i < n; ++i)
@@ -121,7 +120,6 @@ Samples random_problem(Rng& rng, int kind, FitMode mode) {
     }
     s.add(f, c, forget ? rng.uniform(0.6, 1.0) : 1.0);
   }
-  (void)lb;
   return s;
 }
 
@@ -141,7 +139,6 @@ TEST_CASE("rank-one statistics equal the explicit weighted sums over stored samp
   const Eigen::MatrixXd F = s.matrix();
   const Eigen::VectorXd c = s.costs();
   const Eigen::VectorXd w = s.data_weights();
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(s.size());
 
   CHECK(stats.sample_count() == 40);
   CHECK((stats.gram() - F.transpose() * w.asDiagonal() * F).cwiseAbs().maxCoeff() < 1e-12);
@@ -174,7 +171,6 @@ TEST_CASE("rank-one statistics equal the explicit weighted sums over stored samp
           Approx(expected / w.sum()).epsilon(1e-10).margin(1e-12));
     CHECK(stats.residual(a) == Approx(explicit_residual(s, a, 0.0)).epsilon(1e-10).margin(1e-12));
   }
-  (void)ones;
 
   RankOneStatistics copy = stats;
   copy.reset();
@@ -190,59 +186,80 @@ TEST_CASE("rank-one statistics equal the explicit weighted sums over stored samp
   CHECK_THROWS_AS(RankOneStatistics(0), std::invalid_argument);
 }
 
-TEST_CASE("exact weight fit matches Ipopt on random problems", "[weights][ipopt]") {
-  for (FitMode mode : {FitMode::kSimplex, FitMode::kScaled, FitMode::kAffine}) {
-    WeightFitter exact(config_for(mode, WeightsSolverKind::kExact));
-    WeightFitter ipopt(config_for(mode, WeightsSolverKind::kIpopt));
-    Rng rng(formbench::derive_seed(2024, {"weight-fit-cross-check", formbench::to_string(mode)}));
-    const int kProblems = 1000;
-    double max_weight = 0.0, max_scale = 0.0, max_intercept = 0.0, max_objective = 0.0;
-    int active_bound_problems = 0;
-    double exact_s = 0.0, ipopt_s = 0.0;
-    for (int i = 0; i < kProblems; ++i) {
-      const Samples s = random_problem(rng, i % 5, mode);
-      const RankOneStatistics stats = s.statistics();
-      auto t0 = std::chrono::steady_clock::now();
-      const WeightFitResult re = exact.fit(stats);
-      auto t1 = std::chrono::steady_clock::now();
-      const WeightFitResult ri = ipopt.fit(stats);
-      auto t2 = std::chrono::steady_clock::now();
-      exact_s += std::chrono::duration<double>(t1 - t0).count();
-      ipopt_s += std::chrono::duration<double>(t2 - t1).count();
-      INFO("mode " << formbench::to_string(mode) << " problem " << i << " ipopt: "
-                   << ri.solver_message << " exact: " << re.solver_message);
-      REQUIRE(re.ok());
-      REQUIRE(ri.ok());
-      const double lb = exact.config().weight_lower_bound;
-      CHECK(std::abs(re.weights.sum() - 1.0) < 1e-12);
-      CHECK(re.weights.minCoeff() >= lb - 1e-12);
-      if (re.weights.minCoeff() < lb + 1e-9) ++active_bound_problems;
+// Exact vs Ipopt on 1000 random problems of one fit mode. Weights are compared as
+// |da| * min(1, s): a = b / s, so for a small scale s the weights inherit the solvers' error
+// on b amplified by 1 / s; the QP variables x = (b, k) and the objective are compared directly.
+static void cross_check(FitMode mode) {
+  WeightFitter exact(config_for(mode, WeightsSolverKind::kExact));
+  WeightFitter ipopt(config_for(mode, WeightsSolverKind::kIpopt));
+  Rng rng(formbench::derive_seed(2024, {"weight-fit-cross-check", formbench::to_string(mode)}));
+  const int kProblems = 1000;
+  double max_weight = 0.0, max_scaled_weight = 0.0, max_x = 0.0, max_objective = 0.0;
+  int active_bound = 0, at_minimum_scale = 0, rank_deficient = 0;
+  double exact_s = 0.0, ipopt_s = 0.0;
+  const double lb = exact.config().weight_lower_bound;
+  for (int i = 0; i < kProblems; ++i) {
+    const int kind = i % 5;
+    const Samples s = random_problem(rng, kind, mode);
+    const RankOneStatistics stats = s.statistics();
+    if (kind == 2 || kind == 3) ++rank_deficient;
+    const auto t0 = std::chrono::steady_clock::now();
+    const WeightFitResult re = exact.fit(stats);
+    const auto t1 = std::chrono::steady_clock::now();
+    const WeightFitResult ri = ipopt.fit(stats);
+    const auto t2 = std::chrono::steady_clock::now();
+    exact_s += std::chrono::duration<double>(t1 - t0).count();
+    ipopt_s += std::chrono::duration<double>(t2 - t1).count();
+    INFO("mode " << formbench::to_string(mode) << " problem " << i << " kind " << kind
+                 << " ipopt: " << ri.solver_message << " exact: " << re.solver_message);
+    REQUIRE((re.ok() || re.status == WeightFitStatus::kScaleAtMinimum));
+    REQUIRE(re.status == ri.status);
+    CHECK(std::abs(re.weights.sum() - 1.0) < 1e-12);
+    CHECK(re.weights.minCoeff() >= lb - 1e-12);
+    CHECK(ri.weights.minCoeff() >= lb - 1e-9);
+    if (re.weights.minCoeff() < lb + 1e-9) ++active_bound;
+    if (!re.ok()) ++at_minimum_scale;
+
+    const int n = static_cast<int>(re.weights.size());
+    Eigen::VectorXd xe(n + 1), xi(n + 1);
+    xe << re.scale * re.weights, re.intercept;
+    xi << ri.scale * ri.weights, ri.intercept;
+    const double dx = (xe - xi).cwiseAbs().maxCoeff() / (1.0 + xe.cwiseAbs().maxCoeff());
+    const double dobj = std::abs(re.objective - ri.objective) / (1.0 + stats.cost_energy());
+    max_x = std::max(max_x, dx);
+    max_objective = std::max(max_objective, dobj);
+    CHECK(dx < 1e-6);
+    CHECK(dobj < 1e-9);
+    // The exact optimum is never worse than Ipopt's (up to round-off).
+    CHECK(re.objective <= ri.objective + 1e-12 * (1.0 + stats.cost_energy()));
+    if (re.ok()) {
       const double dw = (re.weights - ri.weights).cwiseAbs().maxCoeff();
-      const double ds = std::abs(re.scale - ri.scale) / (1.0 + std::abs(re.scale));
-      const double dk = std::abs(re.intercept - ri.intercept) / (1.0 + std::abs(re.intercept));
-      // Objective difference relative to the data's size: y = c*^T W c*.
-      const double dobj =
-          std::abs(re.objective - ri.objective) / (1.0 + stats.cost_energy());
       max_weight = std::max(max_weight, dw);
-      max_scale = std::max(max_scale, ds);
-      max_intercept = std::max(max_intercept, dk);
-      max_objective = std::max(max_objective, dobj);
-      CHECK(dw < 1e-6);
-      CHECK(ds < 1e-6);
-      CHECK(dk < 1e-6);
-      CHECK(dobj < 1e-9);
-      // The exact optimum is never worse than Ipopt's (up to round-off).
-      CHECK(re.objective <= ri.objective + 1e-11 * (1.0 + stats.cost_energy()));
+      max_scaled_weight = std::max(max_scaled_weight, dw * std::min(1.0, re.scale));
+      CHECK(dw * std::min(1.0, re.scale) < 1e-6);
     }
-    std::printf(
-        "[weights] %-7s %d problems (%d with an active lower bound): max |da| %.2e, "
-        "max rel |ds| %.2e, max rel |dk| %.2e, max rel |dobjective| %.2e; mean time exact "
-        "%.2f us, ipopt %.1f us (x%.0f)\n",
-        formbench::to_string(mode), kProblems, active_bound_problems, max_weight, max_scale,
-        max_intercept, max_objective, 1e6 * exact_s / kProblems, 1e6 * ipopt_s / kProblems,
-        ipopt_s / exact_s);
-    CHECK(active_bound_problems > kProblems / 10);
   }
+  std::printf(
+      "[weights] %-7s exact vs ipopt, %d problems (%d rank-deficient or collinear, %d with an "
+      "active lower bound, %d at the minimum scale): max |da| %.2e, max |da|*min(1,s) %.2e, "
+      "max rel |dx| %.2e, max rel |dobjective| %.2e; mean time exact %.1f us, ipopt %.0f us "
+      "(ratio %.0f)\n",
+      formbench::to_string(mode), kProblems, rank_deficient, active_bound, at_minimum_scale,
+      max_weight, max_scaled_weight, max_x, max_objective, 1e6 * exact_s / kProblems,
+      1e6 * ipopt_s / kProblems, ipopt_s / exact_s);
+  CHECK(active_bound > kProblems / 10);
+}
+
+TEST_CASE("exact simplex weight fit matches Ipopt on random problems", "[weights][ipopt]") {
+  cross_check(FitMode::kSimplex);
+}
+
+TEST_CASE("exact scaled weight fit matches Ipopt on random problems", "[weights][ipopt]") {
+  cross_check(FitMode::kScaled);
+}
+
+TEST_CASE("exact affine weight fit matches Ipopt on random problems", "[weights][ipopt]") {
+  cross_check(FitMode::kAffine);
 }
 
 TEST_CASE("simplex fit converges to the true weights when the cost is in the span",

@@ -251,8 +251,16 @@ const char* to_string(WeightFitStatus status) {
     case WeightFitStatus::kOptimal: return "optimal";
     case WeightFitStatus::kInsufficientData: return "insufficient_data";
     case WeightFitStatus::kSolverFailed: return "solver_failed";
+    case WeightFitStatus::kScaleAtMinimum: return "scale_at_minimum";
   }
   return "unknown";
+}
+
+IpoptOptions default_weight_fit_ipopt_options() {
+  IpoptOptions options = default_ipopt_options();
+  options["tol"] = 1e-14;
+  options["bound_relax_factor"] = 0.0;
+  return options;
 }
 
 void WeightFitConfig::validate() const {
@@ -392,6 +400,8 @@ void WeightFitter::fit(const RankOneStatistics& statistics, WeightFitResult& out
   }
   out.residual = statistics.residual(out.weights, out.scale, out.intercept);
   out.objective = out.residual + out.tikhonov * x_.squaredNorm();
+  if (out.ok() && config_.fit != FitMode::kSimplex && out.scale < 2.0 * config_.min_scale)
+    out.status = WeightFitStatus::kScaleAtMinimum;
 }
 
 void WeightFitter::fit_exact(WeightFitResult& out) {

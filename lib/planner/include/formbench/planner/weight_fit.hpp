@@ -40,6 +40,11 @@ const char* to_string(WeightsSolverKind kind);
 /// "ipopt", "exact"; nullopt for anything else.
 std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name);
 
+/// default_ipopt_options() with tol 1e-14 and bound_relax_factor 0: the weight QP is small and
+/// well scaled, and an interior-point solution is only as exact as its final barrier parameter
+/// allows, so the tolerance is set near round-off; unrelaxed bounds keep a_i >= l exactly.
+IpoptOptions default_weight_fit_ipopt_options();
+
 struct WeightFitConfig {
   FitMode fit = FitMode::kSimplex;
   WeightsSolverKind solver = WeightsSolverKind::kExact;
@@ -47,11 +52,13 @@ struct WeightFitConfig {
   double weight_lower_bound = 1e-3;
   /// s_min: lower bound on the scale of the scaled and affine fits (cost units per unit weight).
   double min_scale = 1e-6;
-  /// Relative Tikhonov weight: delta = regularization * trace(H) / n; >= 0 (0 can fail on
-  /// rank-deficient data with kSolverFailed).
-  double regularization = 1e-7;
-  /// Options for weights_solver: ipopt.
-  IpoptOptions ipopt = default_ipopt_options();
+  /// Relative Tikhonov weight: delta = regularization * trace(H) / n, in [0, 1). It bounds the
+  /// condition number of the QP by about 1 / regularization, which is what lets Ipopt (limited
+  /// by its barrier parameter) and the exact solver agree to 1e-6; 0 can fail on rank-deficient
+  /// data with kSolverFailed. See docs/notes/weights.md for the bias it adds.
+  double regularization = 1e-5;
+  /// Options for weights_solver: ipopt (default_weight_fit_ipopt_options()).
+  IpoptOptions ipopt = default_weight_fit_ipopt_options();
 
   /// Throws std::invalid_argument saying which field is wrong.
   void validate() const;
@@ -64,6 +71,10 @@ enum class WeightFitStatus {
   kOptimal,
   kInsufficientData,  ///< no sample weight left, or every basis value (and intercept) is zero
   kSolverFailed,      ///< the solver did not return an optimum (message says why)
+  /// Scaled/affine optimum with s < 2 min_scale: no positive scale of the basis explains the
+  /// cost (it is anti-correlated with every basis function). The weights are then set by
+  /// terms of order min_scale and mean nothing; the fit should not be used.
+  kScaleAtMinimum,
 };
 const char* to_string(WeightFitStatus status);
 

@@ -1,0 +1,4 @@
+name: bad
+seed: 7
+steps: 20
+  trials: 1

@@ -1,0 +1,9 @@
+name: FP
+kind: fp
+description: surrogate of five basis functions with random static weights, planned with Adam, Lyapunov controller
+planner:
+  basis: []
+  adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
+  arena_margin_m: 0.1
+static_weights: {weights: uniform_simplex}
+controller: {gain_per_s: 1.0, speed_limit_m_s: 0.2, agent_agent_edges: true}

@@ -1,0 +1,107 @@
+// docs/results.md is the schema of the output files: every field of a real run's files must be
+// documented there and every documented (non-optional) field must be present.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/experiment/output_folder.hpp"
+#include "formbench/experiment/trial_runner.hpp"
+
+using namespace formbench;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kSource = FORMBENCH_SOURCE_DIR;
+
+struct Documented {
+  std::set<std::string> fields, optional;
+};
+
+/// Field names (first table column, in backticks) per "## <file>" section of docs/results.md.
+std::map<std::string, Documented> documented_fields() {
+  std::map<std::string, Documented> out;
+  std::istringstream in(read_file(kSource / "docs/results.md"));
+  std::string line, section;
+  const std::regex row(R"(^\| `([^`]+)` \|(.*)\|$)");
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) {
+      section = line.substr(3);
+      section = std::regex_replace(section, std::regex("&lt;"), "<");
+      section = std::regex_replace(section, std::regex("&gt;"), ">");
+      continue;
+    }
+    std::smatch m;
+    if (std::regex_match(line, m, row)) {
+      out[section].fields.insert(m[1]);
+      if (m[2].str().find("*optional*") != std::string::npos) out[section].optional.insert(m[1]);
+    }
+  }
+  return out;
+}
+
+/// Dotted field paths of a JSON document; maps listed in `named` have their keys replaced by a
+/// placeholder, and `opaque` fields are not descended into.
+void flatten(const nlohmann::json& j, const std::string& prefix, std::set<std::string>& out,
+             const std::map<std::string, std::string>& named, const std::set<std::string>& opaque) {
+  if (!j.is_object() || opaque.count(prefix)) {
+    out.insert(prefix);
+    return;
+  }
+  for (const auto& [key, value] : j.items()) {
+    std::string k = key;
+    if (auto it = named.find(prefix); it != named.end()) k = it->second;
+    flatten(value, prefix.empty() ? k : prefix + "." + k, out, named, opaque);
+  }
+}
+
+void check_file(const std::string& section, const nlohmann::json& real,
+                const std::map<std::string, std::string>& named = {},
+                const std::set<std::string>& opaque = {}) {
+  const auto docs = documented_fields();
+  REQUIRE(docs.count(section));
+  const Documented& d = docs.at(section);
+  std::set<std::string> fields;
+  flatten(real, "", fields, named, opaque);
+  for (const auto& f : fields) {
+    INFO(section << ": field in the output but not in docs/results.md: " << f);
+    CHECK(d.fields.count(f));
+  }
+  for (const auto& f : d.fields) {
+    if (d.optional.count(f)) continue;
+    INFO(section << ": documented field missing from the output: " << f);
+    CHECK(fields.count(f));
+  }
+}
+}  // namespace
+
+TEST_CASE("a real run's output matches docs/results.md", "[experiment][schema]") {
+  const Experiment e = load_experiment(kSource / "configs/smoke.yaml", {"steps=40", "trials=1"});
+  const auto dir = fs::temp_directory_path() / ("formbench-schema-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  RunExperimentOptions o;
+  o.jobs = 2;
+  o.output = dir;
+  const auto result = run_experiment(e, make_run_function(e), o);
+  REQUIRE(result.complete);
+  const std::set<std::string> opaque_manifest = {"config", "runs", "true_costs", "environments", "methods"};
+  check_file("manifest.json", nlohmann::json::parse(read_file(dir / "manifest.json")), {}, opaque_manifest);
+  int records = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "runs")) {
+    const auto rec = nlohmann::json::parse(read_file(entry.path()));
+    check_file("runs/<id>.json", rec, {}, {"method_summary", "final_poses"});
+    const auto timing = nlohmann::json::parse(read_file(dir / "timing" / entry.path().filename()));
+    check_file("timing/<id>.json", timing);
+    ++records;
+  }
+  CHECK(records == static_cast<int>(enumerate_runs(e).size()));
+  check_file("tables.json", nlohmann::json::parse(read_file(dir / "tables.json")),
+             {{"tables", "<cost>"}, {"tables.<cost>.environments", "<env>"},
+              {"tables.<cost>.environments.<env>", "<method>"}, {"tables.<cost>.total", "<method>"},
+              {"all_total", "<method>"}},
+             {"true_costs", "environments", "methods"});
+  CHECK(read_file(dir / "tables.csv").rfind("true_cost,environment,method,mean,std,relative,trials,failed\n", 0) == 0);
+}

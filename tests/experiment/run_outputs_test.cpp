@@ -1,0 +1,119 @@
+// End-to-end behaviour of the experiment runner on a small config: determinism across --jobs,
+// resume, sharding + merge, and the refusal to mix configs in one folder.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/experiment/output_folder.hpp"
+#include "formbench/experiment/trial_runner.hpp"
+
+using namespace formbench;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kSource = FORMBENCH_SOURCE_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const auto d = fs::temp_directory_path() / ("formbench-out-" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+Experiment small_experiment(const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> sets = {"steps=60", "trials=2"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return load_experiment(kSource / "configs/smoke.yaml", sets);
+}
+
+RunExperimentResult run_into(const Experiment& e, const fs::path& out, int jobs, ShardSelection shard = {}) {
+  RunExperimentOptions o;
+  o.jobs = jobs;
+  o.output = out;
+  o.shard = shard;
+  return run_experiment(e, make_run_function(e), o);
+}
+
+/// Every file under runs/ (and the tables) must be byte-identical.
+void require_same_results(const fs::path& a, const fs::path& b) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(a / "runs")) {
+    const auto name = entry.path().filename();
+    INFO(name.string());
+    REQUIRE(fs::exists(b / "runs" / name));
+    CHECK(read_file(entry.path()) == read_file(b / "runs" / name));
+    ++files;
+  }
+  CHECK(files > 0);
+  for (const char* t : {"tables.csv", "tables.json", "tables.md"}) CHECK(read_file(a / t) == read_file(b / t));
+}
+}  // namespace
+
+TEST_CASE("results are byte-identical with --jobs 1 and --jobs 2", "[experiment][determinism]") {
+  const Experiment e = small_experiment();
+  const auto a = fresh_dir("jobs1"), b = fresh_dir("jobs2");
+  const auto ra = run_into(e, a, 1);
+  const auto rb = run_into(e, b, 2);
+  CHECK(ra.complete);
+  CHECK(rb.complete);
+  CHECK(ra.batch.ran == static_cast<int>(enumerate_runs(e).size()));
+  CHECK(ra.failed_runs == 0);
+  require_same_results(a, b);
+}
+
+TEST_CASE("a rerun resumes: finished runs are skipped, missing ones redone", "[experiment][resume]") {
+  const Experiment e = small_experiment();
+  const auto dir = fresh_dir("resume"), ref = fresh_dir("resume-ref");
+  run_into(e, ref, 2);
+  run_into(e, dir, 2);
+  const auto again = run_into(e, dir, 2);
+  CHECK(again.batch.ran == 0);
+  CHECK(again.batch.skipped == again.batch.total);
+  // Delete two run records and corrupt a third: exactly those three are redone.
+  std::vector<fs::path> records;
+  for (const auto& entry : fs::directory_iterator(dir / "runs")) records.push_back(entry.path());
+  std::sort(records.begin(), records.end());
+  fs::remove(records[0]);
+  fs::remove(records[1]);
+  write_file_atomically(records[2], "{\"id\": \"trunc");
+  const auto resumed = run_into(e, dir, 1);
+  CHECK(resumed.batch.ran == 3);
+  require_same_results(dir, ref);
+}
+
+TEST_CASE("a folder holding another config is refused", "[experiment][resume]") {
+  const auto dir = fresh_dir("mixed");
+  run_into(small_experiment(), dir, 2);
+  const Experiment other = small_experiment({"seed=8"});
+  CHECK_THROWS_AS(run_into(other, dir, 1), InputError);
+  RunExperimentOptions o;
+  o.output = dir;
+  o.force = true;
+  const auto forced = run_experiment(other, make_run_function(other), o);
+  CHECK(forced.complete);
+  CHECK(forced.batch.skipped == 0);
+}
+
+TEST_CASE("merging the shards equals the unsharded run byte for byte", "[experiment][shard]") {
+  const Experiment e = small_experiment();
+  const auto whole = fresh_dir("whole");
+  run_into(e, whole, 2);
+  std::vector<fs::path> shards;
+  int total = 0;
+  for (int k = 0; k < 3; ++k) {
+    shards.push_back(fresh_dir("shard" + std::to_string(k)));
+    const auto r = run_into(e, shards.back(), 1, {k, 3});
+    CHECK_FALSE(r.complete);
+    CHECK_FALSE(fs::exists(shards.back() / "tables.csv"));
+    total += r.batch.ran;
+  }
+  CHECK(total == static_cast<int>(enumerate_runs(e).size()));
+  const auto merged = fresh_dir("merged");
+  CHECK_THROWS_AS(merge_folders({shards[0], shards[1]}, merged), InputError);  // a run is missing
+  merge_folders(shards, merged);
+  require_same_results(merged, whole);
+  // Shards of another config do not merge.
+  const auto foreign = fresh_dir("foreign");
+  run_into(small_experiment({"seed=9"}), foreign, 1, {0, 3});
+  CHECK_THROWS_AS(merge_folders({shards[0], foreign}, fresh_dir("bad-merge")), InputError);
+}
