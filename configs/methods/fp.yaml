@@ -6,9 +6,9 @@ planner:
   basis:
     - {name: proximity}
     - {name: protection}
-    - {name: obstacle, zeta_per_m2: 25}
-    - {name: agent_avoidance, zeta_per_m2: 25}
-    - {name: payload_avoidance, zeta_per_m2: 25}
+    - {name: obstacle, zeta_per_m2: 10}
+    - {name: agent_avoidance, zeta_per_m2: 10}
+    - {name: payload_avoidance, zeta_per_m2: 10}
   adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
   arena_margin_m: 0.1
 static_weights: {weights: uniform_simplex}

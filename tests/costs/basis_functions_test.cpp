@@ -1,6 +1,6 @@
 // Basis functions, eqs. (surr_proximity_cost) .. (surr_collision_avoidance_cost): every
-// registered function's analytic gradient against (fourth-order) central finite differences on hundreds of
-// random and near-degenerate configurations, hand-computed values, the neighbour cutoff, the
+// registered function's analytic gradient against (fourth-order) central finite differences on
+// hundreds of random and near-degenerate configurations, hand-computed values, the neighbour cutoff, the
 // registry, and no allocation per call.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -67,16 +67,44 @@ std::vector<Configuration> gradient_configurations() {
       c.agents.col(1) = uniform_in_arena(rng);
     }
     const Vec2 threat = c.threats[0];
+    const Vec2 to_threat = threat - c.payload;
     switch (trial % 10) {
-      case 0: c.kind = "agent near payload"; c.agents.col(0) = c.payload + random_offset(rng, -4, -2); break;
-      case 1: c.kind = "agent on payload"; c.agents.col(0) = c.payload; break;
-      case 2: c.kind = "agent near threat"; c.agents.col(0) = threat + random_offset(rng, -4, -2); break;
-      case 3: c.kind = "agents almost coincident"; c.agents.col(1) = c.agents.col(0) + random_offset(rng, -5, -2); break;
-      case 4: c.kind = "agents coincident"; c.agents.col(1) = c.agents.col(0); break;
-      case 5: c.kind = "colinear between"; c.agents.col(0) = c.payload + rng.uniform(0.05, 0.95) * (threat - c.payload); break;
-      case 6: c.kind = "colinear beyond threat"; c.agents.col(0) = c.payload + rng.uniform(1.05, 2.0) * (threat - c.payload); break;
-      case 7: c.kind = "colinear behind payload"; c.agents.col(0) = c.payload - rng.uniform(0.05, 1.0) * (threat - c.payload); break;
-      case 8: c.kind = "agent near obstacle"; c.agents.col(0) = c.obstacles[0] + random_offset(rng, -4, -1); break;
+      case 0:
+        c.kind = "agent near payload";
+        c.agents.col(0) = c.payload + random_offset(rng, -4, -2);
+        break;
+      case 1:
+        c.kind = "agent on payload";
+        c.agents.col(0) = c.payload;
+        break;
+      case 2:
+        c.kind = "agent near threat";
+        c.agents.col(0) = threat + random_offset(rng, -4, -2);
+        break;
+      case 3:
+        c.kind = "agents almost coincident";
+        c.agents.col(1) = c.agents.col(0) + random_offset(rng, -5, -2);
+        break;
+      case 4:
+        c.kind = "agents coincident";
+        c.agents.col(1) = c.agents.col(0);
+        break;
+      case 5:
+        c.kind = "colinear between";
+        c.agents.col(0) = c.payload + rng.uniform(0.05, 0.95) * to_threat;
+        break;
+      case 6:
+        c.kind = "colinear beyond threat";
+        c.agents.col(0) = c.payload + rng.uniform(1.05, 2.0) * to_threat;
+        break;
+      case 7:
+        c.kind = "colinear behind payload";
+        c.agents.col(0) = c.payload - rng.uniform(0.05, 1.0) * to_threat;
+        break;
+      case 8:
+        c.kind = "agent near obstacle";
+        c.agents.col(0) = c.obstacles[0] + random_offset(rng, -4, -1);
+        break;
       case 9: {
         // Inside the default cutoff band (radius 0.6 m, width 0.2 m) of a threat, an obstacle
         // and another agent at once.
@@ -148,8 +176,9 @@ TEST_CASE("basis gradients match central finite differences", "[basis][gradient]
       worst = kind_of_case;
     }
   }
-  std::printf("[gradient check] %-18s neighbours=%-13s configurations=%zu max_rel_error=%.2e (%s)\n",
-              name.c_str(), to_string(kind).c_str(), configurations.size(), max_error, worst.c_str());
+  std::printf(
+      "[gradient check] %-18s neighbours=%-13s configurations=%zu max_rel_error=%.2e (%s)\n",
+      name.c_str(), to_string(kind).c_str(), configurations.size(), max_error, worst.c_str());
   INFO(name << " / " << to_string(kind) << ": worst case '" << worst << "'");
   CHECK(max_error < 1e-6);
 }
@@ -206,7 +235,8 @@ TEST_CASE("within_radius neighbours: full weight inside, none outside, smooth be
   double max_error = 0.0;
   for (double d = 0.39; d <= 0.61; d += 0.001) {
     const double h = 1e-7;
-    const double fd = (neighbour_weight(spec, d + h).weight - neighbour_weight(spec, d - h).weight) / (2 * h);
+    const double fd =
+        (neighbour_weight(spec, d + h).weight - neighbour_weight(spec, d - h).weight) / (2 * h);
     max_error = std::max(max_error, std::abs(fd - neighbour_weight(spec, d).derivative_per_m));
   }
   CHECK(max_error < 1e-6);
@@ -244,8 +274,9 @@ TEST_CASE("within_radius neighbours: full weight inside, none outside, smooth be
 }
 
 TEST_CASE("basis registry and spec validation", "[basis]") {
-  REQUIRE(basis_function_names() == std::vector<std::string>{"proximity", "protection", "obstacle",
-                                                             "agent_avoidance", "payload_avoidance"});
+  const std::vector<std::string> expected{"proximity", "protection", "obstacle", "agent_avoidance",
+                                          "payload_avoidance"};
+  REQUIRE(basis_function_names() == expected);
   try {
     make_basis_function(spec_named("proximty", NeighbourKind::all));
     FAIL("an unknown name must throw");

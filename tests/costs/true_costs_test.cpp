@@ -139,7 +139,8 @@ TEST_CASE("violation uses strict inequalities and configurable thresholds", "[tr
   CHECK(evaluate_true_costs(agents, context, config).violation == 1.0);
   // A threat exactly at tau_p is covered (the bracket is strict).
   config = TrueCostConfig{};
-  const std::vector<Vec2> threat_at_120{Vec2(std::cos(2.0 * std::numbers::pi / 3.0), std::sin(2.0 * std::numbers::pi / 3.0))};
+  const double angle = 2.0 * std::numbers::pi / 3.0;
+  const std::vector<Vec2> threat_at_120{Vec2(std::cos(angle), std::sin(angle))};
   const CostContext exact{Vec2(1, 0), &threat_at_120, nullptr};
   // Agent at the origin: angle between threat direction (120 deg) and payload direction (0 deg).
   const TrueCostValues at_threshold = evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config);

@@ -364,7 +364,9 @@ TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
   const auto start = std::chrono::steady_clock::now();
   const int calls = 50;
   double checksum = 0.0;
-  for (int call = 0; call < calls; ++call) checksum += planner.plan(agents, context, weights).surrogate;
+  for (int call = 0; call < calls; ++call) {
+    checksum += planner.plan(agents, context, weights).surrogate;
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::size_t allocations = counter.allocations();

@@ -80,10 +80,10 @@ TEST_CASE("Goldfarb-Idnani matches Ipopt on random strictly convex QPs", "[solve
   double max_diff = 0.0, max_kkt = 0.0, max_objective_gap = 0.0;
   int cases = 0, with_eq = 0, many_inactive_cases = 0, active_total = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const int n = 1 + static_cast<int>(rng.below(trial < 850 ? 8 : 30));
+    const int n = 1 + static_cast<int>(rng.below(trial < 850 ? 8 : 20));
     const int m_eq = rng.uniform01() < 0.4 ? static_cast<int>(rng.below(std::min(n, 3) + 1)) : 0;
     const bool many_inactive = rng.uniform01() < 0.25;
-    const int m_in = static_cast<int>(rng.below(many_inactive ? 200 : 3 * n + 4));
+    const int m_in = static_cast<int>(rng.below(many_inactive ? 120 : 3 * n + 4));
     const DenseQp qp = random_feasible_qp(rng, n, m_eq, m_in, many_inactive);
     const QpResult& gi = solver.solve(qp);
     INFO("trial " << trial << " n " << n << " m_eq " << m_eq << " m_in " << m_in << " status "

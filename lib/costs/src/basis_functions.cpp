@@ -213,7 +213,8 @@ std::string known_names() {
 
 void BasisSpec::validate() const {
   if (!std::isfinite(zeta_per_m2) || zeta_per_m2 <= 0.0) {
-    throw std::invalid_argument("basis '" + name + "': zeta_per_m2 must be a finite value > 0, got " +
+    throw std::invalid_argument("basis '" + name +
+                                "': zeta_per_m2 must be a finite value > 0, got " +
                                 std::to_string(zeta_per_m2));
   }
   if (!std::isfinite(los_epsilon_m) || los_epsilon_m <= 0.0) {

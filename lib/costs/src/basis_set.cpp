@@ -26,7 +26,9 @@ std::vector<std::string> BasisSet::names() const {
 void BasisSet::values(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context,
                       Eigen::Ref<Eigen::VectorXd> values) const {
   assert(values.size() == size());
-  for (int i = 0; i < size(); ++i) values(i) = functions_[static_cast<size_t>(i)]->value(x, context);
+  for (int i = 0; i < size(); ++i) {
+    values(i) = functions_[static_cast<size_t>(i)]->value(x, context);
+  }
 }
 
 void BasisSet::values_and_gradients(const Eigen::Ref<const Eigen::Matrix2Xd>& x,

@@ -109,8 +109,9 @@ std::string known_names() {
 void TrueCostConfig::validate() const {
   if (!std::isfinite(protection_threshold_tau_p) || protection_threshold_tau_p < -1.0 ||
       protection_threshold_tau_p > 1.0) {
-    throw std::invalid_argument("protection_threshold_tau_p is a cosine and must lie in [-1, 1], got " +
-                                std::to_string(protection_threshold_tau_p));
+    throw std::invalid_argument(
+        "protection_threshold_tau_p is a cosine and must lie in [-1, 1], got " +
+        std::to_string(protection_threshold_tau_p));
   }
   if (!std::isfinite(obstacle_threshold_tau_o_m) || obstacle_threshold_tau_o_m < 0.0) {
     throw std::invalid_argument("obstacle_threshold_tau_o_m must be a finite distance >= 0, got " +

@@ -5,13 +5,24 @@
 
 namespace formbench {
 
+namespace {
+/// AF with A = R(psi_L) needs the leader's heading tracked even when the box config says
+/// world-fixed: the heading filter of BoxShape is what supplies psi_L.
+BoxShapeConfig heading_box(ShapeMethod::Kind kind, const MethodParameters& p) {
+  BoxShapeConfig c = p.box;
+  if (kind == ShapeMethod::Kind::kAffine && p.affine.leader_frame == AffineLeaderFrame::kLeaderHeading)
+    c.orientation = BoxOrientation::kLeaderHeading;
+  return c;
+}
+}  // namespace
+
 ShapeMethod::ShapeMethod(Kind kind, const MethodParameters& params, const Scene& scene,
                          const RobotariumConstants& constants)
     : kind_(kind),
       params_(params),
       scene_(scene),
       dt_s_(constants.dt_s),
-      box_(params.box, 0.0) {
+      box_(heading_box(kind, params), 0.0) {
   const int m = scene.num_agents();
   if (kind == Kind::kFixedShape) {
     if (m != kBoxCorners)

@@ -1,11 +1,16 @@
 #pragma once
 // Basis functions of the surrogate cost, section "Basis Functions of the Surrogate Cost".
 // Agents x_i (i = 1..M, the variables), payload p, threats s_j, obstacles o_k:
-//   proximity,         eq. (surr_proximity_cost):          f1 = sum_i |p - x_i|^2
-//   protection,        eq. (surr_protection_cost):         f2 = sum_i sum_{j in N_i} w(|s_j - x_i|) los_eps(s_j - x_i, p - x_i)
-//   obstacle,          eq. (surr_obstacle_cost):           f3 = sum_i sum_{k in N_i} w(|o_k - x_i|) exp(-zeta |o_k - x_i|^2)
-//   agent_avoidance,   eq. (surr_agent_avoidance_cost):    f4 = sum_i sum_{i' != i, i' in N_i} w(|x_i' - x_i|) exp(-zeta |x_i' - x_i|^2)
-//   payload_avoidance, eq. (surr_collision_avoidance_cost): f5 = sum_i exp(-zeta |p - x_i|^2)
+//   proximity, eq. (surr_proximity_cost):
+//       f1 = sum_i |p - x_i|^2
+//   protection, eq. (surr_protection_cost):
+//       f2 = sum_i sum_{j in N_i} w(|s_j - x_i|) los_eps(s_j - x_i, p - x_i)
+//   obstacle, eq. (surr_obstacle_cost):
+//       f3 = sum_i sum_{k in N_i} w(|o_k - x_i|) exp(-zeta |o_k - x_i|^2)
+//   agent_avoidance, eq. (surr_agent_avoidance_cost):
+//       f4 = sum_i sum_{i' != i, i' in N_i} w(|x_i' - x_i|) exp(-zeta |x_i' - x_i|^2)
+//   payload_avoidance, eq. (surr_collision_avoidance_cost):
+//       f5 = sum_i exp(-zeta |p - x_i|^2)
 // w is the neighbour weight (neighbour_weight.hpp; w = 1 for "all"); los_eps is the smoothed
 // cosine (line_of_sight.hpp). f4 sums over ordered pairs as printed, so each pair counts twice.
 // Every function is C2 in the agents' positions and its gradient is analytic.

@@ -25,7 +25,8 @@
 namespace formbench {
 
 struct TrueCostConfig {
-  double protection_threshold_tau_p = -0.5;  ///< cosine; a threat with min_j los > tau_p is uncovered
+  /// tau_p, a cosine: a threat with min_j los > tau_p is not covered.
+  double protection_threshold_tau_p = -0.5;
   double obstacle_threshold_tau_o_m = 0.2;   ///< agent-obstacle distance below which c3 counts
   double obstacle_distance_floor_m = 0.055;  ///< d_floor of c2 (Robotarium robot radius)
   double los_epsilon_m = 0.0;                ///< smoothing of los in c1 and c3 (0 = exact cosine)

@@ -1,0 +1,46 @@
+# formbench::bench: the measurements behind `formbench bench` and docs/performance.md (throughput
+# of each method, certificate QP, planner and weight fits, whole experiments, peak memory,
+# allocations per simulation step). Nothing here is on a run's path: it only times library code.
+add_library(formbench_bench
+  src/allocation_counter.cpp
+  src/sample_summary.cpp
+  src/machine_info.cpp
+  src/peak_memory.cpp
+  src/method_throughput.cpp
+  src/fs_step_kernel.cpp
+  src/certificate_timing.cpp
+  src/planner_timing.cpp
+  src/experiment_timing.cpp
+  src/step_allocations.cpp
+  src/targets.cpp
+  src/benchmark_suite.cpp
+  src/benchmark_report.cpp)
+add_library(formbench::bench ALIAS formbench_bench)
+target_include_directories(formbench_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(formbench_bench PUBLIC formbench::experiment formbench::methods
+                                             formbench::planner formbench::sim formbench::costs
+                                             formbench::control formbench::core)
+# What machine_info() reports about the build (the figures mean little without it).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" formbench_bench_build_type)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${formbench_bench_build_type}}" formbench_bench_flags)
+set_source_files_properties(src/machine_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FORMBENCH_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";FORMBENCH_BENCH_CXX_FLAGS=\"${formbench_bench_flags}\";FORMBENCH_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
+set_source_files_properties(src/benchmark_suite.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FORMBENCH_BENCH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
+# Counting malloc/calloc/realloc/memalign (allocation_counter.hpp). Its objects replace the C
+# allocator's entry points of whatever executable links them, so only the allocation test links
+# them, and the formbench binary only when asked (scripts/bench does, in its own build folder).
+add_library(formbench_allocation_hooks OBJECT src/allocation_hooks.cpp)
+add_library(formbench::allocation_hooks ALIAS formbench_allocation_hooks)
+target_include_directories(formbench_allocation_hooks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+option(FORMBENCH_BENCH_COUNT_ALLOCATIONS
+       "Link the counting allocator into the formbench binary so `formbench bench` reports allocations per step" OFF)
+if(FORMBENCH_BENCH_COUNT_ALLOCATIONS)
+  if(FORMBENCH_SANITIZE)
+    message(FATAL_ERROR "FORMBENCH_BENCH_COUNT_ALLOCATIONS replaces malloc, which the sanitizers also do; use one or the other")
+  endif()
+  # Object files on the consumer's link line are always linked whole (an archive member
+  # defining malloc would only be pulled in by chance).
+  target_link_libraries(formbench_bench INTERFACE $<TARGET_OBJECTS:formbench_allocation_hooks>)
+endif()

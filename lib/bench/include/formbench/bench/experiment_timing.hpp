@@ -1,0 +1,47 @@
+#pragma once
+// A whole experiment timed as `formbench run` runs it: run_experiment with make_run_function
+// into a fresh folder (nothing to resume), `jobs` worker threads, wall time from the call to its
+// return (runs, records, tables). The peak resident memory of the process over the call is read
+// from the kernel's high-water mark, reset just before (peak_memory.hpp).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "formbench/experiment/experiment_config.hpp"
+
+namespace formbench {
+
+struct ExperimentTiming {
+  double wall_s = 0.0;
+  int jobs = 1;
+  int runs = 0;             ///< runs executed
+  int failed_runs = 0;
+  bool complete = false;
+  std::uint64_t peak_rss_bytes = 0;
+  bool peak_rss_is_phase_peak = false;  ///< false: the reset failed, the figure is the lifetime peak
+};
+
+/// Run `experiment` into `folder` (must not hold a previous run). Throws InputError like
+/// run_experiment for an unusable folder.
+ExperimentTiming time_experiment(const Experiment& experiment, int jobs, const std::filesystem::path& folder);
+
+/// "" when the two output folders hold byte-identical tables.{csv,json,md} and runs/*.json (the
+/// same record files on both sides); otherwise the first file that differs or is missing.
+/// (manifest.json holds the start time and timing/ the wall times, so they differ by design.)
+std::string first_output_difference(const std::filesystem::path& a, const std::filesystem::path& b);
+
+/// A new empty folder under the system temporary folder, removed with everything in it when
+/// the object is destroyed.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(const std::string& prefix);
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace formbench

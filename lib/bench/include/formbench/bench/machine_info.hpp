@@ -1,0 +1,31 @@
+#pragma once
+// MachineInfo: what a benchmark figure depends on besides the code, recorded beside it: the CPU
+// (model name from /proc/cpuinfo), how many cores the process may use, the compiler, build type
+// and flags formbench_bench was built with, the kernel, and the 1-minute load average at the
+// start (a shared machine slows every figure down).
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace formbench {
+
+struct MachineInfo {
+  std::string cpu_model;       ///< "model name" of /proc/cpuinfo ("unknown" when absent)
+  int logical_cores = 0;       ///< std::thread::hardware_concurrency()
+  std::string compiler;        ///< CMake's compiler id and version
+  std::string build_type;      ///< CMAKE_BUILD_TYPE of this build
+  std::string cxx_flags;       ///< flags of that build type
+  std::string kernel;          ///< uname -sr
+  std::string host;
+  double load_average_1min = -1.0;  ///< -1 when unknown
+  bool allocation_counter = false;  ///< the counting allocator is linked (allocation_counter.hpp)
+  std::string formbench_version;
+  std::string git_commit;
+};
+
+MachineInfo machine_info();
+nlohmann::json to_json(const MachineInfo& info);
+
+/// The first "model name" value of a /proc/cpuinfo text, or "unknown".
+std::string cpu_model_from_cpuinfo(const std::string& cpuinfo);
+
+}  // namespace formbench

@@ -1,0 +1,35 @@
+#pragma once
+// Simulated steps per second of a method over whole trials:
+//   steps/s = steps / wall time of one run_trial call (single thread)
+// The wall time includes the set-up (method construction from config, initial poses) and the
+// run record, both of which are negligible against a few thousand steps; it is what a batch of
+// trials actually costs per step.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "formbench/methods/method_config.hpp"
+#include "formbench/methods/trial_settings.hpp"
+#include "formbench/scene/scene.hpp"
+
+namespace formbench {
+
+/// One benchmarked method: its config and, for a method observing a true cost, which one.
+struct MethodCase {
+  std::string label;               ///< "FP-AW (exact)", "FS", ...
+  MethodConfig config;
+  std::string observed_true_cost;  ///< "" for methods that observe none
+};
+
+/// The cases of `formbench bench`, loaded from root/configs/methods: FP-AW with
+/// adaptive_weights.weights_solver exact and ipopt (both observing `fp_aw_true_cost`), FP, FS, AF.
+std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root,
+                                               const std::string& fp_aw_true_cost = "protection");
+
+/// Time one trial of `steps` steps and return steps / wall seconds. Throws std::runtime_error
+/// when the trial fails (a benchmark of a failing run would time the wrong thing).
+double trial_steps_per_second(const Scene& scene, const MethodCase& method,
+                              const TrialSettings& settings, int steps, std::uint64_t seed);
+
+}  // namespace formbench

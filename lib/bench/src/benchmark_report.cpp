@@ -1,0 +1,146 @@
+#include "formbench/bench/benchmark_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace formbench {
+namespace {
+
+std::string fixed(double value, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+/// "median [min - max]" of a summary.
+std::string spread(const nlohmann::json& s, int decimals) {
+  return fixed(s["median"].get<double>(), decimals) + " [" + fixed(s["min"].get<double>(), decimals) + " - " +
+         fixed(s["max"].get<double>(), decimals) + "]";
+}
+
+/// Left-aligned columns padded to the widest cell.
+class TextTable {
+ public:
+  explicit TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  std::string str() const {
+    std::vector<std::size_t> width;
+    for (const auto& row : rows_) {
+      width.resize(std::max(width.size(), row.size()), 0);
+      for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    }
+    std::ostringstream out;
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      out << "  ";
+      for (std::size_t c = 0; c < rows_[r].size(); ++c) {
+        out << rows_[r][c];
+        if (c + 1 < rows_[r].size()) out << std::string(width[c] - rows_[r][c].size() + 2, ' ');
+      }
+      out << "\n";
+      if (r == 0) {
+        out << "  ";
+        for (std::size_t c = 0; c < width.size(); ++c) out << std::string(width[c], '-') << (c + 1 < width.size() ? "  " : "");
+        out << "\n";
+      }
+    }
+    return out.str();
+  }
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+}  // namespace
+
+std::string format_bench_report(const nlohmann::json& r) {
+  std::ostringstream out;
+  const auto& m = r["machine"];
+  const int repeats = r["options"]["repeats"].get<int>();
+  out << "formbench bench: median [min - max] of " << repeats << " repeats\n";
+  out << "machine: " << m["cpu_model"].get<std::string>() << ", " << m["logical_cores"].get<int>()
+      << " logical cores, " << m["compiler"].get<std::string>() << ", " << m["build_type"].get<std::string>()
+      << " (" << m["cxx_flags"].get<std::string>() << "), load average " << fixed(m["load_average_1min"].get<double>(), 2)
+      << " at start, formbench " << m["git_commit"].get<std::string>() << "\n";
+
+  if (r.contains("methods")) {
+    const auto& s = r["methods"];
+    out << "\nMethods: whole trials, one thread (" << s["scene"].get<std::string>() << ", "
+        << s["robots"].get<int>() << " robots, " << s["steps"].get<int>() << " steps)\n";
+    TextTable t({"method", "steps/s", "us/step"});
+    for (const auto& c : s["cases"])
+      t.add({c["label"].get<std::string>(), spread(c["steps_per_s"], 0), fixed(c["us_per_step"].get<double>(), 2)});
+    if (s.contains("fs_step_kernel"))
+      t.add({"FS step kernel", spread(s["fs_step_kernel"]["steps_per_s"], 0),
+             fixed(s["fs_step_kernel"]["us_per_step"].get<double>(), 2)});
+    out << t.str();
+  }
+
+  if (r.contains("allocations")) {
+    const auto& s = r["allocations"];
+    out << "\nHeap allocations per step: trial of " << s["warmup_steps"].get<int>() + s["measured_steps"].get<int>()
+        << " steps minus trial of " << s["warmup_steps"].get<int>() << " steps\n";
+    if (!s["available"].get<bool>()) {
+      out << "  not measured: " << s["note"].get<std::string>() << "\n";
+    } else {
+      TextTable t({"method", "calls in " + std::to_string(s["measured_steps"].get<int>()) + " steps", "bytes", "per step"});
+      for (const auto& c : s["cases"])
+        t.add({c["label"].get<std::string>(), std::to_string(c["measured_calls"].get<long>()),
+               std::to_string(c["measured_bytes"].get<long>()), fixed(c["calls_per_step"].get<double>(), 2)});
+      out << t.str();
+    }
+  }
+
+  if (r.contains("certificate")) {
+    const auto& s = r["certificate"];
+    out << "\nBarrier certificate QP, per call (" << s["calls"].get<int>() << " calls of a closed-loop sequence, "
+        << s["obstacles"].get<int>() << " obstacles of " << s["scene_of_obstacles"].get<std::string>() << ")\n";
+    TextTable t({"N", "rows", "warm us", "cold us", "iterations warm/cold", "active rows"});
+    for (const auto& c : s["cases"])
+      t.add({std::to_string(c["robots"].get<int>()), std::to_string(c["rows"].get<int>()), spread(c["warm_us"], 1),
+             spread(c["cold_us"], 1),
+             fixed(c["warm_mean_iterations"].get<double>(), 1) + " / " + fixed(c["cold_mean_iterations"].get<double>(), 1),
+             fixed(c["mean_active_rows"].get<double>(), 1)});
+    out << t.str();
+  }
+
+  if (r.contains("planner")) {
+    const auto& s = r["planner"];
+    out << "\nPlanner (FP-AW config: " << s["basis_functions"].get<int>() << " basis functions, "
+        << s["adam_iterations"].get<int>() << " Adam iterations, " << s["fit_mode"].get<std::string>() << " fit of "
+        << s["fit_samples"].get<int>() << " samples)\n";
+    TextTable t({"call", "us per call"});
+    t.add({"FormationPlanner::plan (Adam)", spread(s["plan_us"], 1)});
+    t.add({"weight fit, exact", spread(s["exact_fit_us"], 2)});
+    t.add({"weight fit, ipopt", spread(s["ipopt_fit_us"], 1)});
+    t.add({"ipopt / exact (ratio)", spread(s["ipopt_over_exact"], 0)});
+    out << t.str();
+    out << "  largest weight difference exact vs ipopt: " << s["max_weight_difference"].get<double>() << "\n";
+  }
+
+  if (r.contains("experiment")) {
+    const auto& s = r["experiment"];
+    out << "\nExperiment " << s["config"].get<std::string>() << " (" << s["runs"].get<int>() << " runs, "
+        << s["failed_runs"].get<int>() << " failed)\n";
+    TextTable t({"", "value"});
+    t.add({"--jobs 1 wall s", spread(s["jobs1_s"], 2)});
+    t.add({"--jobs 2 wall s", spread(s["jobs2_s"], 2)});
+    t.add({"speed-up", spread(s["speedup"], 2)});
+    t.add({"identical outputs", s["identical_outputs"].get<bool>() ? "yes" : "NO: " + s.value("first_difference", std::string())});
+    t.add({"peak RSS --jobs 1 / 2 MB", fixed(s["peak_rss_mb_jobs1"].get<double>(), 1) + " / " +
+                                          fixed(s["peak_rss_mb_jobs2"].get<double>(), 1)});
+    out << t.str();
+  }
+
+  out << "\nTargets\n";
+  TextTable t({"target", "measured", "met", "note"});
+  for (const auto& g : r["targets"]) {
+    const std::string met = g["met"].is_null() ? "n/a" : (g["met"].get<bool>() ? "yes" : "NO");
+    t.add({g["target"].get<std::string>(), g["measured"].get<std::string>(), met, g["note"].get<std::string>()});
+  }
+  out << t.str();
+  return out.str();
+}
+
+}  // namespace formbench

@@ -1,0 +1,41 @@
+#include "formbench/bench/method_throughput.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "formbench/methods/trial.hpp"
+
+namespace formbench {
+
+std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root,
+                                               const std::string& fp_aw_true_cost) {
+  const std::filesystem::path dir = root / "configs" / "methods";
+  auto load = [&](const std::string& label, const char* file,
+                  const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
+    MethodCase c;
+    c.label = label;
+    c.config = load_method_config((dir / file).string(), overrides);
+    c.observed_true_cost = c.config.observes_true_cost ? fp_aw_true_cost : "";
+    return c;
+  };
+  return {load("FP-AW (exact)", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "exact"}}),
+          load("FP-AW (ipopt)", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "ipopt"}}),
+          load("FP", "fp.yaml"), load("FS", "fs.yaml"), load("AF", "af.yaml")};
+}
+
+double trial_steps_per_second(const Scene& scene, const MethodCase& method,
+                              const TrialSettings& settings, int steps, std::uint64_t seed) {
+  TrialRequest request;
+  request.steps = steps;
+  request.seed = seed;
+  request.observed_true_cost = method.observed_true_cost;
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json record = run_trial(scene, method.config, settings, request);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (record.value("status", std::string()) != "ok")
+    throw std::runtime_error("benchmark trial of " + method.label + " failed: " +
+                             record.value("reason", std::string("no reason given")));
+  return wall_s > 0.0 ? steps / wall_s : 0.0;
+}
+
+}  // namespace formbench

@@ -1,0 +1,68 @@
+#pragma once
+// Running the built formbench CLI from a test: as a child process with its stdout and stderr
+// captured in files (no pipes, so a chatty child can never block), optionally in the background
+// so a test can signal it part way through a run.
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace formbench::cli_test {
+
+/// How a child ended and what it printed.
+struct CliResult {
+  int exit_code = -1;     ///< exit status when the child exited normally, else -1
+  int signal = 0;         ///< the signal that ended it, 0 when it exited normally
+  std::string out, err;   ///< everything written to stdout and stderr
+  std::string command;    ///< the command line, for failure messages
+};
+
+/// A started child process. Destruction kills (SIGKILL) and reaps a child still running.
+class CliProcess {
+ public:
+  /// Start FORMBENCH_BINARY with `args` in folder `cwd` ("" = the test's folder); output goes to
+  /// files in `capture_dir`.
+  CliProcess(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
+             const std::filesystem::path& cwd = {});
+  CliProcess(const CliProcess&) = delete;
+  CliProcess& operator=(const CliProcess&) = delete;
+  ~CliProcess();
+
+  void send(int signal_number) const;
+  /// True while the child has not exited (reaps it when it has).
+  bool running();
+  /// Wait for the child to end (killing it with SIGKILL after `timeout`) and collect its output.
+  CliResult wait(std::chrono::milliseconds timeout = std::chrono::seconds(60));
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+  std::filesystem::path out_file_, err_file_;
+  std::string command_;
+};
+
+/// Run FORMBENCH_BINARY with `args` to completion.
+CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+
+/// A fresh, empty folder private to this test process: <tmp>/formbench-cli-<pid>/<name>.
+std::filesystem::path scratch_dir(const std::string& name);
+
+/// The source tree and the test inputs under it.
+std::filesystem::path source_dir();
+
+/// The whole content of a file ("" when it cannot be read).
+std::string slurp(const std::filesystem::path& file);
+
+/// Every regular file under `folder` (relative path -> content), for before/after comparisons.
+std::vector<std::pair<std::string, std::string>> snapshot(const std::filesystem::path& folder);
+
+/// Number of finished run records (runs/*.json, temp files excluded) in an output folder.
+int finished_records(const std::filesystem::path& output_folder);
+
+/// "cmd: ...\nexit: ...\nstderr: ..." for INFO() when a check fails.
+std::string describe(const CliResult& r);
+
+}  // namespace formbench::cli_test
