@@ -48,7 +48,8 @@ std::vector<CsvRow> read_tables_csv(const fs::path& file) {
 }
 
 std::vector<std::string> faults_run(const fs::path& out) {
-  return {"run", (source_dir() / "tests/cli/faults/faults.yaml").string(), "-j", "2", "-q",
+  // --jobs 1: two concurrent Ipopt solves crash the process (see the known-gap case below).
+  return {"run", (source_dir() / "tests/cli/faults/faults.yaml").string(), "-j", "1", "-q",
           "--set", "steps=100", "--set", "trials=" + std::to_string(kTrials),
           "--set", "output=" + out.string()};
 }
@@ -130,4 +131,19 @@ TEST_CASE("formbench trial reports an injected fault as status failed, exit 1", 
   const auto summary = nlohmann::json::parse(r.out);
   CHECK(summary.at("status") == "failed");
   CHECK(summary.at("reason") == "fault injection: exception thrown at step 50");
+}
+
+TEST_CASE("two jobs solving Ipopt weight fits at once finish ok", "[cli][faults][known-gap][!mayfail]") {
+  // Known gap (lib/solvers/src/ipopt_qp.cpp): Debian's Ipopt uses sequential MUMPS, which is
+  // not thread-safe; two workers in solve_qp_ipopt at once crash the process (SIGSEGV in
+  // dmumps, or MUMPS' "MPI_ABORT" that exits 0 with no results, or a Fortran runtime error
+  // that exits 2). Ipopt calls need one process-wide mutex.
+  const fs::path out = scratch_dir("concurrent-ipopt") / "out";
+  const CliResult r = run_cli({"run", (source_dir() / "tests/cli/faults/concurrent_ipopt.yaml").string(),
+                               "-j", "2", "-q", "--out", out.string()});
+  INFO(describe(r));
+  CHECK(r.signal == 0);
+  CHECK(r.exit_code == 0);
+  CHECK(finished_records(out) == 4);
+  CHECK(fs::is_regular_file(out / "tables.csv"));
 }

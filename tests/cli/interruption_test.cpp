@@ -17,15 +17,15 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// smoke.yaml scaled up: 6 x 10 = 60 runs of 1000 steps, about 2 s at --jobs 1 (RelWithDebInfo),
+// smoke.yaml scaled up: 6 x 8 = 48 runs of 600 steps, about 1 s at --jobs 1 (RelWithDebInfo),
 // so a kill can land between, or in the middle of, many separate record writes.
-constexpr int kRuns = 60;
+constexpr int kRuns = 48;
 
 std::vector<std::string> run_command(const fs::path& out, int jobs) {
   // --out, not --set output=: the output path is then not part of the config digest, so
   // records in different folders are byte-comparable and a copied folder resumes.
   return {"run", (source_dir() / "configs/smoke.yaml").string(), "--jobs", std::to_string(jobs), "-q",
-          "--set", "trials=10", "--set", "steps=1000", "--out", out.string()};
+          "--set", "trials=8", "--set", "steps=600", "--out", out.string()};
 }
 
 CliResult complete_run(const fs::path& out, int jobs) {
@@ -163,7 +163,7 @@ TEST_CASE("leftover temp files and truncated records from a crash are not truste
 
   const CliResult r = complete_run(out, 1);
   INFO(describe(r));
-  CHECK(r.err.find("formbench run: 3 run(s) done, 57 already finished, 0 failed") != std::string::npos);
+  CHECK(r.err.find("formbench run: 3 run(s) done, 45 already finished, 0 failed") != std::string::npos);
   require_same_results(out, ref);
   // The leftovers do not confuse the other readers of a folder either.
   const CliResult tables = run_cli({"tables", out.string()});

@@ -1,7 +1,7 @@
 // Basis functions, eqs. (surr_proximity_cost) .. (surr_collision_avoidance_cost): every
 // registered function's analytic gradient against (fourth-order) central finite differences on
-// hundreds of random and near-degenerate configurations, hand-computed values, the neighbour cutoff, the
-// registry, and no allocation per call.
+// hundreds of random and near-degenerate configurations, hand-computed values, the neighbour
+// cutoff, the registry, and no allocation per call.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>

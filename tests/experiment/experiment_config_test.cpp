@@ -68,7 +68,7 @@ TEST_CASE("the paper config loads and enumerates its unique runs", "[experiment]
   CHECK(again.digest != e.digest);
 }
 
-TEST_CASE("--set overrides experiment and method values", "[experiment]") {
+TEST_CASE("overrides given with --set change experiment and method values", "[experiment]") {
   const auto f = write("ok.yaml", experiment_text());
   const Experiment e = load_experiment(f, {"trials=3", "methods.FP-AW.planner.adam.iterations=7",
                                            "methods.FS.box.half_length_m=0.3"});

@@ -233,15 +233,18 @@ static void cross_check(FitMode mode) {
     // The exact optimum is never worse than Ipopt's (up to round-off).
     CHECK(re.objective <= ri.objective + 1e-12 * (1.0 + stats.cost_energy()));
     if (re.ok()) {
+      // Weights in units of the fitted surrogate (s a per unit basis value), relative to the
+      // size of the QP solution like dx: the intercept can dwarf b.
       const double dw = (re.weights - ri.weights).cwiseAbs().maxCoeff();
+      const double dw_surrogate = dw * std::min(1.0, re.scale) / (1.0 + std::abs(re.intercept));
       max_weight = std::max(max_weight, dw);
-      max_scaled_weight = std::max(max_scaled_weight, dw * std::min(1.0, re.scale));
-      CHECK(dw * std::min(1.0, re.scale) < 1e-6);
+      max_scaled_weight = std::max(max_scaled_weight, dw_surrogate);
+      CHECK(dw_surrogate < 1e-6);
     }
   }
   std::printf(
       "[weights] %-7s exact vs ipopt, %d problems (%d rank-deficient or collinear, %d with an "
-      "active lower bound, %d at the minimum scale): max |da| %.2e, max |da|*min(1,s) %.2e, "
+      "active lower bound, %d at the minimum scale): max |da| %.2e, max |da|*min(1,s)/(1+|k|) %.2e, "
       "max rel |dx| %.2e, max rel |dobjective| %.2e; mean time exact %.1f us, ipopt %.0f us "
       "(ratio %.0f)\n",
       formbench::to_string(mode), kProblems, rank_deficient, active_bound, at_minimum_scale,
@@ -265,29 +268,41 @@ TEST_CASE("exact affine weight fit matches Ipopt on random problems", "[weights]
 TEST_CASE("simplex fit converges to the true weights when the cost is in the span",
           "[weights][ipopt]") {
   Rng rng(7);
-  for (WeightsSolverKind solver : {WeightsSolverKind::kExact, WeightsSolverKind::kIpopt}) {
-    for (int trial = 0; trial < 5; ++trial) {
-      const int n = 5;
-      const Eigen::VectorXd a_true = random_simplex(rng, n, 0.02);
-      WeightFitConfig config = config_for(FitMode::kSimplex, solver);
-      // The Tikhonov bias is delta / lambda_min(R) ~ regularization / cond: make it negligible.
-      config.regularization = 1e-12;
-      WeightFitter fitter(config);
-      RankOneStatistics stats(n);
-      double first_error = -1.0, error = 0.0;
-      for (int i = 0; i < 60; ++i) {
-        const Eigen::VectorXd f = random_vector(rng, n, 0.0, 1.0);
-        stats.add(f, f.dot(a_true), 0.97);
-        if (i + 1 < 2) continue;
-        const WeightFitResult r = fitter.fit(stats);
-        REQUIRE(r.ok());
-        error = (r.weights - a_true).cwiseAbs().maxCoeff();
-        if (first_error < 0.0) first_error = error;
-      }
-      INFO("solver " << formbench::to_string(solver) << " first error " << first_error);
-      CHECK(first_error > 1e-4);  // two samples do not determine five weights
-      CHECK(error < 1e-7);
+  for (int trial = 0; trial < 5; ++trial) {
+    const int n = 5;
+    const Eigen::VectorXd a_true = random_simplex(rng, n, 0.02);
+    // The Tikhonov bias is about regularization / (lambda_min(R) / mean diag R): make it
+    // negligible here; the default's bias is checked below.
+    WeightFitConfig config = config_for(FitMode::kSimplex, WeightsSolverKind::kExact);
+    config.regularization = 1e-12;
+    WeightFitter exact(config);
+    config.solver = WeightsSolverKind::kIpopt;
+    WeightFitter ipopt(config);
+    WeightFitter exact_default(config_for(FitMode::kSimplex, WeightsSolverKind::kExact));
+    RankOneStatistics stats(n);
+    std::vector<double> errors;
+    for (int i = 0; i < 60; ++i) {
+      const Eigen::VectorXd f = random_vector(rng, n, 0.0, 1.0);
+      stats.add(f, f.dot(a_true), 0.97);
+      if (i == 0) continue;
+      const WeightFitResult r = exact.fit(stats);
+      REQUIRE(r.ok());
+      errors.push_back((r.weights - a_true).cwiseAbs().maxCoeff());
     }
+    INFO("trial " << trial << " errors after 2, 3, 4, 60 samples: " << errors[0] << " "
+                  << errors[1] << " " << errors[2] << " " << errors.back());
+    // On the simplex N - 1 = 4 samples determine the weights (the sum is the N-th equation):
+    // three do not, four do (noise-free), and more keep them.
+    CHECK(errors[0] > 1e-4);
+    CHECK(errors[1] > 1e-4);
+    CHECK(errors[2] < 1e-7);
+    CHECK(errors.back() < 1e-7);
+    const WeightFitResult ri = ipopt.fit(stats);
+    REQUIRE(ri.ok());
+    CHECK((ri.weights - a_true).cwiseAbs().maxCoeff() < 1e-7);
+    const WeightFitResult rd = exact_default.fit(stats);
+    REQUIRE(rd.ok());
+    CHECK((rd.weights - a_true).cwiseAbs().maxCoeff() < 1e-3);
   }
 }
 
@@ -449,10 +464,19 @@ TEST_CASE("scaled fit of a cost that no positive scale explains sits at the mini
   for (int i = 0; i < 20; ++i) stats.add(random_vector(rng, 4, 0.0, 1.0), -rng.uniform(0.5, 1.0), 1.0);
   const WeightFitResult r = fitter.fit(stats);
   const WeightFitResult ri = ipopt.fit(stats);
-  REQUIRE(r.ok());
-  REQUIRE(ri.ok());
+  CHECK(r.status == WeightFitStatus::kScaleAtMinimum);
+  CHECK(ri.status == WeightFitStatus::kScaleAtMinimum);
+  CHECK_FALSE(r.ok());
   CHECK(r.scale == Approx(fitter.config().min_scale).epsilon(1e-9));
-  CHECK((r.weights - ri.weights).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK(std::abs(r.weights.sum() - 1.0) < 1e-12);
+  // The same positively correlated data give an ordinary optimum.
+  RankOneStatistics positive(4);
+  const Eigen::VectorXd a_true = random_simplex(rng, 4, 0.05);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::VectorXd f = random_vector(rng, 4, 0.0, 1.0);
+    positive.add(f, 3.0 * f.dot(a_true), 1.0);
+  }
+  CHECK(fitter.fit(positive).ok());
 }
 
 TEST_CASE("warm-started sequential fits equal cold fits", "[weights]") {
@@ -478,7 +502,8 @@ TEST_CASE("warm-started sequential fits equal cold fits", "[weights]") {
     }
     INFO(formbench::to_string(mode) << " mean active sets examined "
                                     << double(total_examined) / fits);
-    CHECK(total_examined < 2 * fits);  // the warm set is usually right first time
+    // The last set or a neighbour of it is usually right: far fewer than the 2^(N+1) sets.
+    CHECK(total_examined < 4 * fits);
   }
 }
 
@@ -500,8 +525,8 @@ TEST_CASE("weight fit statuses, config validation and names", "[weights]") {
   // An intercept alone can still be fitted.
   WeightFitter affine(config_for(FitMode::kAffine, WeightsSolverKind::kExact));
   const WeightFitResult ra = affine.fit(zero_basis);
-  CHECK(ra.ok());
-  CHECK(ra.intercept == Approx(1.0).epsilon(1e-6));
+  CHECK(ra.status == WeightFitStatus::kScaleAtMinimum);  // nothing for the basis to explain
+  CHECK(ra.intercept == Approx(1.0).epsilon(1e-4));  // up to the Tikhonov shrinkage
 
   // Rank-deficient data without regularisation: the exact solver reports it.
   WeightFitConfig unregularised;

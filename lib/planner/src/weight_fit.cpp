@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -98,18 +99,13 @@ struct WeightFitter::ExactSolver {
 
     best_mask_ = -1;
     best_gain_ = 0.0;
-    bool accepted = false;
-    unsigned mask = warm_mask_;
-    if (admissible(mask)) {
-      ++examined;
-      accepted = test(mask);
-    }
-    for (int i = 0; i < kMaskCount && !accepted; ++i) {
-      mask = order_[i];
-      if (mask == warm_mask_ || !admissible(mask)) continue;
-      ++examined;
-      accepted = test(mask);
-    }
+    tried_.reset();
+    // The last optimal set, then its neighbours (one constraint added or dropped: the usual
+    // change between consecutive fits), then every set, fewest active constraints first.
+    bool accepted = try_mask(warm_mask_, examined);
+    for (int j = 0; j < mi_ && !accepted; ++j) accepted = try_mask(warm_mask_ ^ (1u << j), examined);
+    for (int i = 0; i < kMaskCount && !accepted; ++i) accepted = try_mask(order_[i], examined);
+    unsigned mask = accepted ? accepted_mask_ : 0u;
     Outcome outcome = Outcome::kOptimal;
     if (!accepted) {
       // Every set was examined: the least objective over feasible candidates is the optimum
@@ -129,6 +125,16 @@ struct WeightFitter::ExactSolver {
  private:
   bool admissible(unsigned mask) const {
     return (mask >> mi_) == 0 && me_ + std::popcount(mask) <= n_;
+  }
+
+  // test() each admissible set once; remembers the accepted one.
+  bool try_mask(unsigned mask, int& examined) {
+    if (!admissible(mask) || tried_[mask]) return false;
+    tried_[mask] = true;
+    ++examined;
+    if (!test(mask)) return false;
+    accepted_mask_ = mask;
+    return true;
   }
 
   // Solve the equality-constrained problem on `mask`; true when its point is a KKT point.
@@ -204,6 +210,8 @@ struct WeightFitter::ExactSolver {
   std::array<std::uint16_t, kMaskCount> order_{};
   int shape_ = -1;
   unsigned warm_mask_ = 0;
+  unsigned accepted_mask_ = 0;
+  std::bitset<kMaskCount> tried_;
   int n_ = 0, me_ = 0, mi_ = 0, k_ = 0;
   int best_mask_ = -1;
   double best_gain_ = 0.0;

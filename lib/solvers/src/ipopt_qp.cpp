@@ -131,7 +131,9 @@ IpoptOptions default_ipopt_options() {
   return {{"print_level", 0},           {"sb", std::string("yes")},
           {"tol", 1e-10},               {"max_iter", 200},
           {"hessian_constant", std::string("yes")}, {"jac_c_constant", std::string("yes")},
-          {"jac_d_constant", std::string("yes")},   {"mu_strategy", std::string("adaptive")}};
+          {"jac_d_constant", std::string("yes")},   {"mu_strategy", std::string("adaptive")},
+          // Ipopt relaxes bounds by 1e-8 by default, which moves degenerate QP optima by ~1e-5.
+          {"bound_relax_factor", 0.0}};
 }
 
 QpResult solve_qp_ipopt(const DenseQp& qp, const IpoptOptions& options, const Eigen::VectorXd& x0) {
