@@ -33,7 +33,12 @@ void register_bench_command(CLI::App& app, Action& action) {
       } catch (const std::invalid_argument& e) {
         throw InputError({}, "--only", e.what());
       }
-      const nlohmann::json results = run_benchmarks(o, std::cerr);
+      nlohmann::json results = run_benchmarks(o, std::cerr);
+      std::string command = "formbench bench";
+      if (quick) command += " --quick";
+      if (repeats > 0) command += " --repeats " + std::to_string(repeats);
+      for (const std::string& s : only) command += " --only " + s;
+      results["command"] = command;
       std::cout << format_bench_report(results);
       if (!json_file.empty()) write_file_atomically(json_file, results.dump(2) + "\n");
       const bool diverged = results.contains("experiment") && !results["experiment"]["identical_outputs"].get<bool>();

@@ -124,7 +124,7 @@ TEST_CASE("every bad input of tests/bad_inputs/cases.txt exits 2 with one locate
   run_manifest(kCorpus / "cases.txt");
 }
 
-TEST_CASE("the corpus is complete: at least 40 cases, every file used, the valid bases load",
+TEST_CASE("the corpus is complete: at least 40 cases and every file used and the valid bases load",
           "[cli][bad-input]") {
   const auto cases = read_cases(kCorpus / "cases.txt");
   const auto gaps = read_cases(kCorpus / "known_gaps.txt");
@@ -157,7 +157,7 @@ TEST_CASE("known gaps of bad-input handling (tests/bad_inputs/known_gaps.txt)",
   run_manifest(kCorpus / "known_gaps.txt");
 }
 
-TEST_CASE("generated bad inputs: a huge file, deep nesting, binary junk", "[cli][bad-input]") {
+TEST_CASE("generated bad inputs: a huge file and deep nesting and binary junk", "[cli][bad-input]") {
   const fs::path dir = scratch_dir("generated");
   const std::string base = slurp(kCorpus / "env/valid_base.yaml");
   REQUIRE(!base.empty());

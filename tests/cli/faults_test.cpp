@@ -56,7 +56,7 @@ std::vector<std::string> faults_run(const fs::path& out) {
 
 }  // namespace
 
-TEST_CASE("injected faults fail their runs with the reason; the rest finish ok", "[cli][faults]") {
+TEST_CASE("injected faults fail their runs with the reason and the rest finish ok", "[cli][faults]") {
   const fs::path out = scratch_dir("faults") / "out";
   const CliResult r = run_cli(faults_run(out));
   INFO(describe(r));
@@ -122,7 +122,7 @@ TEST_CASE("injected faults fail their runs with the reason; the rest finish ok",
   CHECK(slurp(out / "tables.csv") == tables);
 }
 
-TEST_CASE("formbench trial reports an injected fault as status failed, exit 1", "[cli][faults]") {
+TEST_CASE("formbench trial reports an injected fault as status failed and exit 1", "[cli][faults]") {
   const CliResult r = run_cli({"trial", "--env", (source_dir() / "environments/env1.yaml").string(),
                                "--method", (source_dir() / "tests/cli/faults/af-throw.yaml").string(),
                                "--steps", "100"});

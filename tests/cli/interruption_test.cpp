@@ -98,7 +98,7 @@ bool wait_for(const KillPoint& k, CliProcess& p, const fs::path& out) {
 
 }  // namespace
 
-TEST_CASE("SIGKILL at any moment, then a rerun, gives the uninterrupted results", "[cli][interrupt]") {
+TEST_CASE("SIGKILL at any moment then a rerun gives the uninterrupted results", "[cli][interrupt]") {
   const fs::path root = scratch_dir("sigkill");
   const fs::path ref = root / "reference", out = root / "killed";
   complete_run(ref, 2);
@@ -172,7 +172,7 @@ TEST_CASE("leftover temp files and truncated records from a crash are not truste
   CHECK(slurp(out / "tables.csv") == slurp(ref / "tables.csv"));
 }
 
-TEST_CASE("a record that parses but is incomplete is redone, not trusted",
+TEST_CASE("a record that parses but is incomplete is redone and not trusted",
           "[cli][interrupt][known-gap][!mayfail]") {
   // Known gap (lib/experiment/src/output_folder.cpp): a record is trusted when it parses and its
   // config_digest matches; one missing 'means' or 'id' then makes the run exit 3 (internal
@@ -192,7 +192,7 @@ TEST_CASE("a record that parses but is incomplete is redone, not trusted",
   if (r.exit_code == 0) require_same_results(out, ref);
 }
 
-TEST_CASE("SIGINT stops after the runs in flight, exits 130, and the rerun completes", "[cli][interrupt]") {
+TEST_CASE("SIGINT stops after the runs in flight and exits 130 and the rerun completes", "[cli][interrupt]") {
   const fs::path root = scratch_dir("sigint");
   const fs::path ref = root / "reference", out = root / "interrupted";
   complete_run(ref, 2);

@@ -51,7 +51,7 @@ fs::path small_run(const fs::path& root) {
 
 }  // namespace
 
-TEST_CASE("scene, method and experiment names with '/' or '..' are rejected", "[cli][output-safety]") {
+TEST_CASE("scene and method and experiment names with '/' or '..' are rejected", "[cli][output-safety]") {
   const fs::path dir = scratch_dir("unsafe-names");
   const std::string scene = slurp(source_dir() / "environments/env1.yaml");
   const std::string method = slurp(source_dir() / "configs/methods/fs.yaml");
@@ -84,7 +84,7 @@ TEST_CASE("scene, method and experiment names with '/' or '..' are rejected", "[
   CHECK(all_files(dir) == std::set<std::string>{"scene.yaml", "method.yaml", "experiment.yaml"});
 }
 
-TEST_CASE("a run writes only inside its output folder, one file per run id", "[cli][output-safety]") {
+TEST_CASE("a run writes only inside its output folder with one file per run id", "[cli][output-safety]") {
   const fs::path root = scratch_dir("ids-inside");
   const fs::path out = small_run(root);
   const auto manifest = nlohmann::json::parse(slurp(out / "manifest.json"));

@@ -57,7 +57,7 @@ class TextTable {
 std::string format_bench_report(const nlohmann::json& r) {
   std::ostringstream out;
   const auto& m = r["machine"];
-  const int repeats = r["options"]["repeats"].get<int>();
+  const int repeats = r["plan"]["repeats"].get<int>();
   out << "formbench bench: median [min - max] of " << repeats << " repeats\n";
   out << "machine: " << m["cpu_model"].get<std::string>() << ", " << m["logical_cores"].get<int>()
       << " logical cores, " << m["compiler"].get<std::string>() << ", " << m["build_type"].get<std::string>()

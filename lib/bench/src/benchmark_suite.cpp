@@ -53,11 +53,27 @@ BenchPlan make_bench_plan(const BenchOptions& o) {
     p.plan_calls = 50;
     p.exact_fit_calls = 500;
     p.ipopt_fit_calls = 10;
+    p.allocation_measured_steps = 500;
     p.experiment_config = "configs/smoke.yaml";
   }
   if (o.repeats > 0) p.repeats = o.repeats;
   p.sections = o.sections.empty() ? known_bench_sections() : o.sections;
   return p;
+}
+
+nlohmann::json to_json(const BenchPlan& p) {
+  return {{"repeats", p.repeats},
+          {"trial_steps", p.trial_steps},
+          {"allocation_warmup_steps", p.allocation_warmup_steps},
+          {"allocation_measured_steps", p.allocation_measured_steps},
+          {"certificate_robots", p.certificate_robots},
+          {"certificate_calls", p.certificate_calls},
+          {"plan_calls", p.plan_calls},
+          {"fit_samples", p.fit_samples},
+          {"exact_fit_calls", p.exact_fit_calls},
+          {"ipopt_fit_calls", p.ipopt_fit_calls},
+          {"experiment_config", p.experiment_config.string()},
+          {"sections", p.sections}};
 }
 
 fs::path find_repository_root(const fs::path& start) {
@@ -129,8 +145,8 @@ nlohmann::json bench_allocations(const BenchPlan& p, const Scene& scene, const s
                         {"measured_steps", p.allocation_measured_steps},
                         {"cases", nlohmann::json::array()}};
   if (!allocation_counter_linked()) {
-    out["note"] = "the counting allocator is not linked into this binary: configure with "
-                  "-DFORMBENCH_BENCH_COUNT_ALLOCATIONS=ON (scripts/bench does) or run tests/bench/bench_alloc_test";
+    out["note"] = "counting allocator not linked: build with -DFORMBENCH_BENCH_COUNT_ALLOCATIONS=ON "
+                  "(scripts/bench does) or run bench_alloc_test";
     progress << "bench: allocations: not measured (" << out["note"].get<std::string>() << ")\n";
     return out;
   }
@@ -280,11 +296,8 @@ nlohmann::json run_benchmarks(const BenchOptions& options, std::ostream& progres
   nlohmann::json results;
   results["schema"] = "formbench.bench/1";
   results["machine"] = to_json(machine_info());
-  results["options"] = {{"quick", options.quick},
-                        {"repeats", p.repeats},
-                        {"seed", options.seed},
-                        {"root", root.string()},
-                        {"sections", p.sections}};
+  results["options"] = {{"quick", options.quick}, {"seed", options.seed}, {"root", root.string()}};
+  results["plan"] = to_json(p);
   if (wants(p, "methods")) results["methods"] = bench_methods(p, scene, cases, settings, options.seed, progress);
   if (wants(p, "allocations"))
     results["allocations"] = bench_allocations(p, scene, cases, settings, options.seed, progress);

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <bitset>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -52,9 +53,11 @@ bool cholesky_is_sound(const Eigen::LLT<MatVV>& llt, double max_diagonal) {
 //   x_u = -H^{-1} f,  M = C H^{-1} C^T (C = [A; G]),  M_SS nu = C_S x_u - d_S,
 //   x = x_u - H^{-1} C_S^T nu.
 // The first set whose point is feasible with non-negative inequality multipliers satisfies
-// the KKT conditions, so (H positive definite) it is the unique optimum. The last optimal set
-// is tried first, so a sequence of similar fits usually needs one set. One step of iterative
-// refinement on the KKT system removes most of the Schur complement's round-off.
+// the KKT conditions, so (H positive definite) it is the unique optimum; at most 2^m sets
+// (m <= N + 1), so the method is finite. The last optimal set and its one-constraint
+// neighbours are tried first, so a sequence of similar fits usually needs one to three sets.
+// One step of iterative refinement on the KKT system removes most of the Schur complement's
+// round-off. All storage is fixed-size (kMaxWeightBasis): no allocation per solve.
 struct WeightFitter::ExactSolver {
   enum class Outcome { kOptimal, kOptimalByEnumeration, kNotPositiveDefinite, kNoFeasibleSet };
 
@@ -71,6 +74,7 @@ struct WeightFitter::ExactSolver {
     me_ = static_cast<int>(qp.A_eq.rows());
     mi_ = static_cast<int>(qp.G.rows());
     const int mc = me_ + mi_;
+    assert(n_ <= kMaxVars && me_ <= kMaxEq && mi_ <= kMaxIneq);
     examined = 0;
     if (shape_ != n_ * kMaxRows * kMaxRows + me_ * kMaxRows + mi_) {
       shape_ = n_ * kMaxRows * kMaxRows + me_ * kMaxRows + mi_;

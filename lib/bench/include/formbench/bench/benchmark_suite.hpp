@@ -37,8 +37,8 @@ struct BenchOptions {
 struct BenchPlan {
   int repeats = 5;
   int trial_steps = 3000;          ///< steps of each timed trial and of the FS kernel
-  int allocation_warmup_steps = 200;
-  int allocation_measured_steps = 200;
+  int allocation_warmup_steps = 100;    ///< as tests/bench/step_allocations_test.cpp
+  int allocation_measured_steps = 1500;
   std::vector<int> certificate_robots{5, 10, 20, 50};
   int certificate_calls = 2000;
   int plan_calls = 200;
@@ -49,6 +49,7 @@ struct BenchPlan {
   std::vector<std::string> sections;
 };
 BenchPlan make_bench_plan(const BenchOptions& options);
+nlohmann::json to_json(const BenchPlan& plan);
 
 /// The folder holding environments/env1.yaml and configs/paper.yaml: `start` or one of its
 /// parents, else the source folder formbench was built from. Throws InputError when none has them.

@@ -14,7 +14,9 @@
 // (eq. (expanded_cost_function) with the sign of the linear term corrected). H may be singular
 // (few samples, collinear basis values), so a Tikhonov term delta ||x||^2 is added with
 // delta = regularization * trace(H) / n, which makes the minimiser unique for both solvers.
-// The QP handed to a solver is that objective divided by 2 trace(H)/n (unit mean curvature).
+// The QP handed to a solver is that objective, less the constant y, divided by 2 trace(H)/n
+// (unit mean curvature): minimize 1/2 x^T H' x + f'^T x, H' = (H + delta I) n / trace(H),
+// f' = -g n / trace(H).
 #include <Eigen/Dense>
 #include <memory>
 #include <optional>
