@@ -4,7 +4,7 @@
 # Build dir: build-fuzz. Seeds: environments/, configs/ and tests/bad_inputs/ (each file prefixed
 # with the byte that picks its loader, see tests/fuzz/loaders_fuzz.cpp). The growing corpus is
 # kept in build-fuzz/corpus; crashes, leaks, timeouts and uncaught exceptions are written to
-# build-fuzz/findings/ and make the script exit non-zero. Reproduce one with:
+# build-fuzz/findings/ and make the script exit 1. Reproduce one with:
 #   build-fuzz/tests/fuzz/loaders_fuzz build-fuzz/findings/crash-<sha1>
 # Builds and fuzzing run under nice -n 10 (and the shared build lock) so other builds stay usable.
 set -euo pipefail
@@ -43,14 +43,24 @@ printf '\003steps=50\nmethods.FS.controller.gain_per_s=2\ntrials=3\n' >"$seeds/o
 printf '\003methods.FP-AW.planner.adam.iterations=7\ntrue_costs=[protection]\n' >"$seeds/overrides-2"
 echo "fuzz.sh: $(ls "$seeds" | wc -l) seeds, fuzzing for ${seconds} s"
 
+# Each fuzzing process mirrors the repository in a private sandbox under this folder.
+sandbox_parent=/dev/shm
+[[ -d $sandbox_parent && -w $sandbox_parent ]] || sandbox_parent="${TMPDIR:-/tmp}"
+FORMBENCH_FUZZ_SANDBOX="$(mktemp -d "$sandbox_parent/formbench-fuzz.XXXXXX")"
+export FORMBENCH_FUZZ_SANDBOX
+trap 'rm -rf "$FORMBENCH_FUZZ_SANDBOX"' EXIT
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-status=0
-nice -n 10 "$fuzzer" "$build/corpus" "$seeds" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/findings/" "$@" || status=$?
-if ((status != 0)); then
-  echo "fuzz.sh: FINDING (exit $status): see $build/findings/" >&2
-  ls -1 "$build/findings" >&2
+# Fork mode: a finding is written to findings/ and fuzzing goes on for the whole time, so one
+# known bug does not hide the next.
+findings_before=$(ls "$build/findings" | wc -l)
+nice -n 10 "$fuzzer" "$build/corpus" "$seeds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  -artifact_prefix="$build/findings/" "$@" || true
+new_findings=$(( $(ls "$build/findings" | wc -l) - findings_before ))
+if ((new_findings > 0)); then
+  echo "fuzz.sh: FINDINGS: $new_findings new file(s) in $build/findings/ (newest first):" >&2
+  ls -1t "$build/findings" | head -n "$new_findings" >&2
   exit 1
 fi
 echo "fuzz.sh: no finding in ${seconds} s; corpus: $(ls "$build/corpus" | wc -l) inputs in $build/corpus"

@@ -42,5 +42,7 @@ if(FORMBENCH_BENCH_COUNT_ALLOCATIONS)
   endif()
   # Object files on the consumer's link line are always linked whole (an archive member
   # defining malloc would only be pulled in by chance).
+  # $<TARGET_OBJECTS> on a link line carries no build order, hence the explicit dependency.
   target_link_libraries(formbench_bench INTERFACE $<TARGET_OBJECTS:formbench_allocation_hooks>)
+  add_dependencies(formbench_bench formbench_allocation_hooks)
 endif()

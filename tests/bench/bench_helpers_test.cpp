@@ -74,6 +74,15 @@ TEST_CASE("the peak resident size grows with touched memory and can be reset", "
   CHECK(peak_rss_bytes() < before + kBytes / 2);
 }
 
+TEST_CASE("process CPU time grows with work done", "[bench]") {
+  const double before = process_cpu_seconds();
+  volatile double sink = 0.0;
+  for (int i = 0; i < 20000000; ++i) sink = sink + 1e-9 * i;
+  const double after = process_cpu_seconds();
+  CHECK(after > before);
+  CHECK(after - before < 10.0);
+}
+
 TEST_CASE("the certificate sequence starts apart and keeps the certified robots apart", "[bench]") {
   const Scene scene = load_scene(fs::path(FORMBENCH_SOURCE_DIR) / "environments/env1.yaml");
   for (int robots : {5, 20, 50}) {

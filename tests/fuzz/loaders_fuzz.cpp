@@ -34,8 +34,11 @@ struct Sandbox {
   fs::path input;  ///< where each input is written: <root>/configs/input.yaml
 };
 
+/// FORMBENCH_FUZZ_SANDBOX (scripts/fuzz.sh sets it and removes it afterwards, also after a
+/// crash), else tmpfs so that no input is written to disk.
 fs::path sandbox_base() {
-  if (fs::is_directory("/dev/shm")) return "/dev/shm";  // tmpfs: no disk writes per input
+  if (const char* dir = std::getenv("FORMBENCH_FUZZ_SANDBOX"); dir && *dir) return dir;
+  if (fs::is_directory("/dev/shm")) return "/dev/shm";
   return fs::temp_directory_path();
 }
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -186,14 +187,24 @@ TEST_CASE("rank-one statistics equal the explicit weighted sums over stored samp
   CHECK_THROWS_AS(RankOneStatistics(0), std::invalid_argument);
 }
 
-// Exact vs Ipopt on 1000 random problems of one fit mode. Weights are compared as
-// |da| * min(1, s): a = b / s, so for a small scale s the weights inherit the solvers' error
-// on b amplified by 1 / s; the QP variables x = (b, k) and the objective are compared directly.
-static void cross_check(FitMode mode) {
+namespace {
+
+// Problems per fit mode in the cross-check: 1000, or FORMBENCH_WEIGHT_CROSS_CHECK_PROBLEMS
+// (Ipopt takes ~10 ms per solve here, so 3 x 1000 solves cost ~30 s of CPU).
+int cross_check_problems() {
+  const char* text = std::getenv("FORMBENCH_WEIGHT_CROSS_CHECK_PROBLEMS");
+  return text != nullptr && std::atoi(text) > 0 ? std::atoi(text) : 1000;
+}
+
+// Exact vs Ipopt on random problems of one fit mode. The QP variables x = (b, k) and the
+// objective are compared directly; the weights as |da| * min(1, s) / (1 + |k|), because
+// a = b / s inherits the solvers' error on b amplified by 1 / s, and the intercept k can
+// dominate the size of the solution (and so Ipopt's absolute error on b).
+void cross_check(FitMode mode) {
   WeightFitter exact(config_for(mode, WeightsSolverKind::kExact));
   WeightFitter ipopt(config_for(mode, WeightsSolverKind::kIpopt));
   Rng rng(formbench::derive_seed(2024, {"weight-fit-cross-check", formbench::to_string(mode)}));
-  const int kProblems = 1000;
+  const int kProblems = cross_check_problems();
   double max_weight = 0.0, max_scaled_weight = 0.0, max_x = 0.0, max_objective = 0.0;
   int active_bound = 0, at_minimum_scale = 0, rank_deficient = 0;
   double exact_s = 0.0, ipopt_s = 0.0;
@@ -252,6 +263,8 @@ static void cross_check(FitMode mode) {
       1e6 * ipopt_s / kProblems, ipopt_s / exact_s);
   CHECK(active_bound > kProblems / 10);
 }
+
+}  // namespace
 
 TEST_CASE("exact simplex weight fit matches Ipopt on random problems", "[weights][ipopt]") {
   cross_check(FitMode::kSimplex);

@@ -116,7 +116,9 @@ std::string format_bench_report(const nlohmann::json& r) {
     t.add({"weight fit, ipopt", spread(s["ipopt_fit_us"], 1)});
     t.add({"ipopt / exact (ratio)", spread(s["ipopt_over_exact"], 0)});
     out << t.str();
-    out << "  largest weight difference exact vs ipopt: " << s["max_weight_difference"].get<double>() << "\n";
+    out << "  largest weight difference exact vs ipopt: " << s["max_weight_difference"].get<double>()
+        << "; Ipopt iterations per fit: " << s["ipopt_iterations"].get<int>()
+        << ", active sets examined by the exact solver: " << s["exact_active_sets_examined"].get<int>() << "\n";
   }
 
   if (r.contains("experiment")) {
@@ -127,6 +129,9 @@ std::string format_bench_report(const nlohmann::json& r) {
     t.add({"--jobs 1 wall s", spread(s["jobs1_s"], 2)});
     t.add({"--jobs 2 wall s", spread(s["jobs2_s"], 2)});
     t.add({"speed-up", spread(s["speedup"], 2)});
+    t.add({"cores used --jobs 1 / 2 (CPU s / wall s)",
+           fixed(s["cores_used_jobs1"]["median"].get<double>(), 2) + " / " +
+               fixed(s["cores_used_jobs2"]["median"].get<double>(), 2)});
     t.add({"identical outputs", s["identical_outputs"].get<bool>() ? "yes" : "NO: " + s.value("first_difference", std::string())});
     t.add({"peak RSS --jobs 1 / 2 MB", fixed(s["peak_rss_mb_jobs1"].get<double>(), 1) + " / " +
                                           fixed(s["peak_rss_mb_jobs2"].get<double>(), 1)});

@@ -234,14 +234,16 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
           {"ipopt_over_exact", to_json(q)},
           {"max_weight_difference", weight_gap},
           {"exact_objective", exact.result.objective},
-          {"ipopt_objective", ipopt.result.objective}};
+          {"ipopt_objective", ipopt.result.objective},
+          {"exact_active_sets_examined", exact.result.iterations},
+          {"ipopt_iterations", ipopt.result.iterations}};
 }
 
 nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::ostream& progress) {
   const fs::path config = root / p.experiment_config;
   const Experiment experiment = load_experiment(config);
   const TemporaryFolder scratch("formbench-bench");
-  std::vector<double> wall1, wall2, speedup;
+  std::vector<double> wall1, wall2, speedup, cores1, cores2;
   std::uint64_t peak1 = 0, peak2 = 0;
   bool phase_peak = true, identical = true, complete = true;
   int runs = 0, failed = 0;
@@ -254,6 +256,8 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
     wall1.push_back(t1.wall_s);
     wall2.push_back(t2.wall_s);
     speedup.push_back(t1.wall_s / t2.wall_s);
+    cores1.push_back(t1.cores_used());
+    cores2.push_back(t2.cores_used());
     peak1 = std::max(peak1, t1.peak_rss_bytes);
     peak2 = std::max(peak2, t2.peak_rss_bytes);
     phase_peak = phase_peak && t1.peak_rss_is_phase_peak && t2.peak_rss_is_phase_peak;
@@ -264,7 +268,8 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
     if (!d.empty() && identical) difference = d;
     identical = identical && d.empty();
     progress << "bench: experiment " << r + 1 << "/" << p.repeats << " " << p.experiment_config.string()
-             << ": --jobs 1 " << fixed(t1.wall_s, 2) << " s, --jobs 2 " << fixed(t2.wall_s, 2) << " s"
+             << ": --jobs 1 " << fixed(t1.wall_s, 2) << " s, --jobs 2 " << fixed(t2.wall_s, 2) << " s on "
+             << fixed(t2.cores_used(), 2) << " cores"
              << (d.empty() ? ", identical outputs" : ", outputs differ in " + d) << "\n";
     fs::remove_all(one);
     fs::remove_all(two);
@@ -276,6 +281,8 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
                         {"jobs1_s", to_json(summarize(wall1))},
                         {"jobs2_s", to_json(summarize(wall2))},
                         {"speedup", to_json(summarize(speedup))},
+                        {"cores_used_jobs1", to_json(summarize(cores1))},
+                        {"cores_used_jobs2", to_json(summarize(cores2))},
                         {"identical_outputs", identical},
                         {"peak_rss_mb_jobs1", static_cast<double>(peak1) / (1024.0 * 1024.0)},
                         {"peak_rss_mb_jobs2", static_cast<double>(peak2) / (1024.0 * 1024.0)},

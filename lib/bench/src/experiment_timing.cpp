@@ -1,6 +1,7 @@
 #include "formbench/bench/experiment_timing.hpp"
 
 #include <stdlib.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +17,13 @@
 namespace formbench {
 namespace fs = std::filesystem;
 
+double process_cpu_seconds() {
+  struct rusage usage {};
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return 0.0;
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 ExperimentTiming time_experiment(const Experiment& experiment, int jobs, const fs::path& folder) {
   if (jobs < 1) throw std::invalid_argument("time_experiment: jobs must be >= 1");
   RunExperimentOptions options;
@@ -24,9 +32,11 @@ ExperimentTiming time_experiment(const Experiment& experiment, int jobs, const f
   ExperimentTiming t;
   t.jobs = jobs;
   t.peak_rss_is_phase_peak = reset_peak_rss();
+  const double cpu_start = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const RunExperimentResult r = run_experiment(experiment, make_run_function(experiment), options);
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  t.cpu_s = process_cpu_seconds() - cpu_start;
   t.peak_rss_bytes = peak_rss_bytes();
   t.runs = r.batch.ran;
   t.failed_runs = r.failed_runs;

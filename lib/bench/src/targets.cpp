@@ -65,7 +65,8 @@ nlohmann::json evaluate_targets(const nlohmann::json& r) {
     const bool identical = e["identical_outputs"].get<bool>();
     jobs["measured"] = format("%.2fx", speedup) + (identical ? ", identical" : ", outputs DIFFER");
     jobs["met"] = speedup >= kTargetJobs2Speedup && identical;
-    jobs["note"] = e["config"].get<std::string>() + "; load average at start " +
+    jobs["note"] = e["config"].get<std::string>() + "; --jobs 2 got " +
+                   format("%.2f cores", e["cores_used_jobs2"]["median"].get<double>()) + ", load average at start " +
                    format("%.2f", r.value("/machine/load_average_1min"_json_pointer, -1.0));
     const double peak = std::max(e["peak_rss_mb_jobs1"].get<double>(), e["peak_rss_mb_jobs2"].get<double>());
     memory["measured"] = format("%.1f MB", peak);
