@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "flag_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/scene/scene_generator.hpp"
@@ -39,8 +40,8 @@ void register_env_commands(CLI::App& app, Action& action) {
 
   auto* gen = env->add_subcommand("generate", "write a seeded paper-style scene");
   static SceneGeneratorOptions opts;
-  static std::string out, description;
-  gen->add_option("--seed", opts.seed, "generator seed")->required();
+  static std::string out, description, seed_text;
+  gen->add_option("--seed", seed_text, "generator seed (a non-negative integer)")->required();
   gen->add_option("--agents", opts.agents, "number of agents")->capture_default_str();
   gen->add_option("--threats", opts.threats, "number of threats")->capture_default_str();
   gen->add_option("--obstacles", opts.obstacles, "number of obstacles")->capture_default_str();
@@ -53,6 +54,7 @@ void register_env_commands(CLI::App& app, Action& action) {
   gen->callback([&action] {
     action = [] {
       SceneGeneratorOptions o = opts;
+      o.seed = parse_unsigned_flag("--seed", seed_text);
       if (o.name == "generated") o.name = std::filesystem::path(out).stem().string();
       if (!is_safe_file_component(o.name))
         throw InputError({}, "--name", "must be a plain name, got '" + o.name + "'");

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "flag_values.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
@@ -17,19 +18,20 @@ namespace formbench::cli {
 void register_trial_command(CLI::App& app, Action& action) {
   auto* trial = app.add_subcommand("trial", "run one trial and print its JSON summary");
   static std::string env, method, true_cost, trace;
-  static std::uint64_t seed = 1;
+  static std::string seed_text = "1";
   static int steps = 3000;
   static std::vector<std::string> sets;
   trial->add_option("--env", env, "scene YAML")->required();
   trial->add_option("--method", method, "method YAML (configs/methods/*.yaml)")->required();
   trial->add_option("--true-cost", true_cost,
                     "the true cost a method like FP-AW observes: protection, obstacle or violation");
-  trial->add_option("--seed", seed, "trial seed")->capture_default_str();
+  trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str();
   trial->add_option("--steps", steps, "simulation steps")->capture_default_str();
   trial->add_option("--trace", trace, "write one CSV row per step to this file");
   trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)");
   trial->callback([&action] {
     action = [] {
+      const std::uint64_t seed = parse_unsigned_flag("--seed", seed_text);
       const Scene scene = load_scene(env);
       std::vector<std::pair<std::string, std::string>> overrides;
       for (const auto& s : sets) overrides.push_back(parse_override(s));

@@ -27,8 +27,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line like every other input error (CLI11's own output is two lines, unprefixed).
+    std::cerr << "formbench: error: " << e.what() << " (see formbench --help)\n";
+    return kExitBadInput;
   }
   try {
     return action ? action() : kExitOk;

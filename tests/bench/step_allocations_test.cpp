@@ -51,16 +51,6 @@ void require_no_step_allocation(const std::string& label) {
   }
 }
 
-/// A method whose owners still have to remove its step allocations: the check asserts what is
-/// measured today, so it fails the day they are gone and must then be flipped to
-/// require_no_step_allocation (the lead's job).
-void known_step_allocations(const std::string& label, const std::string& where) {
-  std::int64_t total = 0;
-  for (const std::string& env : kEnvironments) total += measured_calls(label, env);
-  WARN(label << " still allocates in the step path: " << where);
-  CHECK(total > 0);
-}
-
 }  // namespace
 
 TEST_CASE("the counter sees operator new and Eigen's heap matrices", "[bench][allocation]") {
@@ -93,20 +83,12 @@ TEST_CASE("the step window sees allocations of a real trial", "[bench][allocatio
 
 TEST_CASE("FP does not allocate per step", "[bench][allocation]") { require_no_step_allocation("FP"); }
 
-TEST_CASE("FP-AW (exact weights solver): known step allocations", "[bench][allocation]") {
-  known_step_allocations("FP-AW (exact)",
-                         "the first fit sizes WeightFitter's workspace lazily (weight_fit.cpp: fit, "
-                         "build_weight_fit_qp, fit_exact) and AdaptiveWeights::observe copies "
-                         "solver messages longer than the 15-character small-string buffer");
+TEST_CASE("FP-AW with the exact weights solver does not allocate per step", "[bench][allocation]") {
+  // Its first weight fit can come at any step (the gate decides): the fitter's workspace is
+  // sized at construction, so that fit allocates nothing either.
+  require_no_step_allocation("FP-AW (exact)");
 }
 
-TEST_CASE("FS: known step allocations", "[bench][allocation]") {
-  known_step_allocations("FS",
-                         "ProjectionQpSolver::solve grows active_, u_ and candidates_, and "
-                         "BarrierCertificate::apply grows hint_, whenever a step needs more than "
-                         "any step before (projection_qp.cpp, barrier_certificate.cpp)");
-}
+TEST_CASE("FS does not allocate per step", "[bench][allocation]") { require_no_step_allocation("FS"); }
 
-TEST_CASE("AF: known step allocations", "[bench][allocation]") {
-  known_step_allocations("AF", "the barrier certificate's vectors, as for FS");
-}
+TEST_CASE("AF does not allocate per step", "[bench][allocation]") { require_no_step_allocation("AF"); }

@@ -127,11 +127,9 @@ TEST_CASE("every bad input of tests/bad_inputs/cases.txt exits 2 with one locate
 TEST_CASE("the corpus is complete: at least 40 cases and every file used and the valid bases load",
           "[cli][bad-input]") {
   const auto cases = read_cases(kCorpus / "cases.txt");
-  const auto gaps = read_cases(kCorpus / "known_gaps.txt");
   CHECK(cases.size() >= 40);
   std::set<std::string> used;
-  for (const auto& list : {cases, gaps})
-    for (const auto& c : list) used.insert(c.file);
+  for (const auto& c : cases) used.insert(c.file);
   for (const char* sub : {"env", "method", "experiment"})
     for (const auto& e : fs::directory_iterator(kCorpus / sub)) {
       const std::string rel = std::string(sub) + "/" + e.path().filename().string();
@@ -150,11 +148,6 @@ TEST_CASE("the corpus is complete: at least 40 cases and every file used and the
   INFO(describe(exp));
   CHECK(exp.exit_code == 0);
   CHECK(fs::is_regular_file(out / "tables.csv"));
-}
-
-TEST_CASE("known gaps of bad-input handling (tests/bad_inputs/known_gaps.txt)",
-          "[cli][bad-input][known-gap][!mayfail]") {
-  run_manifest(kCorpus / "known_gaps.txt");
 }
 
 TEST_CASE("generated bad inputs: a huge file and deep nesting and binary junk", "[cli][bad-input]") {

@@ -48,8 +48,7 @@ std::vector<CsvRow> read_tables_csv(const fs::path& file) {
 }
 
 std::vector<std::string> faults_run(const fs::path& out) {
-  // --jobs 1: two concurrent Ipopt solves crash the process (see the known-gap case below).
-  return {"run", (source_dir() / "tests/cli/faults/faults.yaml").string(), "-j", "1", "-q",
+  return {"run", (source_dir() / "tests/cli/faults/faults.yaml").string(), "-j", "2", "-q",
           "--set", "steps=100", "--set", "trials=" + std::to_string(kTrials),
           "--set", "output=" + out.string()};
 }
@@ -133,11 +132,10 @@ TEST_CASE("formbench trial reports an injected fault as status failed and exit 1
   CHECK(summary.at("reason") == "fault injection: exception thrown at step 50");
 }
 
-TEST_CASE("two jobs solving Ipopt weight fits at once finish ok", "[cli][faults][known-gap][!mayfail]") {
-  // Known gap (lib/solvers/src/ipopt_qp.cpp): Debian's Ipopt uses sequential MUMPS, which is
-  // not thread-safe; two workers in solve_qp_ipopt at once crash the process (SIGSEGV in
-  // dmumps, or MUMPS' "MPI_ABORT" that exits 0 with no results, or a Fortran runtime error
-  // that exits 2). Ipopt calls need one process-wide mutex.
+TEST_CASE("two jobs solving Ipopt weight fits at once finish ok", "[cli][faults]") {
+  // Debian's Ipopt uses sequential MUMPS, which is not thread-safe: without the process-wide
+  // lock in solve_qp_ipopt two workers crash the process (SIGSEGV in dmumps, or MUMPS'
+  // "MPI_ABORT" that exits 0 with no results, or a Fortran runtime error that exits 2).
   const fs::path out = scratch_dir("concurrent-ipopt") / "out";
   const CliResult r = run_cli({"run", (source_dir() / "tests/cli/faults/concurrent_ipopt.yaml").string(),
                                "-j", "2", "-q", "--out", out.string()});

@@ -173,10 +173,9 @@ TEST_CASE("leftover temp files and truncated records from a crash are not truste
 }
 
 TEST_CASE("a record that parses but is incomplete is redone and not trusted",
-          "[cli][interrupt][known-gap][!mayfail]") {
-  // Known gap (lib/experiment/src/output_folder.cpp): a record is trusted when it parses and its
-  // config_digest matches; one missing 'means' or 'id' then makes the run exit 3 (internal
-  // error) on every rerun instead of being redone.
+          "[cli][interrupt]") {
+  // A record is trusted only when it parses, carries the digest and its id, and has the means
+  // the tables read (output_folder.cpp, finished_record); anything less is redone.
   const fs::path root = scratch_dir("incomplete-record");
   const fs::path ref = root / "reference", out = root / "damaged";
   complete_run(ref, 2);

@@ -127,11 +127,10 @@ TEST_CASE("a tampered manifest's run id cannot make tables or run write outside"
 }
 
 TEST_CASE("merge refuses a tampered run id before writing anything outside its output",
-          "[cli][output-safety][known-gap][!mayfail]") {
-  // Known gap (lib/experiment/src/output_folder.cpp, merge_folders): run ids from the shard
-  // manifest are used in paths before they are checked, so "../../evil" copies
-  // <shard>/runs/../../evil.json to <out>/runs/../../evil.json, outside <out>, and only then
-  // fails with "unsafe run id".
+          "[cli][output-safety]") {
+  // Run ids from a shard manifest become paths: "../../evil" would copy
+  // <shard>/runs/../../evil.json to <out>/runs/../../evil.json, outside <out>. read_manifest
+  // refuses the id before any path is built.
   const fs::path root = scratch_dir("tampered-merge");
   const fs::path shard = small_run(root);
   auto manifest = nlohmann::json::parse(slurp(shard / "manifest.json"));
@@ -148,10 +147,9 @@ TEST_CASE("merge refuses a tampered run id before writing anything outside its o
 }
 
 TEST_CASE("names whose run id would be too long for a file name are input errors",
-          "[cli][output-safety][known-gap][!mayfail]") {
-  // Known gap: each name may have 200 characters, but the run id
-  // <env>__<method>__<cost>__t<k>.json then exceeds NAME_MAX (255): the run creates the output
-  // folder and dies with exit 3 "File name too long" instead of a located exit 2 at load.
+          "[cli][output-safety]") {
+  // Each name may have 200 characters, but the run id <env>__<method>__<cost>__t<k>.json of two
+  // such names would exceed NAME_MAX (255): refused at load, before the output folder exists.
   const fs::path dir = scratch_dir("long-names");
   const std::string long_name(150, 'n');
   std::ofstream(dir / "scene.yaml") << with_name(slurp(source_dir() / "environments/env1.yaml"), long_name);

@@ -1,12 +1,100 @@
 #include "formbench/core/yaml_reader.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 namespace formbench {
 namespace fs = std::filesystem;
+
+std::size_t invalid_utf8_offset(std::string_view text) {
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const unsigned char c = s[i];
+    std::size_t len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte (RFC 3629 table)
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c == 0xE0) len = 3, lo = 0xA0;
+    else if ((c >= 0xE1 && c <= 0xEC) || c == 0xEE || c == 0xEF) len = 3;
+    else if (c == 0xED) len = 3, hi = 0x9F;  // no UTF-16 surrogates
+    else if (c == 0xF0) len = 4, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) len = 4;
+    else if (c == 0xF4) len = 4, hi = 0x8F;  // nothing above U+10FFFF
+    else return i;
+    if (i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      const unsigned b = s[i + k];
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
+namespace {
+
+std::string join_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+SourceLocation located(const std::string& file, const YAML::Mark& m) {
+  if (m.is_null()) return {file, 0, 0};
+  return {file, m.line + 1, m.column + 1};
+}
+
+// Checks yaml-cpp lets through: keys that are not plain scalars, keys given twice (yaml-cpp keeps
+// the first and drops the second silently), and text that is not UTF-8 (nlohmann::json refuses
+// to write it later, far from the input).
+void check_tree(const YAML::Node& node, const std::string& file, const std::string& path) {
+  auto check_text = [&](const YAML::Node& scalar, const std::string& field) {
+    const std::string& text = scalar.Scalar();
+    if (const std::size_t at = invalid_utf8_offset(text); at != std::string_view::npos) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
+      throw InputError(located(file, scalar.Mark()), field,
+                       std::string("text is not valid UTF-8 (byte ") + byte + " at offset " +
+                           std::to_string(at) + ")");
+    }
+  };
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      check_text(node, path);
+      return;
+    case YAML::NodeType::Sequence:
+    {
+      std::size_t i = 0;
+      for (const auto& element : node) check_tree(element, file, path + "[" + std::to_string(i++) + "]");
+      return;
+    }
+    case YAML::NodeType::Map: {
+      std::map<std::string, YAML::Mark> seen;
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar())
+          throw InputError(located(file, kv.first.Mark()), path,
+                           "a key must be a plain name, not a list or map");
+        check_text(kv.first, path);
+        const std::string& key = kv.first.Scalar();
+        const std::string field = join_path(path, key);
+        if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark()); !fresh)
+          throw InputError(located(file, kv.first.Mark()), field,
+                           "duplicate key (first given at line " + std::to_string(it->second.line + 1) +
+                               ")");
+        check_tree(kv.second, file, field);
+      }
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+}  // namespace
 
 YAML::Node load_yaml_file(const fs::path& file) {
   const std::string name = file.string();
@@ -29,6 +117,7 @@ YAML::Node load_yaml_file(const fs::path& file) {
     if (!root.IsDefined() || root.IsNull()) throw InputError({name, 1, 1}, "", "file is empty");
     if (!root.IsMap()) throw InputError({name, root.Mark().line + 1, root.Mark().column + 1}, "",
                                         "top level must be a map of keys");
+    check_tree(root, name, "");
     return root;
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "",
@@ -48,6 +137,10 @@ void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
+  if (const std::size_t at = invalid_utf8_offset(value_text); at != std::string_view::npos)
+    throw InputError({}, dotted_path, "value is not valid UTF-8 (at byte offset " + std::to_string(at) + ")");
+  if (const std::size_t at = invalid_utf8_offset(dotted_path); at != std::string_view::npos)
+    throw InputError({}, "--set", "key path is not valid UTF-8 (at byte offset " + std::to_string(at) + ")");
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
@@ -108,6 +201,20 @@ SourceLocation YamlReader::location(const std::string& key) const {
 
 void YamlReader::fail(const std::string& key, const std::string& reason) const {
   throw InputError(location(key), path(key), reason);
+}
+
+void YamlReader::fail_section(const std::string& reason) const {
+  if (overridden_) {
+    const std::string prefix = prefix_.empty() ? "" : prefix_ + ".";
+    for (const std::string& full : *overridden_) {
+      if (full.rfind(prefix, 0) != 0) continue;
+      const std::string key = full.substr(prefix.size());
+      const std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
+      if (!leaf.empty() && reason.find(leaf) != std::string::npos)
+        throw InputError({"--set " + full, 0, 0}, full, reason);
+    }
+  }
+  fail("", reason);
 }
 
 bool YamlReader::has(const std::string& key) const {

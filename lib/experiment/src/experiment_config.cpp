@@ -1,7 +1,9 @@
 #include "formbench/experiment/experiment_config.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
@@ -80,11 +82,35 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   }
   e.output = resolve_relative(file, r.string("output"));
 
+  // A referenced file that cannot be read is reported at the experiment's line naming it, with
+  // the path it resolved to: the file itself has no line to point at.
+  auto require_readable = [&](const std::string& key, std::size_t index, const fs::path& p) {
+    std::error_code ec;
+    const auto status = fs::status(p, ec);
+    std::string problem;
+    if (ec || !fs::exists(status)) problem = "file does not exist";
+    else if (fs::is_directory(status)) problem = "is a directory, expected a YAML file";
+    else if (!fs::is_regular_file(status)) problem = "is not a regular file";
+    if (problem.empty()) return;
+    const std::string field = key + "[" + std::to_string(index) + "]";
+    SourceLocation at{file.string(), 0, 0};
+    const YAML::Node& croot = root;
+    if (experiment_overridden->count(key)) {
+      at = {"--set " + key, 0, 0};
+    } else if (croot[key].IsSequence() && index < croot[key].size()) {
+      const YAML::Mark m = croot[key][index].Mark();
+      if (!m.is_null()) at = {file.string(), m.line + 1, m.column + 1};
+    }
+    throw InputError(at, field, p.string() + ": " + problem);
+  };
+
   const std::vector<std::string> env_files = r.strings("environments");
   if (env_files.empty()) r.fail("environments", "needs at least one environment file");
   nlohmann::json scenes = nlohmann::json::array();
-  for (const std::string& f : env_files) {
+  for (std::size_t i = 0; i < env_files.size(); ++i) {
+    const std::string& f = env_files[i];
     const fs::path p = resolve_relative(file, f);
+    require_readable("environments", i, p);
     e.environments.push_back(load_scene(p));
     const Scene& s = e.environments.back();
     for (std::size_t k = 0; k + 1 < e.environments.size(); ++k)
@@ -98,8 +124,10 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   if (method_files.empty()) r.fail("methods", "needs at least one method file");
   nlohmann::json methods = nlohmann::json::array();
   std::set<std::string> used_override_targets;
-  for (const std::string& f : method_files) {
+  for (std::size_t i = 0; i < method_files.size(); ++i) {
+    const std::string& f = method_files[i];
     const fs::path p = resolve_relative(file, f);
+    require_readable("methods", i, p);
     // The method's name decides which overrides apply, so peek at it before parsing.
     YAML::Node doc = load_yaml_file(p);
     const YAML::Node& cdoc = doc;
@@ -128,6 +156,20 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
 
   e.trial = parse_trial_settings(r);
   r.finish();
+
+  // Run ids <env>__<method>__<cost>__t<k> become file names (plus ".json.tmp.<pid>.<n>" while
+  // written): the longest must fit NAME_MAX (255) with room to spare.
+  constexpr std::size_t kMaxRunIdLength = 200;
+  std::size_t env_len = 0, method_len = 0, cost_len = std::string(kAllTrueCosts).size();
+  for (const Scene& s : e.environments) env_len = std::max(env_len, s.name.size());
+  for (const MethodConfig& m : e.methods) method_len = std::max(method_len, m.name.size());
+  for (const std::string& c : e.true_costs) cost_len = std::max(cost_len, c.size());
+  const std::size_t longest_id = env_len + method_len + cost_len + 7 + std::to_string(e.trials - 1).size();
+  if (longest_id > kMaxRunIdLength)
+    r.fail(env_len >= method_len ? "environments" : "methods",
+           "environment and method names make run ids of " + std::to_string(longest_id) +
+               " characters, more than the " + std::to_string(kMaxRunIdLength) +
+               " a file name allows here: shorten the names");
   e.resolved = {{"experiment", r.resolved()}, {"environments", scenes}, {"methods", methods}};
   e.digest = json_digest(e.resolved);
   return e;

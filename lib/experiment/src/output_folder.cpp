@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <optional>
 #include <set>
 
 #include "formbench/core/atomic_file.hpp"
@@ -68,6 +69,29 @@ std::optional<nlohmann::json> read_json(const fs::path& p) {
   }
 }
 
+/// The record of run `id` in `folder` when it is whole and finished for this config: it parses,
+/// carries the config digest and its own id, and, when ok, a numeric mean for every true cost the
+/// tables read from it. Anything else counts as not done: the run is redone, never trusted.
+std::optional<nlohmann::json> finished_record(const fs::path& folder, const std::string& id,
+                                              const std::string& digest,
+                                              const std::vector<std::string>& true_costs) {
+  auto rec = read_json(folder / "runs" / (id + ".json"));
+  if (!rec || !rec->is_object() || rec->value("config_digest", std::string()) != digest) return std::nullopt;
+  try {
+    const RunOutcome o = run_outcome_from_json(*rec);
+    if (o.id != id) return std::nullopt;
+    if (o.ok) {
+      if (!o.means.is_object()) return std::nullopt;
+      for (const std::string& c : true_costs)
+        if ((o.true_cost == kAllTrueCosts || o.true_cost == c) && !(o.means.contains(c) && o.means[c].is_number()))
+          return std::nullopt;
+    }
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  return rec;
+}
+
 std::vector<std::string> names_of(const nlohmann::json& list) {
   return list.get<std::vector<std::string>>();
 }
@@ -122,8 +146,8 @@ std::vector<RunOutcome> collect_outcomes(const fs::path& folder, const nlohmann:
     const std::string id = r.at("id");
     if (!is_safe_file_component(id))
       throw InputError({(folder / "manifest.json").string()}, "runs", "unsafe run id '" + id + "'");
-    auto rec = read_json(folder / "runs" / (id + ".json"));
-    if (!rec || rec->value("config_digest", std::string()) != digest) {
+    auto rec = finished_record(folder, id, digest, names_of(manifest.at("true_costs")));
+    if (!rec) {
       if (missing) missing->push_back(id);
       continue;
     }
@@ -143,6 +167,18 @@ nlohmann::json read_manifest(const fs::path& folder) {
   if (!m) throw InputError({p.string()}, "", "missing or unreadable manifest: not a formbench output folder");
   for (const char* key : {"config_digest", "runs", "true_costs", "environments", "methods"})
     if (!m->contains(key)) throw InputError({p.string()}, key, "missing in manifest");
+  try {
+    (void)m->at("config_digest").get<std::string>();
+    for (const char* key : {"true_costs", "environments", "methods"}) (void)names_of(m->at(key));
+    if (!m->at("runs").is_array()) throw InputError({p.string()}, "runs", "must be a list");
+    // Run ids become file names: one with '/' or '..' must not reach a path.
+    for (const auto& r : m->at("runs")) {
+      const std::string id = r.at("id").get<std::string>();
+      if (!is_safe_file_component(id)) throw InputError({p.string()}, "runs", "unsafe run id '" + id + "'");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError({p.string()}, "", std::string("malformed manifest: ") + e.what());
+  }
   return *m;
 }
 
@@ -177,8 +213,7 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
 
   std::vector<bool> done(mine.size(), false);
   for (std::size_t i = 0; i < mine.size(); ++i) {
-    auto rec = read_json(out / "runs" / (mine[i].id + ".json"));
-    done[i] = rec && rec->value("config_digest", std::string()) == e.digest;
+    done[i] = finished_record(out, mine[i].id, e.digest, e.true_costs).has_value();
   }
   RunFunction stamped = [&](const RunSpec& spec) {
     nlohmann::json r = run(spec);
@@ -238,8 +273,7 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
     const std::string id = r.at("id");
     bool found = false;
     for (const auto& s : shards) {
-      auto rec = read_json(s / "runs" / (id + ".json"));
-      if (rec && rec->value("config_digest", std::string()) == digest) {
+      if (finished_record(s, id, digest, names_of(merged.at("true_costs")))) {
         sources.push_back({s, id});
         found = true;
         break;

@@ -37,7 +37,7 @@ void validate_at(const Config& c, const YamlReader& r) {
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
-    r.fail("", e.what());
+    r.fail_section(e.what());
   }
 }
 
@@ -227,7 +227,7 @@ MethodConfig parse_method_config(const YAML::Node& root, const std::string& file
       try {
         a.fit.validate_for(static_cast<int>(n));
       } catch (const std::invalid_argument& e) {
-        aw.fail("", e.what());
+        aw.fail_section(e.what());
       }
       aw.finish();
     } else {

@@ -8,7 +8,7 @@ void validate_at(const Config& c, const YamlReader& r) {
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
-    r.fail("", e.what());
+    r.fail_section(e.what());
   }
 }
 }  // namespace

@@ -29,6 +29,10 @@ AdaptiveWeights::AdaptiveWeights(Eigen::VectorXd initial_weights, AdaptiveWeight
       tau_x_(config_.tau_x_m) {
   config_.validate();
   config_.fit.validate_for(static_cast<int>(weights_.size()));
+  // Everything a fit writes is sized here: the first fit can come at any step of a trial.
+  fitter_.reserve(static_cast<int>(weights_.size()), fit_);
+  stats_.last_status.reserve(kSolverMessageCapacity);
+  stats_.last_solver_message.reserve(kSolverMessageCapacity);
 }
 
 void AdaptiveWeights::observe(double true_cost, const Eigen::Ref<const Eigen::VectorXd>& basis_values,

@@ -373,6 +373,23 @@ WeightFitter& WeightFitter::operator=(const WeightFitter& other) {
 WeightFitter::WeightFitter(WeightFitter&&) noexcept = default;
 WeightFitter& WeightFitter::operator=(WeightFitter&&) noexcept = default;
 
+void WeightFitter::reserve(int num_basis, WeightFitResult& out) {
+  config_.validate_for(num_basis);
+  const int nb = num_basis;
+  const int n = config_.fit == FitMode::kAffine ? nb + 1 : nb;
+  // The shapes build_weight_fit_qp gives each fit mode.
+  qp_.H.resize(n, n);
+  qp_.f.resize(n);
+  const bool simplex = config_.fit == FitMode::kSimplex;
+  qp_.A_eq.resize(simplex ? 1 : 0, n);
+  qp_.b_eq.resize(simplex ? 1 : 0);
+  qp_.G.resize(simplex ? n : nb + 1, n);
+  qp_.h.resize(simplex ? n : nb + 1);
+  x_.resize(n);
+  out.weights.resize(nb);
+  out.solver_message.reserve(kSolverMessageCapacity);
+}
+
 WeightFitResult WeightFitter::fit(const RankOneStatistics& statistics) {
   WeightFitResult out;
   fit(statistics, out);

@@ -140,6 +140,7 @@ Scene load_scene(const std::filesystem::path& file) {
     s.agents.push_back(read_pose(a, &at));
     agents_at.push_back(at);
   }
+  if (s.agents.empty()) r.fail("agents", "needs at least 1 agent");
   std::vector<Located> threats_at, obstacles_at, waypoints_at;
   s.threats = read_points(r, "threats", 0, &threats_at);
   s.obstacles = read_points(r, "obstacles", 0, &obstacles_at);

@@ -138,6 +138,7 @@ CertificateStatus BarrierCertificate::apply(const Eigen::Matrix2Xd& positions,
   switch (status) {
     case QpStatus::kOptimal:
       last_status_ = CertificateStatus::kOptimal;
+      hint_.reserve(rows_.size());  // the active set never exceeds the rows: copies never grow it
       hint_ = solver_.active_rows();
       hint_robots_ = n;
       hint_obstacles_ = m;

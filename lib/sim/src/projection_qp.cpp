@@ -81,13 +81,18 @@ QpStatus ProjectionQpSolver::solve(const std::vector<ProjectionRow>& rows,
   }
   out = nominal;
   iterations_ = 0;
+  // Storage for the largest possible active set and candidate list, so a step that needs more
+  // rows than any step before does not allocate: after the first call at a size, none does.
+  const int capacity = std::min(2 * n_robots, m) + 1;
   active_.clear();
   u_.clear();
+  active_.reserve(static_cast<std::size_t>(capacity));
+  u_.reserve(static_cast<std::size_t>(capacity));
+  candidates_.reserve(static_cast<std::size_t>(m));
   is_active_.assign(static_cast<std::size_t>(m), 0);
   row_norm_.resize(static_cast<std::size_t>(m));
   for (int k = 0; k < m; ++k)
     row_norm_[static_cast<std::size_t>(k)] = std::sqrt(rows[static_cast<std::size_t>(k)].squared_norm());
-  const int capacity = std::min(2 * n_robots, m) + 1;
   if (L_.rows() < capacity) {
     L_.setZero(capacity, capacity);
     v_.resize(capacity);

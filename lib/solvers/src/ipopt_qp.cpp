@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <mutex>
 #include <stdexcept>
 
 namespace formbench {
@@ -136,7 +137,18 @@ IpoptOptions default_ipopt_options() {
           {"bound_relax_factor", 0.0}};
 }
 
+namespace {
+// Debian's Ipopt solves its linear systems with sequential MUMPS, whose Fortran state is global:
+// two threads inside Ipopt at once crash the process (SIGSEGV in dmumps, or MPI_ABORT). Every
+// Ipopt call therefore holds this lock; parallel runs using Ipopt serialise on it.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
 QpResult solve_qp_ipopt(const DenseQp& qp, const IpoptOptions& options, const Eigen::VectorXd& x0) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
   QpResult result;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);

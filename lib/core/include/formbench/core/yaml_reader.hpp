@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "formbench/core/input_error.hpp"
@@ -21,8 +22,13 @@ namespace formbench {
 inline constexpr std::uintmax_t kMaxInputFileBytes = 4u << 20;
 
 /// Parse a YAML file. Throws InputError naming the file (and line) on a missing file, a
-/// directory, an oversized file or a syntax error.
+/// directory, an oversized file, a syntax error, a key given twice in one map, a key that is a
+/// list or map, or text that is not UTF-8.
 YAML::Node load_yaml_file(const std::filesystem::path& file);
+
+/// Byte offset of the first byte of `text` that is not well-formed UTF-8 (RFC 3629: no overlong
+/// forms, surrogates or code points above U+10FFFF), or npos when all of it is.
+std::size_t invalid_utf8_offset(std::string_view text);
 
 /// Set `dotted.path` in `root` to the YAML value parsed from `value_text`. Intermediate maps
 /// are created. Throws InputError on an empty path or a path through a non-map.
@@ -67,6 +73,10 @@ class YamlReader {
 
   /// Throws InputError located at `key` (or at this node when the key is absent).
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  /// As fail("", reason) for a whole-section check (a config's validate()), except that when a
+  /// --set override of a key in this section is named in `reason`, the error points at the
+  /// override: that is what the user has to change.
+  [[noreturn]] void fail_section(const std::string& reason) const;
   /// The location of `key`, or of this node.
   SourceLocation location(const std::string& key = "") const;
   std::string path(const std::string& key) const;

@@ -31,6 +31,9 @@ namespace formbench {
 
 /// Largest number of basis functions the exact solver's fixed-size workspace holds.
 inline constexpr int kMaxWeightBasis = 8;
+/// Room reserved for solver messages (the exact solver's longest is 69 characters), so that
+/// copying one per fit never allocates.
+inline constexpr std::size_t kSolverMessageCapacity = 128;
 
 enum class FitMode { kSimplex, kScaled, kAffine };
 const char* to_string(FitMode mode);
@@ -116,6 +119,9 @@ class WeightFitter {
   /// As fit(), writing into `out` and reusing its storage: with the exact solver and a fixed
   /// basis count, no allocation after the first call.
   void fit(const RankOneStatistics& statistics, WeightFitResult& out);
+  /// Size the QP workspace and `out` for `num_basis` basis functions now, so that the first fit
+  /// (which may come at any step) does not allocate. Throws if config.validate_for fails.
+  void reserve(int num_basis, WeightFitResult& out);
 
   const WeightFitConfig& config() const { return config_; }
 

@@ -17,6 +17,7 @@ IpoptOptions default_ipopt_options();
 
 /// Solve `qp` with Ipopt from the starting point `x0` (size n, or empty for zeros).
 /// The status maps Ipopt's return code (kept verbatim in `message`) onto QpStatus.
+/// Safe to call from several threads: calls are serialised (Debian's MUMPS is not re-entrant).
 QpResult solve_qp_ipopt(const DenseQp& qp, const IpoptOptions& options,
                         const Eigen::VectorXd& x0 = Eigen::VectorXd());
 
