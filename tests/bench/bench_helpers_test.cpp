@@ -1,7 +1,10 @@
 // The helpers behind `formbench bench`: sample summaries, machine info parsing, peak memory,
 // the certificate sequence and the output-folder comparison.
+#include <sys/mman.h>
+
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -67,8 +70,12 @@ TEST_CASE("the peak resident size grows with touched memory and can be reset", "
   CHECK(before >= current_rss_bytes() / 2);
   constexpr std::size_t kBytes = 64u << 20;
   {
-    std::vector<char> block(kBytes, 1);  // touched, so resident
+    // Mapped and unmapped directly: through malloc, ASan's quarantine would keep it resident.
+    void* block = ::mmap(nullptr, kBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    REQUIRE(block != MAP_FAILED);
+    std::memset(block, 1, kBytes);  // touched, so resident
     CHECK(peak_rss_bytes() >= before + kBytes / 2);
+    ::munmap(block, kBytes);
   }
   REQUIRE(reset_peak_rss());
   CHECK(peak_rss_bytes() < before + kBytes / 2);
