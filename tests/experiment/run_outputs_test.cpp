@@ -79,6 +79,14 @@ TEST_CASE("a rerun resumes: finished runs are skipped, missing ones redone", "[e
   const auto resumed = run_into(e, dir, 1);
   CHECK(resumed.batch.ran == 3);
   require_same_results(dir, ref);
+  // Records that parse but cannot be trusted: a digest of the wrong type, not an object, a
+  // record under another run's name. Each is redone, none stops the run.
+  write_file_atomically(records[0], "{\"config_digest\": 5}");
+  write_file_atomically(records[1], "[1, 2]");
+  write_file_atomically(records[2], read_file(records[3]));
+  const auto again_resumed = run_into(e, dir, 2);
+  CHECK(again_resumed.batch.ran == 3);
+  require_same_results(dir, ref);
 }
 
 TEST_CASE("a folder holding another config is refused", "[experiment][resume]") {

@@ -1,5 +1,6 @@
 #include "formbench/core/yaml_reader.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -39,60 +40,90 @@ std::size_t invalid_utf8_offset(std::string_view text) {
 
 namespace {
 
-std::string join_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
-}
-
 SourceLocation located(const std::string& file, const YAML::Mark& m) {
   if (m.is_null()) return {file, 0, 0};
   return {file, m.line + 1, m.column + 1};
 }
 
 // Checks yaml-cpp lets through: keys that are not plain scalars, keys given twice (yaml-cpp keeps
-// the first and drops the second silently), and text that is not UTF-8 (nlohmann::json refuses
-// to write it later, far from the input).
-void check_tree(const YAML::Node& node, const std::string& file, const std::string& path) {
-  auto check_text = [&](const YAML::Node& scalar, const std::string& field) {
+// the first and drops the second silently), text that is not UTF-8 (nlohmann::json refuses to
+// write it later, far from the input), and aliases: one naming a node that contains it makes a
+// cycle (every later walk would never end), and aliases of aliases can expand exponentially.
+class YamlTreeCheck {
+ public:
+  explicit YamlTreeCheck(std::string file) : file_(std::move(file)) {}
+
+  /// Checks `node` and returns how many values it holds with every alias expanded.
+  long check(const YAML::Node& node, const std::string& path) {
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar:
+        check_text(node, path);
+        return 1;
+      case YAML::NodeType::Sequence:
+      case YAML::NodeType::Map:
+        break;
+      default:
+        return 1;
+    }
+    for (const YAML::Node& a : ancestors_)
+      if (a.is(node))
+        throw InputError(located(file_, node.Mark()), path, "an alias refers to a node that contains it");
+    // An aliased node is one node: walk it once (its mark, the anchor's place, identifies it).
+    const bool marked = !node.Mark().is_null();
+    if (marked)
+      if (const auto it = expanded_.find(node.Mark().pos); it != expanded_.end()) return it->second;
+    ancestors_.push_back(node);
+    long total = 1;
+    auto add = [&](long count, const YAML::Node& at, const std::string& where) {
+      total += count;
+      if (total > kMaxExpandedValues)
+        throw InputError(located(file_, at.Mark()), where,
+                         "holds more than " + std::to_string(kMaxExpandedValues) +
+                             " values once its aliases are expanded");
+    };
+    if (node.IsSequence()) {
+      std::size_t i = 0;
+      for (const auto& element : node) {
+        const std::string where = path + "[" + std::to_string(i++) + "]";
+        add(check(element, where), element, where);
+      }
+    } else {
+      std::map<std::string, YAML::Mark> seen;
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar())
+          throw InputError(located(file_, kv.first.Mark()), path, "a key must be a plain name, not a list or map");
+        check_text(kv.first, path);
+        const std::string& key = kv.first.Scalar();
+        const std::string field = path.empty() ? key : path + "." + key;
+        if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark()); !fresh)
+          throw InputError(located(file_, kv.first.Mark()), field,
+                           "duplicate key (first given at line " + std::to_string(it->second.line + 1) + ")");
+        add(check(kv.second, field), kv.second, field);
+      }
+    }
+    ancestors_.pop_back();
+    if (marked) expanded_[node.Mark().pos] = total;
+    return total;
+  }
+
+ private:
+  static constexpr long kMaxExpandedValues = 1'000'000;
+
+  void check_text(const YAML::Node& scalar, const std::string& field) const {
     const std::string& text = scalar.Scalar();
     if (const std::size_t at = invalid_utf8_offset(text); at != std::string_view::npos) {
       char byte[8];
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
-      throw InputError(located(file, scalar.Mark()), field,
+      throw InputError(located(file_, scalar.Mark()), field,
                        std::string("text is not valid UTF-8 (byte ") + byte + " at offset " +
                            std::to_string(at) + ")");
     }
-  };
-  switch (node.Type()) {
-    case YAML::NodeType::Scalar:
-      check_text(node, path);
-      return;
-    case YAML::NodeType::Sequence:
-    {
-      std::size_t i = 0;
-      for (const auto& element : node) check_tree(element, file, path + "[" + std::to_string(i++) + "]");
-      return;
-    }
-    case YAML::NodeType::Map: {
-      std::map<std::string, YAML::Mark> seen;
-      for (const auto& kv : node) {
-        if (!kv.first.IsScalar())
-          throw InputError(located(file, kv.first.Mark()), path,
-                           "a key must be a plain name, not a list or map");
-        check_text(kv.first, path);
-        const std::string& key = kv.first.Scalar();
-        const std::string field = join_path(path, key);
-        if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark()); !fresh)
-          throw InputError(located(file, kv.first.Mark()), field,
-                           "duplicate key (first given at line " + std::to_string(it->second.line + 1) +
-                               ")");
-        check_tree(kv.second, file, field);
-      }
-      return;
-    }
-    default:
-      return;
   }
-}
+
+  std::string file_;
+  std::vector<YAML::Node> ancestors_;
+  std::map<int, long> expanded_;  ///< values held by each container walked, by its mark's offset
+};
 
 }  // namespace
 
@@ -117,7 +148,7 @@ YAML::Node load_yaml_file(const fs::path& file) {
     if (!root.IsDefined() || root.IsNull()) throw InputError({name, 1, 1}, "", "file is empty");
     if (!root.IsMap()) throw InputError({name, root.Mark().line + 1, root.Mark().column + 1}, "",
                                         "top level must be a map of keys");
-    check_tree(root, name, "");
+    YamlTreeCheck(name).check(root, "");
     return root;
   } catch (const YAML::Exception& e) {
     throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "",
@@ -146,6 +177,11 @@ void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
     value = YAML::Load(value_text);
   } catch (const YAML::Exception& e) {
     throw InputError({}, dotted_path, "value '" + value_text + "' is not valid YAML: " + e.msg);
+  }
+  try {
+    YamlTreeCheck("--set " + dotted_path).check(value, dotted_path);
+  } catch (const InputError& e) {
+    throw InputError({}, e.field(), e.reason());  // no line: the value is on the command line
   }
   // yaml-cpp nodes are handles: walk with fresh handles so assignment never rebinds a parent.
   std::vector<YAML::Node> chain{root};
@@ -204,14 +240,21 @@ void YamlReader::fail(const std::string& key, const std::string& reason) const {
 }
 
 void YamlReader::fail_section(const std::string& reason) const {
-  if (overridden_) {
+  // A validate() message names its field first, after an optional "what: " prefix
+  // ("lyapunov controller: gain_per_s must be > 0", "adam.beta1 must lie in [0, 1)").
+  std::string_view rest(reason);
+  if (const auto colon = rest.find(": "); colon != std::string_view::npos) rest.remove_prefix(colon + 2);
+  std::size_t n = 0;
+  while (n < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[n])) || rest[n] == '_' || rest[n] == '.')) ++n;
+  std::string_view named = rest.substr(0, n);
+  if (const auto dot = named.rfind('.'); dot != std::string_view::npos) named.remove_prefix(dot + 1);
+  if (overridden_ && !named.empty()) {
     const std::string prefix = prefix_.empty() ? "" : prefix_ + ".";
     for (const std::string& full : *overridden_) {
       if (full.rfind(prefix, 0) != 0) continue;
-      const std::string key = full.substr(prefix.size());
-      const std::string leaf = key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1);
-      if (!leaf.empty() && reason.find(leaf) != std::string::npos)
-        throw InputError({"--set " + full, 0, 0}, full, reason);
+      const auto dot = full.rfind('.');
+      const std::string_view leaf = std::string_view(full).substr(dot == std::string::npos ? 0 : dot + 1);
+      if (leaf == named) throw InputError({"--set " + full, 0, 0}, full, reason);
     }
   }
   fail("", reason);
@@ -422,7 +465,8 @@ YAML::Node YamlReader::raw(const std::string& key) {
 void YamlReader::finish() {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail("", "a key must be a plain name, not a list or map");
+    const std::string key = kv.first.Scalar();
     if (used_.count(key)) continue;
     std::string known;
     for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;

@@ -76,8 +76,9 @@ std::optional<nlohmann::json> finished_record(const fs::path& folder, const std:
                                               const std::string& digest,
                                               const std::vector<std::string>& true_costs) {
   auto rec = read_json(folder / "runs" / (id + ".json"));
-  if (!rec || !rec->is_object() || rec->value("config_digest", std::string()) != digest) return std::nullopt;
+  if (!rec || !rec->is_object()) return std::nullopt;
   try {
+    if (rec->value("config_digest", std::string()) != digest) return std::nullopt;
     const RunOutcome o = run_outcome_from_json(*rec);
     if (o.id != id) return std::nullopt;
     if (o.ok) {
@@ -193,7 +194,8 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
 
   // Refuse to mix configs in one folder (checked before anything is written).
   if (auto old = read_json(out / "manifest.json")) {
-    const std::string old_digest = old->value("config_digest", std::string());
+    const bool readable = old->is_object() && old->contains("config_digest") && (*old)["config_digest"].is_string();
+    const std::string old_digest = readable ? (*old)["config_digest"].get<std::string>() : "unreadable";
     if (old_digest != e.digest) {
       if (!o.force)
         throw InputError({out.string()}, "output",

@@ -131,6 +131,7 @@ CertificateStatus BarrierCertificate::apply(const Eigen::Matrix2Xd& positions,
   ++calls_;
   scale_to_magnitude(nominal, cfg_.magnitude_limit_m_s, scaled_);
   build_barrier_rows(cfg_, arena_, positions, obstacles, rows_);
+  hint_.reserve(rows_.size());  // the active set never exceeds the rows: copying it never grows hint_
   const long n = static_cast<long>(positions.cols());
   const long m = static_cast<long>(obstacles.size());
   const bool use_hint = cfg_.warm_start && n == hint_robots_ && m == hint_obstacles_;
@@ -138,7 +139,6 @@ CertificateStatus BarrierCertificate::apply(const Eigen::Matrix2Xd& positions,
   switch (status) {
     case QpStatus::kOptimal:
       last_status_ = CertificateStatus::kOptimal;
-      hint_.reserve(rows_.size());  // the active set never exceeds the rows: copies never grow it
       hint_ = solver_.active_rows();
       hint_robots_ = n;
       hint_obstacles_ = m;

@@ -73,9 +73,9 @@ class YamlReader {
 
   /// Throws InputError located at `key` (or at this node when the key is absent).
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
-  /// As fail("", reason) for a whole-section check (a config's validate()), except that when a
-  /// --set override of a key in this section is named in `reason`, the error points at the
-  /// override: that is what the user has to change.
+  /// As fail("", reason) for a whole-section check (a config's validate()), except that when the
+  /// field `reason` opens with (after an optional "what: " prefix) was set by a --set override of
+  /// this section, the error points at the override: that is what the user has to change.
   [[noreturn]] void fail_section(const std::string& reason) const;
   /// The location of `key`, or of this node.
   SourceLocation location(const std::string& key = "") const;
