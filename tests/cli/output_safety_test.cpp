@@ -49,6 +49,16 @@ fs::path small_run(const fs::path& root) {
   return out;
 }
 
+/// Replace the first run id of `folder`'s manifest by "../../evil" and put a copy of that run's
+/// record where the escaped id points (root/evil.json), so a reader following it would find one.
+void tamper_first_run_id(const fs::path& folder, const fs::path& root) {
+  auto manifest = nlohmann::json::parse(slurp(folder / "manifest.json"));
+  const std::string victim = manifest["runs"][0]["id"];
+  manifest["runs"][0]["id"] = "../../evil";
+  std::ofstream(folder / "manifest.json", std::ios::trunc) << manifest.dump(1);
+  fs::copy_file(folder / "runs" / (victim + ".json"), root / "evil.json");
+}
+
 }  // namespace
 
 TEST_CASE("scene and method and experiment names with '/' or '..' are rejected", "[cli][output-safety]") {
@@ -105,12 +115,7 @@ TEST_CASE("a run writes only inside its output folder with one file per run id",
 TEST_CASE("a tampered manifest's run id cannot make tables or run write outside", "[cli][output-safety]") {
   const fs::path root = scratch_dir("tampered");
   const fs::path out = small_run(root);
-  auto manifest = nlohmann::json::parse(slurp(out / "manifest.json"));
-  const std::string victim = manifest["runs"][0]["id"];
-  manifest["runs"][0]["id"] = "../../evil";
-  std::ofstream(out / "manifest.json", std::ios::trunc) << manifest.dump(1);
-  // A record where the escaped id points: a reader following the id would find and copy it.
-  fs::copy_file(out / "runs" / (victim + ".json"), root / "evil.json");
+  tamper_first_run_id(out, root);
   const auto before = all_files(root);
 
   const CliResult tables = run_cli({"tables", out.string()});
@@ -133,11 +138,7 @@ TEST_CASE("merge refuses a tampered run id before writing anything outside its o
   // refuses the id before any path is built.
   const fs::path root = scratch_dir("tampered-merge");
   const fs::path shard = small_run(root);
-  auto manifest = nlohmann::json::parse(slurp(shard / "manifest.json"));
-  const std::string victim = manifest["runs"][0]["id"];
-  manifest["runs"][0]["id"] = "../../evil";
-  std::ofstream(shard / "manifest.json", std::ios::trunc) << manifest.dump(1);
-  fs::copy_file(shard / "runs" / (victim + ".json"), root / "evil.json");
+  tamper_first_run_id(shard, root);
   fs::create_directories(root / "deep");
   const CliResult merge = run_cli({"merge", shard.string(), "--out", (root / "deep/merged").string()});
   INFO(describe(merge));

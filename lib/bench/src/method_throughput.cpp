@@ -23,18 +23,24 @@ std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root
           load("FP", "fp.yaml"), load("FS", "fs.yaml"), load("AF", "af.yaml")};
 }
 
-double trial_steps_per_second(const Scene& scene, const MethodCase& method,
-                              const TrialSettings& settings, int steps, std::uint64_t seed) {
+nlohmann::json run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
+                                   int steps, std::uint64_t seed, const std::string& purpose) {
   TrialRequest request;
   request.steps = steps;
   request.seed = seed;
   request.observed_true_cost = method.observed_true_cost;
-  const auto start = std::chrono::steady_clock::now();
-  const nlohmann::json record = run_trial(scene, method.config, settings, request);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json record = run_trial(scene, method.config, settings, request);
   if (record.value("status", std::string()) != "ok")
-    throw std::runtime_error("benchmark trial of " + method.label + " failed: " +
+    throw std::runtime_error(purpose + " trial of " + method.label + " failed: " +
                              record.value("reason", std::string("no reason given")));
+  return record;
+}
+
+double trial_steps_per_second(const Scene& scene, const MethodCase& method,
+                              const TrialSettings& settings, int steps, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json record = run_benchmark_trial(scene, method, settings, steps, seed, "benchmark");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return wall_s > 0.0 ? steps / wall_s : 0.0;
 }
 

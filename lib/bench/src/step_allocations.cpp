@@ -3,25 +3,17 @@
 #include <stdexcept>
 
 #include "formbench/bench/allocation_counter.hpp"
-#include "formbench/methods/trial.hpp"
 
 namespace formbench {
 namespace {
 
 AllocationTally trial_allocations(const Scene& scene, const MethodCase& method,
                                   const TrialSettings& settings, int steps, std::uint64_t seed) {
-  TrialRequest request;
-  request.steps = steps;
-  request.seed = seed;
-  request.observed_true_cost = method.observed_true_cost;
   const AllocationTally before = allocation_tally();
-  const nlohmann::json record = run_trial(scene, method.config, settings, request);
+  const nlohmann::json record = run_benchmark_trial(scene, method, settings, steps, seed, "allocation-count");
   const AllocationTally after = allocation_tally();
-  if (record.value("status", std::string()) != "ok")
-    throw std::runtime_error("allocation-count trial of " + method.label + " failed: " +
-                             record.value("reason", std::string("no reason given")));
-  // The record is destroyed after the second reading, so its frees do not matter; its
-  // allocations are the same in both trials (same keys, same string lengths).
+  // The record's allocations are the same in both trials (same keys, same string lengths), and
+  // the status check on an ok record allocates nothing, so both cancel in the difference.
   return {after.calls - before.calls, after.bytes - before.bytes};
 }
 

@@ -38,12 +38,21 @@ std::size_t invalid_utf8_offset(std::string_view text) {
   return std::string_view::npos;
 }
 
-namespace {
-
-SourceLocation located(const std::string& file, const YAML::Mark& m) {
-  if (m.is_null()) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
+SourceLocation source_location(const std::string& file, const YAML::Mark& mark) {
+  if (mark.is_null()) return {file, 0, 0};
+  return {file, mark.line + 1, mark.column + 1};
 }
+
+std::string unreadable_file_reason(const fs::path& file) {
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (ec || !fs::exists(status)) return "file does not exist";
+  if (fs::is_directory(status)) return "is a directory, expected a YAML file";
+  if (!fs::is_regular_file(status)) return "is not a regular file";
+  return "";
+}
+
+namespace {
 
 // Checks yaml-cpp lets through: keys that are not plain scalars, keys given twice (yaml-cpp keeps
 // the first and drops the second silently), text that is not UTF-8 (nlohmann::json refuses to
@@ -67,7 +76,7 @@ class YamlTreeCheck {
     }
     for (const YAML::Node& a : ancestors_)
       if (a.is(node))
-        throw InputError(located(file_, node.Mark()), path, "an alias refers to a node that contains it");
+        throw InputError(source_location(file_, node.Mark()), path, "an alias refers to a node that contains it");
     // An aliased node is one node: walk it once (its mark, the anchor's place, identifies it).
     const bool marked = !node.Mark().is_null();
     if (marked)
@@ -77,7 +86,7 @@ class YamlTreeCheck {
     auto add = [&](long count, const YAML::Node& at, const std::string& where) {
       total += count;
       if (total > kMaxExpandedValues)
-        throw InputError(located(file_, at.Mark()), where,
+        throw InputError(source_location(file_, at.Mark()), where,
                          "holds more than " + std::to_string(kMaxExpandedValues) +
                              " values once its aliases are expanded");
     };
@@ -91,12 +100,12 @@ class YamlTreeCheck {
       std::map<std::string, YAML::Mark> seen;
       for (const auto& kv : node) {
         if (!kv.first.IsScalar())
-          throw InputError(located(file_, kv.first.Mark()), path, "a key must be a plain name, not a list or map");
+          throw InputError(source_location(file_, kv.first.Mark()), path, "a key must be a plain name, not a list or map");
         check_text(kv.first, path);
         const std::string& key = kv.first.Scalar();
         const std::string field = path.empty() ? key : path + "." + key;
         if (const auto [it, fresh] = seen.emplace(key, kv.first.Mark()); !fresh)
-          throw InputError(located(file_, kv.first.Mark()), field,
+          throw InputError(source_location(file_, kv.first.Mark()), field,
                            "duplicate key (first given at line " + std::to_string(it->second.line + 1) + ")");
         add(check(kv.second, field), kv.second, field);
       }
@@ -114,7 +123,7 @@ class YamlTreeCheck {
     if (const std::size_t at = invalid_utf8_offset(text); at != std::string_view::npos) {
       char byte[8];
       std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
-      throw InputError(located(file_, scalar.Mark()), field,
+      throw InputError(source_location(file_, scalar.Mark()), field,
                        std::string("text is not valid UTF-8 (byte ") + byte + " at offset " +
                            std::to_string(at) + ")");
     }
@@ -129,11 +138,8 @@ class YamlTreeCheck {
 
 YAML::Node load_yaml_file(const fs::path& file) {
   const std::string name = file.string();
+  if (const std::string why = unreadable_file_reason(file); !why.empty()) throw InputError({name}, "", why);
   std::error_code ec;
-  const auto status = fs::status(file, ec);
-  if (ec || !fs::exists(status)) throw InputError({name}, "", "file does not exist");
-  if (fs::is_directory(status)) throw InputError({name}, "", "is a directory, expected a YAML file");
-  if (!fs::is_regular_file(status)) throw InputError({name}, "", "is not a regular file");
   const auto size = fs::file_size(file, ec);
   if (ec) throw InputError({name}, "", "cannot read file size: " + ec.message());
   if (size > kMaxInputFileBytes)
@@ -146,12 +152,11 @@ YAML::Node load_yaml_file(const fs::path& file) {
   try {
     YAML::Node root = YAML::Load(text.str());
     if (!root.IsDefined() || root.IsNull()) throw InputError({name, 1, 1}, "", "file is empty");
-    if (!root.IsMap()) throw InputError({name, root.Mark().line + 1, root.Mark().column + 1}, "",
-                                        "top level must be a map of keys");
+    if (!root.IsMap()) throw InputError(source_location(name, root.Mark()), "", "top level must be a map of keys");
     YamlTreeCheck(name).check(root, "");
     return root;
   } catch (const YAML::Exception& e) {
-    throw InputError({name, e.mark.line + 1, e.mark.column + 1}, "",
+    throw InputError(source_location(name, e.mark), "",
                      "YAML syntax error: " + e.msg);
   }
 }
@@ -231,8 +236,7 @@ SourceLocation YamlReader::location(const std::string& key) const {
   const YAML::Node& map = node_;
   YAML::Mark mark = node_.Mark();
   if (!key.empty() && map.IsMap() && map[key].IsDefined()) mark = map[key].Mark();
-  if (mark.is_null()) return {file_, 0, 0};
-  return {file_, mark.line + 1, mark.column + 1};
+  return source_location(file_, mark);
 }
 
 void YamlReader::fail(const std::string& key, const std::string& reason) const {
@@ -395,7 +399,7 @@ std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size
       const YAML::Node e = n[i];
       double d = 0;
       const std::string field = path(key) + "[" + std::to_string(i) + "]";
-      const SourceLocation loc{file_, e.Mark().line + 1, e.Mark().column + 1};
+      const SourceLocation loc = source_location(file_, e.Mark());
       if (!e.IsScalar() || !parse_double(e.Scalar(), d))
         throw InputError(loc, field, "expected a number");
       if (!std::isfinite(d)) throw InputError(loc, field, "must be a finite number");
@@ -419,7 +423,7 @@ std::vector<std::string> YamlReader::strings(const std::string& key,
     if (!n.IsSequence()) fail(key, "expected a list of strings");
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar())
-        throw InputError({file_, n[i].Mark().line + 1, n[i].Mark().column + 1},
+        throw InputError(source_location(file_, n[i].Mark()),
                          path(key) + "[" + std::to_string(i) + "]", "expected a string");
       v.push_back(n[i].Scalar());
     }
@@ -449,7 +453,7 @@ std::vector<YamlReader> YamlReader::children(const std::string& key) {
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = path(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap())
-      throw InputError({file_, n[i].Mark().line + 1, n[i].Mark().column + 1}, p,
+      throw InputError(source_location(file_, n[i].Mark()), p,
                        "expected a map of keys");
     out.push_back(YamlReader(n[i], file_, p, overridden_, resolved_, at_ / key / i));
   }
@@ -470,8 +474,7 @@ void YamlReader::finish() {
     if (used_.count(key)) continue;
     std::string known;
     for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-    const YAML::Mark m = kv.first.Mark();
-    SourceLocation loc{file_, m.line + 1, m.column + 1};
+    SourceLocation loc = source_location(file_, kv.first.Mark());
     if (overridden_ && overridden_->count(path(key))) loc = {"--set " + path(key), 0, 0};
     throw InputError(loc, path(key), "unknown key (known keys here: " + known + ")");
   }

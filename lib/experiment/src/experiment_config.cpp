@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
@@ -85,12 +84,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // A referenced file that cannot be read is reported at the experiment's line naming it, with
   // the path it resolved to: the file itself has no line to point at.
   auto require_readable = [&](const std::string& key, std::size_t index, const fs::path& p) {
-    std::error_code ec;
-    const auto status = fs::status(p, ec);
-    std::string problem;
-    if (ec || !fs::exists(status)) problem = "file does not exist";
-    else if (fs::is_directory(status)) problem = "is a directory, expected a YAML file";
-    else if (!fs::is_regular_file(status)) problem = "is not a regular file";
+    const std::string problem = unreadable_file_reason(p);
     if (problem.empty()) return;
     const std::string field = key + "[" + std::to_string(index) + "]";
     SourceLocation at{file.string(), 0, 0};
@@ -98,8 +92,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     if (experiment_overridden->count(key)) {
       at = {"--set " + key, 0, 0};
     } else if (croot[key].IsSequence() && index < croot[key].size()) {
-      const YAML::Mark m = croot[key][index].Mark();
-      if (!m.is_null()) at = {file.string(), m.line + 1, m.column + 1};
+      at = source_location(file.string(), croot[key][index].Mark());
     }
     throw InputError(at, field, p.string() + ": " + problem);
   };

@@ -143,11 +143,12 @@ std::vector<RunOutcome> collect_outcomes(const fs::path& folder, const nlohmann:
                                          std::vector<std::string>* missing) {
   std::vector<RunOutcome> out;
   const std::string digest = manifest.at("config_digest");
+  const std::vector<std::string> true_costs = names_of(manifest.at("true_costs"));
+  // Run ids are safe file names: read_manifest checked a manifest read from disk, and one made
+  // by make_manifest holds ids of validated names.
   for (const auto& r : manifest.at("runs")) {
     const std::string id = r.at("id");
-    if (!is_safe_file_component(id))
-      throw InputError({(folder / "manifest.json").string()}, "runs", "unsafe run id '" + id + "'");
-    auto rec = finished_record(folder, id, digest, names_of(manifest.at("true_costs")));
+    auto rec = finished_record(folder, id, digest, true_costs);
     if (!rec) {
       if (missing) missing->push_back(id);
       continue;
@@ -271,11 +272,12 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
   // Find each run's record in whichever shard has it; every run must be somewhere.
   nlohmann::json merged = manifests.front();
   std::vector<std::pair<fs::path, std::string>> sources;  // (shard, id)
+  const std::vector<std::string> true_costs = names_of(merged.at("true_costs"));
   for (const auto& r : merged.at("runs")) {
     const std::string id = r.at("id");
     bool found = false;
     for (const auto& s : shards) {
-      if (finished_record(s, id, digest, names_of(merged.at("true_costs")))) {
+      if (finished_record(s, id, digest, true_costs)) {
         sources.push_back({s, id});
         found = true;
         break;

@@ -300,6 +300,22 @@ void WeightFitConfig::validate_for(int num_basis) const {
                                 " basis functions must be below 1 (the simplex would be empty)");
 }
 
+namespace {
+// The fit's QP shape: n = N (+1 with an intercept) variables; simplex: one equality and n bound
+// rows; scaled and affine: no equality, N + 1 inequality rows. Resizing to the same shape keeps
+// the storage.
+void shape_weight_fit_qp(FitMode fit, int nb, DenseQp& qp) {
+  const int n = fit == FitMode::kAffine ? nb + 1 : nb;
+  const bool simplex = fit == FitMode::kSimplex;
+  qp.H.resize(n, n);
+  qp.f.resize(n);
+  qp.A_eq.resize(simplex ? 1 : 0, n);
+  qp.b_eq.resize(simplex ? 1 : 0);
+  qp.G.resize(simplex ? n : nb + 1, n);
+  qp.h.resize(simplex ? n : nb + 1);
+}
+}  // namespace
+
 std::optional<double> build_weight_fit_qp(const RankOneStatistics& statistics,
                                           const WeightFitConfig& config, DenseQp& qp) {
   const int nb = statistics.num_basis();
@@ -314,8 +330,7 @@ std::optional<double> build_weight_fit_qp(const RankOneStatistics& statistics,
   const double sigma = trace / n;  // mean curvature: the QP is divided by it
   const double delta = config.regularization * sigma;
 
-  qp.H.resize(n, n);
-  qp.f.resize(n);
+  shape_weight_fit_qp(config.fit, nb, qp);
   qp.H.topLeftCorner(nb, nb) = statistics.gram() / sigma;
   qp.f.head(nb) = -statistics.cross() / sigma;
   if (affine) {
@@ -329,22 +344,18 @@ std::optional<double> build_weight_fit_qp(const RankOneStatistics& statistics,
   const double l = config.weight_lower_bound;
   if (config.fit == FitMode::kSimplex) {
     // sum a = 1; -a_i <= -l.
-    qp.A_eq.setOnes(1, n);
-    qp.b_eq.setOnes(1);
-    qp.G.resize(n, n);
+    qp.A_eq.setOnes();
+    qp.b_eq.setOnes();
     qp.G.setZero();
     qp.G.diagonal().setConstant(-1.0);
-    qp.h.setConstant(n, -l);
+    qp.h.setConstant(-l);
   } else {
     // l sum(b) - b_i <= 0; -sum(b) <= -s_min. The intercept (affine) is free.
-    qp.A_eq.resize(0, n);
-    qp.b_eq.resize(0);
-    qp.G.resize(nb + 1, n);
     qp.G.setZero();
     qp.G.topLeftCorner(nb, nb).setConstant(l);
     qp.G.topLeftCorner(nb, nb).diagonal().array() -= 1.0;
     qp.G.row(nb).head(nb).setConstant(-1.0);
-    qp.h.setZero(nb + 1);
+    qp.h.setZero();
     qp.h[nb] = -config.min_scale;
   }
   return delta;
@@ -375,18 +386,9 @@ WeightFitter& WeightFitter::operator=(WeightFitter&&) noexcept = default;
 
 void WeightFitter::reserve(int num_basis, WeightFitResult& out) {
   config_.validate_for(num_basis);
-  const int nb = num_basis;
-  const int n = config_.fit == FitMode::kAffine ? nb + 1 : nb;
-  // The shapes build_weight_fit_qp gives each fit mode.
-  qp_.H.resize(n, n);
-  qp_.f.resize(n);
-  const bool simplex = config_.fit == FitMode::kSimplex;
-  qp_.A_eq.resize(simplex ? 1 : 0, n);
-  qp_.b_eq.resize(simplex ? 1 : 0);
-  qp_.G.resize(simplex ? n : nb + 1, n);
-  qp_.h.resize(simplex ? n : nb + 1);
-  x_.resize(n);
-  out.weights.resize(nb);
+  shape_weight_fit_qp(config_.fit, num_basis, qp_);
+  x_.resize(qp_.num_variables());
+  out.weights.resize(num_basis);
   out.solver_message.reserve(kSolverMessageCapacity);
 }
 

@@ -16,11 +16,6 @@ struct Located {
   std::string field;
 };
 
-SourceLocation mark_of(const std::string& file, const YAML::Node& n) {
-  if (n.Mark().is_null()) return {file, 0, 0};
-  return {file, n.Mark().line + 1, n.Mark().column + 1};
-}
-
 /// A list of [x, y] points, every element checked and located.
 std::vector<Vec2> read_points(YamlReader& r, const std::string& key, std::size_t min_count,
                               std::vector<Located>* where) {
@@ -39,7 +34,7 @@ std::vector<Vec2> read_points(YamlReader& r, const std::string& key, std::size_t
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
     const std::string field = r.path(key) + "[" + std::to_string(i) + "]";
-    const SourceLocation loc = mark_of(r.file(), e);
+    const SourceLocation loc = source_location(r.file(), e.Mark());
     if (!e.IsSequence() || e.size() != 2) throw InputError(loc, field, "expected a point [x, y]");
     Vec2 p;
     for (int k = 0; k < 2; ++k) {
@@ -47,7 +42,7 @@ std::vector<Vec2> read_points(YamlReader& r, const std::string& key, std::size_t
       try {
         v = e[k].as<double>();
       } catch (const YAML::Exception&) {
-        throw InputError(mark_of(r.file(), e[k]), field, "expected a number, got '" +
+        throw InputError(source_location(r.file(), e[k].Mark()), field, "expected a number, got '" +
                          (e[k].IsScalar() ? e[k].Scalar() : std::string("a non-scalar")) + "'");
       }
       if (!std::isfinite(v)) throw InputError(loc, field, "must be finite");

@@ -6,6 +6,7 @@
 // trials actually costs per step.
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct MethodCase {
 /// adaptive_weights.weights_solver exact and ipopt (both observing `fp_aw_true_cost`), FP, FS, AF.
 std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root,
                                                const std::string& fp_aw_true_cost = "protection");
+
+/// run_trial of `steps` steps for a benchmark case; its record. Throws std::runtime_error naming
+/// `purpose` when the trial fails (a benchmark of a failing run would measure the wrong thing).
+nlohmann::json run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
+                                   int steps, std::uint64_t seed, const std::string& purpose);
 
 /// Time one trial of `steps` steps and return steps / wall seconds. Throws std::runtime_error
 /// when the trial fails (a benchmark of a failing run would time the wrong thing).

@@ -26,6 +26,14 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = 4u << 20;
 /// list or map, or text that is not UTF-8.
 YAML::Node load_yaml_file(const std::filesystem::path& file);
 
+/// Where `mark` points in `file`, 1-based; line and column 0 for a node with no place in a file
+/// (one made by an override).
+SourceLocation source_location(const std::string& file, const YAML::Mark& mark);
+
+/// Why `file` cannot be read as an input ("file does not exist", "is a directory, expected a YAML
+/// file", "is not a regular file"), or "" when it is a regular file.
+std::string unreadable_file_reason(const std::filesystem::path& file);
+
 /// Byte offset of the first byte of `text` that is not well-formed UTF-8 (RFC 3629: no overlong
 /// forms, surrogates or code points above U+10FFFF), or npos when all of it is.
 std::size_t invalid_utf8_offset(std::string_view text);
