@@ -1,23 +1,18 @@
 #include "formbench/bench/benchmark_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 #include <vector>
+
+#include "formbench/bench/sample_summary.hpp"
 
 namespace formbench {
 namespace {
 
-std::string fixed(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
-
 /// "median [min - max]" of a summary.
 std::string spread(const nlohmann::json& s, int decimals) {
-  return fixed(s["median"].get<double>(), decimals) + " [" + fixed(s["min"].get<double>(), decimals) + " - " +
-         fixed(s["max"].get<double>(), decimals) + "]";
+  return format_fixed(s["median"].get<double>(), decimals) + " [" + format_fixed(s["min"].get<double>(), decimals) + " - " +
+         format_fixed(s["max"].get<double>(), decimals) + "]";
 }
 
 /// Left-aligned columns padded to the widest cell.
@@ -61,7 +56,7 @@ std::string format_bench_report(const nlohmann::json& r) {
   out << "formbench bench: median [min - max] of " << repeats << " repeats\n";
   out << "machine: " << m["cpu_model"].get<std::string>() << ", " << m["logical_cores"].get<int>()
       << " logical cores, " << m["compiler"].get<std::string>() << ", " << m["build_type"].get<std::string>()
-      << " (" << m["cxx_flags"].get<std::string>() << "), load average " << fixed(m["load_average_1min"].get<double>(), 2)
+      << " (" << m["cxx_flags"].get<std::string>() << "), load average " << format_fixed(m["load_average_1min"].get<double>(), 2)
       << " at start, formbench " << m["git_commit"].get<std::string>() << "\n";
 
   if (r.contains("methods")) {
@@ -70,10 +65,10 @@ std::string format_bench_report(const nlohmann::json& r) {
         << s["robots"].get<int>() << " robots, " << s["steps"].get<int>() << " steps)\n";
     TextTable t({"method", "steps/s", "us/step"});
     for (const auto& c : s["cases"])
-      t.add({c["label"].get<std::string>(), spread(c["steps_per_s"], 0), fixed(c["us_per_step"].get<double>(), 2)});
+      t.add({c["label"].get<std::string>(), spread(c["steps_per_s"], 0), format_fixed(c["us_per_step"].get<double>(), 2)});
     if (s.contains("fs_step_kernel"))
       t.add({"FS step kernel", spread(s["fs_step_kernel"]["steps_per_s"], 0),
-             fixed(s["fs_step_kernel"]["us_per_step"].get<double>(), 2)});
+             format_fixed(s["fs_step_kernel"]["us_per_step"].get<double>(), 2)});
     out << t.str();
   }
 
@@ -87,7 +82,7 @@ std::string format_bench_report(const nlohmann::json& r) {
       TextTable t({"method", "calls in " + std::to_string(s["measured_steps"].get<int>()) + " steps", "bytes", "per step"});
       for (const auto& c : s["cases"])
         t.add({c["label"].get<std::string>(), std::to_string(c["measured_calls"].get<long>()),
-               std::to_string(c["measured_bytes"].get<long>()), fixed(c["calls_per_step"].get<double>(), 2)});
+               std::to_string(c["measured_bytes"].get<long>()), format_fixed(c["calls_per_step"].get<double>(), 2)});
       out << t.str();
     }
   }
@@ -100,8 +95,8 @@ std::string format_bench_report(const nlohmann::json& r) {
     for (const auto& c : s["cases"])
       t.add({std::to_string(c["robots"].get<int>()), std::to_string(c["rows"].get<int>()), spread(c["warm_us"], 1),
              spread(c["cold_us"], 1),
-             fixed(c["warm_mean_iterations"].get<double>(), 1) + " / " + fixed(c["cold_mean_iterations"].get<double>(), 1),
-             fixed(c["mean_active_rows"].get<double>(), 1)});
+             format_fixed(c["warm_mean_iterations"].get<double>(), 1) + " / " + format_fixed(c["cold_mean_iterations"].get<double>(), 1),
+             format_fixed(c["mean_active_rows"].get<double>(), 1)});
     out << t.str();
   }
 
@@ -130,11 +125,11 @@ std::string format_bench_report(const nlohmann::json& r) {
     t.add({"--jobs 2 wall s", spread(s["jobs2_s"], 2)});
     t.add({"speed-up", spread(s["speedup"], 2)});
     t.add({"cores used --jobs 1 / 2 (CPU s / wall s)",
-           fixed(s["cores_used_jobs1"]["median"].get<double>(), 2) + " / " +
-               fixed(s["cores_used_jobs2"]["median"].get<double>(), 2)});
+           format_fixed(s["cores_used_jobs1"]["median"].get<double>(), 2) + " / " +
+               format_fixed(s["cores_used_jobs2"]["median"].get<double>(), 2)});
     t.add({"identical outputs", s["identical_outputs"].get<bool>() ? "yes" : "NO: " + s.value("first_difference", std::string())});
-    t.add({"peak RSS --jobs 1 / 2 MB", fixed(s["peak_rss_mb_jobs1"].get<double>(), 1) + " / " +
-                                          fixed(s["peak_rss_mb_jobs2"].get<double>(), 1)});
+    t.add({"peak RSS --jobs 1 / 2 MB", format_fixed(s["peak_rss_mb_jobs1"].get<double>(), 1) + " / " +
+                                          format_fixed(s["peak_rss_mb_jobs2"].get<double>(), 1)});
     out << t.str();
   }
 

@@ -1,7 +1,6 @@
 #include "formbench/bench/benchmark_suite.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 
 #include "formbench/bench/allocation_counter.hpp"
@@ -96,29 +95,21 @@ bool wants(const BenchPlan& p, const std::string& section) {
   return std::find(p.sections.begin(), p.sections.end(), section) != p.sections.end();
 }
 
-std::string fixed(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
-
 nlohmann::json bench_methods(const BenchPlan& p, const Scene& scene, const std::vector<MethodCase>& cases,
-                             const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
-  const MethodCase* fs_case = nullptr;
-  for (const MethodCase& c : cases)
-    if (c.config.kind == "fs") fs_case = &c;
+                             const MethodCase* fs_case, const TrialSettings& settings, std::uint64_t seed,
+                             std::ostream& progress) {
   std::vector<std::vector<double>> rates(cases.size());
   std::vector<double> kernel_rates;
   for (int r = 0; r < p.repeats; ++r) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       rates[i].push_back(trial_steps_per_second(scene, cases[i], settings, p.trial_steps, seed));
       progress << "bench: methods " << r + 1 << "/" << p.repeats << " " << cases[i].label << ": "
-               << fixed(rates[i].back(), 0) << " steps/s\n";
+               << format_fixed(rates[i].back(), 0) << " steps/s\n";
     }
     if (fs_case) {
       kernel_rates.push_back(fs_kernel_steps_per_second(scene, *fs_case->config.parameters, settings, p.trial_steps));
       progress << "bench: methods " << r + 1 << "/" << p.repeats << " FS step kernel: "
-               << fixed(kernel_rates.back(), 0) << " steps/s\n";
+               << format_fixed(kernel_rates.back(), 0) << " steps/s\n";
     }
   }
   nlohmann::json out = {{"scene", scene.name}, {"robots", scene.num_robots()}, {"steps", p.trial_steps},
@@ -180,8 +171,8 @@ nlohmann::json bench_certificate(const BenchPlan& p, const Scene& scene, const B
       cold_us.push_back(1e6 * cold.seconds_per_call);
     }
     const SampleSummary w = summarize(warm_us), c = summarize(cold_us);
-    progress << "bench: certificate N = " << robots << ": warm " << fixed(w.median, 1) << " us, cold "
-             << fixed(c.median, 1) << " us per call\n";
+    progress << "bench: certificate N = " << robots << ": warm " << format_fixed(w.median, 1) << " us, cold "
+             << format_fixed(c.median, 1) << " us per call\n";
     out["cases"].push_back({{"robots", robots},
                             {"rows", warm.rows},
                             {"warm_us", to_json(w)},
@@ -201,7 +192,7 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
   for (int r = 0; r < p.repeats; ++r)
     plan_us.push_back(1e6 * adam_plan_seconds(scene, params, p.plan_calls, derive_seed(seed, {"plan"})));
   const SampleSummary plan = summarize(plan_us);
-  progress << "bench: planner: Adam plan " << fixed(plan.median, 1) << " us per call\n";
+  progress << "bench: planner: Adam plan " << format_fixed(plan.median, 1) << " us per call\n";
 
   const RankOneStatistics statistics = weight_fit_statistics(
       scene, params, settings, fp_aw.observed_true_cost, p.fit_samples, derive_seed(seed, {"fit"}));
@@ -218,8 +209,8 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
     ratio.push_back(ipopt.seconds_per_fit / exact.seconds_per_fit);
   }
   const SampleSummary e = summarize(exact_us), i = summarize(ipopt_us), q = summarize(ratio);
-  progress << "bench: planner: weight fit exact " << fixed(e.median, 2) << " us, ipopt " << fixed(i.median, 1)
-           << " us (ratio " << fixed(q.median, 0) << ")\n";
+  progress << "bench: planner: weight fit exact " << format_fixed(e.median, 2) << " us, ipopt " << format_fixed(i.median, 1)
+           << " us (ratio " << format_fixed(q.median, 0) << ")\n";
   const double weight_gap = (exact.result.weights - ipopt.result.weights).cwiseAbs().maxCoeff();
   return {{"adam_iterations", params.planner.adam.iterations},
           {"basis_functions", params.basis.size()},
@@ -268,8 +259,8 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
     if (!d.empty() && identical) difference = d;
     identical = identical && d.empty();
     progress << "bench: experiment " << r + 1 << "/" << p.repeats << " " << p.experiment_config.string()
-             << ": --jobs 1 " << fixed(t1.wall_s, 2) << " s, --jobs 2 " << fixed(t2.wall_s, 2) << " s on "
-             << fixed(t2.cores_used(), 2) << " cores"
+             << ": --jobs 1 " << format_fixed(t1.wall_s, 2) << " s, --jobs 2 " << format_fixed(t2.wall_s, 2) << " s on "
+             << format_fixed(t2.cores_used(), 2) << " cores"
              << (d.empty() ? ", identical outputs" : ", outputs differ in " + d) << "\n";
     fs::remove_all(one);
     fs::remove_all(two);
@@ -305,12 +296,13 @@ nlohmann::json run_benchmarks(const BenchOptions& options, std::ostream& progres
   results["machine"] = to_json(machine_info());
   results["options"] = {{"quick", options.quick}, {"seed", options.seed}, {"root", root.string()}};
   results["plan"] = to_json(p);
-  if (wants(p, "methods")) results["methods"] = bench_methods(p, scene, cases, settings, options.seed, progress);
-  if (wants(p, "allocations"))
-    results["allocations"] = bench_allocations(p, scene, cases, settings, options.seed, progress);
   const MethodCase* fs_case = nullptr;
   for (const MethodCase& c : cases)
     if (c.config.kind == "fs") fs_case = &c;
+  if (wants(p, "methods"))
+    results["methods"] = bench_methods(p, scene, cases, fs_case, settings, options.seed, progress);
+  if (wants(p, "allocations"))
+    results["allocations"] = bench_allocations(p, scene, cases, settings, options.seed, progress);
   if (wants(p, "certificate"))
     results["certificate"] = bench_certificate(p, scene, fs_case->config.parameters->certificate, options.seed, progress);
   if (wants(p, "planner")) results["planner"] = bench_planner(p, scene, cases.front(), settings, options.seed, progress);

@@ -5,6 +5,7 @@
 // With the default R = 5 (or 3) the quartiles are interpolated between few points; min-max is
 // the honest spread, and both are reported.
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace formbench {
@@ -27,5 +28,8 @@ double interpolated_quantile(const std::vector<double>& sorted, double q);
 
 /// {"median", "q1", "q3", "min", "max", "samples"}.
 nlohmann::json to_json(const SampleSummary& summary);
+
+/// `value` with `decimals` digits after the point ("%.*f"), as the bench prints figures.
+std::string format_fixed(double value, int decimals);
 
 }  // namespace formbench
