@@ -33,9 +33,7 @@ endif()
 
 # Libraries in dependency order; one target per concern (docs/architecture.md).
 foreach(unit core solvers scene sim costs planner control methods experiment bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lib/${unit}/CMakeLists.txt)
-    add_subdirectory(lib/${unit})
-  endif()
+  add_subdirectory(lib/${unit})
 endforeach()
 
 add_subdirectory(apps/formbench)
@@ -44,6 +42,6 @@ if(FORMBENCH_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(FORMBENCH_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+if(FORMBENCH_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

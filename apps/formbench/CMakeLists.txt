@@ -1,19 +1,13 @@
-# The CLI is a thin shell: it parses flags into config structs and calls the library.
-set(FORMBENCH_CLI_SOURCES main.cpp cmd_env.cpp)
-foreach(extra cmd_trial.cpp cmd_run.cpp cmd_bench.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${extra})
-    list(APPEND FORMBENCH_CLI_SOURCES ${extra})
-  endif()
-endforeach()
-add_executable(formbench ${FORMBENCH_CLI_SOURCES})
-target_link_libraries(formbench PRIVATE formbench::scene CLI11::CLI11)
-if(NOT TARGET formbench::experiment)
-  message(FATAL_ERROR "formbench needs lib/experiment")
-endif()
-foreach(lib sim costs planner control methods experiment bench)
-  if(TARGET formbench::${lib})
-    target_link_libraries(formbench PRIVATE formbench::${lib})
-  endif()
-endforeach()
-target_compile_definitions(formbench PRIVATE
+# The CLI is a thin shell: it parses flags into config structs and calls the library. Its
+# commands are a library so that a program with extra registry entries (tests/extension) can
+# run the same command line.
+add_library(formbench_cli STATIC cli.cpp cmd_env.cpp cmd_trial.cpp cmd_run.cpp cmd_bench.cpp)
+target_include_directories(formbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(formbench_cli PUBLIC formbench::scene formbench::sim formbench::costs
+                      formbench::planner formbench::control formbench::methods formbench::experiment
+                      formbench::bench CLI11::CLI11)
+target_compile_definitions(formbench_cli PRIVATE
   FORMBENCH_VERSION="${PROJECT_VERSION}" FORMBENCH_GIT_COMMIT="${FORMBENCH_GIT_COMMIT}")
+
+add_executable(formbench main.cpp)
+target_link_libraries(formbench PRIVATE formbench_cli)

@@ -17,18 +17,23 @@ namespace formbench::cli {
 
 void register_trial_command(CLI::App& app, Action& action) {
   auto* trial = app.add_subcommand("trial", "run one trial and print its JSON summary");
-  static std::string env, method, true_cost, trace;
+  static std::string env, method, true_cost, trace, experiment;
   static std::string seed_text = "1";
   static int steps = 3000;
+  static bool brief = false;
   static std::vector<std::string> sets;
+  std::string cost_list;
+  for (const std::string& name : true_cost_names()) cost_list += (cost_list.empty() ? "" : ", ") + name;
   trial->add_option("--env", env, "scene YAML")->required();
   trial->add_option("--method", method, "method YAML (configs/methods/*.yaml)")->required();
-  trial->add_option("--true-cost", true_cost,
-                    "the true cost a method like FP-AW observes: protection, obstacle or violation");
+  trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list);
   trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str();
   trial->add_option("--steps", steps, "simulation steps")->capture_default_str();
   trial->add_option("--trace", trace, "write one CSV row per step to this file");
   trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)");
+  trial->add_option("--experiment", experiment,
+                    "take the leader, true-cost and perturbation settings of this experiment file");
+  trial->add_flag("--brief", brief, "print a one-line report instead of the JSON summary");
   trial->callback([&action] {
     action = [] {
       const std::uint64_t seed = parse_unsigned_flag("--seed", seed_text);
@@ -38,35 +43,41 @@ void register_trial_command(CLI::App& app, Action& action) {
       const MethodConfig m = load_method_config(method, overrides);
       if (steps < 1) throw InputError({}, "--steps", "must be >= 1");
       if (m.observes_true_cost) {
+        const std::vector<std::string> names = true_cost_names();
+        std::string list;
+        for (const std::string& name : names) list += (list.empty() ? "" : "|") + name;
         if (true_cost.empty())
           throw InputError({m.source_file}, "--true-cost",
-                           "method '" + m.name + "' observes a true cost: give --true-cost protection|obstacle|violation");
-        const auto& names = true_cost_names();
+                           "method '" + m.name + "' observes a true cost: give --true-cost " + list);
         if (std::find(names.begin(), names.end(), true_cost) == names.end())
-          throw InputError({}, "--true-cost", "unknown true cost '" + true_cost + "' (known: protection, obstacle, violation)");
+          throw InputError({}, "--true-cost", "unknown true cost '" + true_cost + "' (known: " + list + ")");
       }
       if (!trace.empty()) {
         const auto parent = std::filesystem::absolute(trace).parent_path();
         if (!std::filesystem::is_directory(parent))
           throw InputError({trace}, "--trace", "the folder of the trace file does not exist");
       }
-      TrialSettings settings;
+      const TrialSettings settings = experiment.empty() ? TrialSettings{} : load_experiment(experiment).trial;
       TrialRequest request;
       request.steps = steps;
       request.seed = seed;
       request.observed_true_cost = m.observes_true_cost ? true_cost : "";
       request.trace_csv = trace;
       const auto t0 = std::chrono::steady_clock::now();
-      nlohmann::json summary = run_trial(scene, m, settings, request);
+      const TrialResult result = run_trial(scene, m, settings, request);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      nlohmann::json out = {{"environment", scene.name}, {"method", m.name}, {"kind", m.kind},
-                            {"true_cost", request.observed_true_cost.empty() ? "all" : request.observed_true_cost},
-                            {"seed", seed}};
-      out.update(summary);
-      out["wall_s"] = wall;
-      out["steps_per_s"] = wall > 0 ? steps / wall : 0.0;
-      std::cout << out.dump(2) << "\n";
-      return summary["status"] == "ok" ? kExitOk : kExitCheckFailed;
+      if (brief) {
+        std::cout << scene.name << " " << m.name << " seed " << seed << ": " << result.brief() << "\n";
+      } else {
+        nlohmann::json out = {{"environment", scene.name}, {"method", m.name}, {"kind", m.kind},
+                              {"true_cost", request.observed_true_cost.empty() ? "all" : request.observed_true_cost},
+                              {"seed", seed}};
+        out.update(to_json(result));
+        out["wall_s"] = wall;
+        out["steps_per_s"] = wall > 0 ? steps / wall : 0.0;
+        std::cout << out.dump(2) << "\n";
+      }
+      return result.ok() ? kExitOk : kExitCheckFailed;
     };
   });
 }

@@ -11,7 +11,11 @@ inline constexpr int kExitCheckFailed = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInternal = 3;
 
-/// Set by a subcommand's callback; main returns it.
+/// The whole command line: parse `argv`, run the subcommand, return its exit code. A program
+/// that links extra registry entries (a test's true cost or method) calls it from its main.
+int run_cli(int argc, char** argv);
+
+/// Set by a subcommand's callback; run_cli returns it.
 using Action = std::function<int()>;
 void register_env_commands(CLI::App& app, Action& action);
 void register_trial_command(CLI::App& app, Action& action);

@@ -1,44 +1,4 @@
 // formbench: batch experiment runner for multi-robot formation planning.
-#include <iostream>
-
 #include "commands.hpp"
-#include "formbench/core/input_error.hpp"
 
-#ifndef FORMBENCH_VERSION
-#define FORMBENCH_VERSION "0.0.0"
-#endif
-
-namespace formbench::cli {
-__attribute__((weak)) void register_trial_command(CLI::App&, Action&) {}
-__attribute__((weak)) void register_run_commands(CLI::App&, Action&) {}
-__attribute__((weak)) void register_bench_command(CLI::App&, Action&) {}
-}  // namespace formbench::cli
-
-int main(int argc, char** argv) {
-  using namespace formbench::cli;
-  CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
-  app.set_version_flag("--version", std::string(FORMBENCH_VERSION) + " (" FORMBENCH_GIT_COMMIT ")");
-  app.require_subcommand(1);
-  Action action;
-  register_env_commands(app, action);
-  register_trial_command(app, action);
-  register_run_commands(app, action);
-  register_bench_command(app, action);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    // One line like every other input error (CLI11's own output is two lines, unprefixed).
-    std::cerr << "formbench: error: " << e.what() << " (see formbench --help)\n";
-    return kExitBadInput;
-  }
-  try {
-    return action ? action() : kExitOk;
-  } catch (const formbench::InputError& e) {
-    std::cerr << "formbench: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "formbench: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  }
-}
+int main(int argc, char** argv) { return formbench::cli::run_cli(argc, argv); }

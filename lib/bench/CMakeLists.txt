@@ -7,7 +7,6 @@ add_library(formbench_bench
   src/machine_info.cpp
   src/peak_memory.cpp
   src/method_throughput.cpp
-  src/fs_step_kernel.cpp
   src/certificate_timing.cpp
   src/planner_timing.cpp
   src/experiment_timing.cpp

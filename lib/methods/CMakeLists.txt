@@ -1,8 +1,10 @@
 add_library(formbench_methods
+  src/certificate_stage.cpp
   src/method_config.cpp
-  src/method_factory.cpp
+  src/method_registry.cpp
   src/planning_method.cpp
   src/shape_method.cpp
+  src/trial_result.cpp
   src/trial_settings.cpp
   src/trial.cpp)
 add_library(formbench::methods ALIAS formbench_methods)

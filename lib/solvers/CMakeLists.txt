@@ -1,8 +1,5 @@
 # formbench::qp: the QP formulation and the exact dense solver (Eigen only).
-add_library(formbench_qp src/dense_qp.cpp)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/goldfarb_idnani.cpp)
-  target_sources(formbench_qp PRIVATE src/goldfarb_idnani.cpp)
-endif()
+add_library(formbench_qp src/dense_qp.cpp src/goldfarb_idnani.cpp)
 add_library(formbench::qp ALIAS formbench_qp)
 target_include_directories(formbench_qp PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(formbench_qp PUBLIC Eigen3::Eigen)

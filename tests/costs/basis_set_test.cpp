@@ -13,6 +13,13 @@
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_set.hpp"
 
+namespace {
+double sigma_min(const Eigen::MatrixXd& a) {
+  Eigen::JacobiSVD<Eigen::MatrixXd> workspace;
+  return formbench::smallest_singular_value(a, workspace);
+}
+}  // namespace
+
 using namespace formbench;
 
 namespace {
@@ -75,7 +82,7 @@ TEST_CASE("basis set fills f(x) and A column by column", "[basis_set]") {
   const Eigen::VectorXd a_alpha = a * alpha;
   CHECK((a_alpha - Eigen::Map<const Eigen::VectorXd>(weighted.data(), 2 * m)).norm() < 1e-12);
   // Five distinct gradients in R^8 at a generic configuration: independent.
-  CHECK(smallest_singular_value(a) > 1e-3);
+  CHECK(sigma_min(a) > 1e-3);
 }
 
 TEST_CASE("smallest singular value agrees with sqrt(lambda_min(A^T A))", "[basis_set]") {
@@ -88,7 +95,7 @@ TEST_CASE("smallest singular value agrees with sqrt(lambda_min(A^T A))", "[basis
       for (Eigen::Index r = 0; r < a.rows(); ++r) a(r, c) = rng.normal();
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(a.transpose() * a);
     const double expected = std::sqrt(std::max(eigen.eigenvalues()(0), 0.0));
-    REQUIRE(smallest_singular_value(a) == Approx(expected).epsilon(1e-8).margin(1e-10));
+    REQUIRE(sigma_min(a) == Approx(expected).epsilon(1e-8).margin(1e-10));
   }
 }
 
@@ -103,7 +110,7 @@ TEST_CASE("dependent gradients give sigma_min = 0 (Theorem 1 fails)", "[basis_se
     Eigen::VectorXd f(2);
     Eigen::MatrixXd a(2 * m, 2);
     set.values_and_gradients(fixture.agents, context, f, a);
-    CHECK(smallest_singular_value(a) < 1e-12 * a.norm());
+    CHECK(sigma_min(a) < 1e-12 * a.norm());
   }
   SECTION("more basis functions than coordinates") {
     const BasisSet set(paper_basis());
@@ -111,7 +118,7 @@ TEST_CASE("dependent gradients give sigma_min = 0 (Theorem 1 fails)", "[basis_se
     Eigen::VectorXd f(5);
     Eigen::MatrixXd a(4, 5);
     set.values_and_gradients(one_agent, context, f, a);
-    CHECK(smallest_singular_value(a) == 0.0);
+    CHECK(sigma_min(a) == 0.0);
   }
   SECTION("no obstacles makes the obstacle gradient vanish") {
     const std::vector<Vec2> none;
@@ -121,7 +128,7 @@ TEST_CASE("dependent gradients give sigma_min = 0 (Theorem 1 fails)", "[basis_se
     Eigen::MatrixXd a(2 * m, 5);
     set.values_and_gradients(fixture.agents, no_obstacles, f, a);
     CHECK(f(2) == 0.0);
-    CHECK(smallest_singular_value(a) == 0.0);
+    CHECK(sigma_min(a) == 0.0);
   }
 }
 

@@ -28,10 +28,10 @@ TEST_CASE("an agent exactly between threat and payload covers it: los = -1", "[t
   const CostContext context{Vec2(0.0, 0.0), &threats, &obstacles};
   const TrueCostValues values =
       evaluate_true_costs(agents_at({Vec2(0.4, 0.0)}), context, TrueCostConfig{});
-  CHECK(values.protection_raw == Approx(-1.0));
-  CHECK(values.protection == Approx(0.0).margin(1e-15));
-  CHECK(values.violation == 0.0);  // -1 <= tau_p: covered
-  CHECK(values.obstacle == 0.0);
+  CHECK(values.at("protection_raw") == Approx(-1.0));
+  CHECK(values.at("protection") == Approx(0.0).margin(1e-15));
+  CHECK(values.at("violation") == 0.0);  // -1 <= tau_p: covered
+  CHECK(values.at("obstacle") == 0.0);
 }
 
 TEST_CASE("an agent behind the payload leaves the threat uncovered: los = +1", "[true_costs]") {
@@ -39,9 +39,9 @@ TEST_CASE("an agent behind the payload leaves the threat uncovered: los = +1", "
   const CostContext context{Vec2(0.0, 0.0), &threats, nullptr};
   const TrueCostValues values =
       evaluate_true_costs(agents_at({Vec2(-0.5, 0.0)}), context, TrueCostConfig{});
-  CHECK(values.protection_raw == Approx(1.0));
-  CHECK(values.protection == Approx(1.0));
-  CHECK(values.violation == 1.0);
+  CHECK(values.at("protection_raw") == Approx(1.0));
+  CHECK(values.at("protection") == Approx(1.0));
+  CHECK(values.at("violation") == 1.0);
 }
 
 TEST_CASE("protection takes the best agent per threat and sums over threats", "[true_costs]") {
@@ -54,13 +54,13 @@ TEST_CASE("protection takes the best agent per threat and sums over threats", "[
   const CostContext context{Vec2(0, 0), &threats, nullptr};
   TrueCostValues values =
       evaluate_true_costs(agents_at({Vec2(0, -1), Vec2(0.5, 0.5)}), context, TrueCostConfig{});
-  CHECK(values.protection_raw == Approx(0.0).margin(1e-15));
-  CHECK(values.protection == Approx(0.5));
-  CHECK(values.violation == 2.0);  // both minima (0) exceed tau_p = -0.5
+  CHECK(values.at("protection_raw") == Approx(0.0).margin(1e-15));
+  CHECK(values.at("protection") == Approx(0.5));
+  CHECK(values.at("violation") == 2.0);  // both minima (0) exceed tau_p = -0.5
   // Without agent 2, A's best is 1/sqrt(2) and B's is 1.
   values = evaluate_true_costs(agents_at({Vec2(0, -1)}), context, TrueCostConfig{});
-  CHECK(values.protection_raw == Approx(std::sqrt(0.5) + 1.0));
-  CHECK(values.protection == Approx((std::sqrt(0.5) + 1.0 + 2.0) / 4.0));
+  CHECK(values.at("protection_raw") == Approx(std::sqrt(0.5) + 1.0));
+  CHECK(values.at("protection") == Approx((std::sqrt(0.5) + 1.0 + 2.0) / 4.0));
 }
 
 TEST_CASE("protection normalisation edge cases", "[true_costs]") {
@@ -70,17 +70,17 @@ TEST_CASE("protection normalisation edge cases", "[true_costs]") {
     const CostContext context{Vec2(0, 0), &none, &none};
     const TrueCostValues values =
         evaluate_true_costs(agents_at({Vec2(0.3, 0.2)}), context, TrueCostConfig{});
-    CHECK(values.protection == 0.0);
-    CHECK(values.protection_raw == 0.0);
-    CHECK(values.violation == 0.0);
+    CHECK(values.at("protection") == 0.0);
+    CHECK(values.at("protection_raw") == 0.0);
+    CHECK(values.at("violation") == 0.0);
   }
   SECTION("no agents covers nothing") {
     const CostContext context{Vec2(0, 0), &threats, &none};
     const TrueCostValues values =
         evaluate_true_costs(Eigen::Matrix2Xd(2, 0), context, TrueCostConfig{});
-    CHECK(values.protection_raw == 3.0);
-    CHECK(values.protection == 1.0);
-    CHECK(values.violation == 3.0);
+    CHECK(values.at("protection_raw") == 3.0);
+    CHECK(values.at("protection") == 1.0);
+    CHECK(values.at("violation") == 3.0);
   }
   SECTION("random configurations stay in [0, 1] and match (c1 + T) / 2T") {
     Rng rng(77);
@@ -92,9 +92,9 @@ TEST_CASE("protection normalisation edge cases", "[true_costs]") {
       }
       const CostContext context{Vec2(rng.uniform(-1, 1), 0.0), &threats, &none};
       const TrueCostValues values = evaluate_true_costs(agents, context, TrueCostConfig{});
-      REQUIRE(values.protection >= 0.0);
-      REQUIRE(values.protection <= 1.0);
-      REQUIRE(values.protection == Approx((values.protection_raw + 3.0) / 6.0));
+      REQUIRE(values.at("protection") >= 0.0);
+      REQUIRE(values.at("protection") <= 1.0);
+      REQUIRE(values.at("protection") == Approx((values.at("protection_raw") + 3.0) / 6.0));
     }
   }
 }
@@ -102,8 +102,8 @@ TEST_CASE("protection normalisation edge cases", "[true_costs]") {
 TEST_CASE("an agent on the payload or on a threat contributes los = 0", "[true_costs]") {
   const std::vector<Vec2> threats{Vec2(1, 0)};
   const CostContext context{Vec2(0, 0), &threats, nullptr};
-  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), context, {}).protection_raw == 0.0);
-  CHECK(evaluate_true_costs(agents_at({Vec2(1, 0)}), context, {}).protection_raw == 0.0);
+  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), context, {}).at("protection_raw") == 0.0);
+  CHECK(evaluate_true_costs(agents_at({Vec2(1, 0)}), context, {}).at("protection_raw") == 0.0);
 }
 
 TEST_CASE("obstacle cost sums inverse distances with a floor and counts crossings",
@@ -114,15 +114,15 @@ TEST_CASE("obstacle cost sums inverse distances with a floor and counts crossing
   // Agent at (0.5, 0): 1/0.5 + 1/0.5 = 4. Agent at (1.01, 0): 1/1.01 + 1/max(0.01, 0.055).
   const TrueCostValues values =
       evaluate_true_costs(agents_at({Vec2(0.5, 0), Vec2(1.01, 0)}), context, config);
-  CHECK(values.obstacle == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.055));
-  CHECK(values.obstacle_crossings == 1);
+  CHECK(values.at("obstacle") == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.055));
+  CHECK(values.terms.obstacle_crossings == 1);
   // tau_o = 0.2: only the (1.01, 0)-(1, 0) pair is closer.
-  CHECK(values.violation == 1.0);
+  CHECK(values.at("violation") == 1.0);
   config.obstacle_distance_floor_m = 0.005;
   const TrueCostValues finer =
       evaluate_true_costs(agents_at({Vec2(0.5, 0), Vec2(1.01, 0)}), context, config);
-  CHECK(finer.obstacle == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.01));
-  CHECK(finer.obstacle_crossings == 0);
+  CHECK(finer.at("obstacle") == Approx(4.0 + 1.0 / 1.01 + 1.0 / 0.01));
+  CHECK(finer.terms.obstacle_crossings == 0);
 }
 
 TEST_CASE("violation uses strict inequalities and configurable thresholds", "[true_costs]") {
@@ -132,11 +132,11 @@ TEST_CASE("violation uses strict inequalities and configurable thresholds", "[tr
   const CostContext context{Vec2(0, 0), &threats, &obstacles};
   const Eigen::Matrix2Xd agents = agents_at({Vec2(0, -1)});
   TrueCostConfig config;
-  CHECK(evaluate_true_costs(agents, context, config).violation == 1.0);  // 0.707 > -0.5
+  CHECK(evaluate_true_costs(agents, context, config).at("violation") == 1.0);  // 0.707 > -0.5
   config.protection_threshold_tau_p = 0.8;  // now covered enough
-  CHECK(evaluate_true_costs(agents, context, config).violation == 0.0);      // 0.3 m >= 0.2 m
+  CHECK(evaluate_true_costs(agents, context, config).at("violation") == 0.0);      // 0.3 m >= 0.2 m
   config.obstacle_threshold_tau_o_m = 0.31;
-  CHECK(evaluate_true_costs(agents, context, config).violation == 1.0);
+  CHECK(evaluate_true_costs(agents, context, config).at("violation") == 1.0);
   // A threat exactly at tau_p is covered (the bracket is strict).
   config = TrueCostConfig{};
   const double angle = 2.0 * std::numbers::pi / 3.0;
@@ -144,9 +144,9 @@ TEST_CASE("violation uses strict inequalities and configurable thresholds", "[tr
   const CostContext exact{Vec2(1, 0), &threat_at_120, nullptr};
   // Agent at the origin: angle between threat direction (120 deg) and payload direction (0 deg).
   const TrueCostValues at_threshold = evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config);
-  REQUIRE(at_threshold.protection_raw == Approx(-0.5));
-  config.protection_threshold_tau_p = at_threshold.protection_raw;
-  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config).violation == 0.0);
+  REQUIRE(at_threshold.at("protection_raw") == Approx(-0.5));
+  config.protection_threshold_tau_p = at_threshold.at("protection_raw");
+  CHECK(evaluate_true_costs(agents_at({Vec2(0, 0)}), exact, config).at("violation") == 0.0);
 }
 
 TEST_CASE("true cost registry by name", "[true_costs]") {
@@ -157,20 +157,26 @@ TEST_CASE("true cost registry by name", "[true_costs]") {
   const Eigen::Matrix2Xd agents = agents_at({Vec2(0.4, 0.1), Vec2(-0.3, 0.3), Vec2(0.2, -0.25)});
   const TrueCostConfig config;
   const TrueCostValues all = evaluate_true_costs(agents, context, config);
-  for (const std::string& name : true_cost_names()) {
-    const auto cost = make_true_cost(name, config);
-    CHECK(cost->name() == name);
-    CHECK(cost->value(agents, context) == true_cost_value(all, name));
+  REQUIRE(all.values.size() == true_cost_registry().size());
+  for (const TrueCostDefinition& cost : true_cost_registry()) {
+    CHECK(&true_cost(cost.name) == &cost);
+    CHECK(evaluate_true_cost(cost, agents, context, config) == all.at(cost.name));
+    CHECK(!cost.unit.empty());
+    CHECK(!cost.description.empty());
   }
+  CHECK_FALSE(true_cost("protection_raw").tabulated);
   try {
-    make_true_cost("protecton", config);
+    (void)true_cost("protecton");
     FAIL("an unknown name must throw");
   } catch (const std::invalid_argument& error) {
     const std::string message = error.what();
     CHECK(message.find("protecton") != std::string::npos);
     CHECK(message.find("protection, obstacle, violation") != std::string::npos);
   }
-  CHECK_THROWS_AS(true_cost_value(all, "speed"), std::invalid_argument);
+  CHECK_THROWS_AS(all.at("speed"), std::invalid_argument);
+  CHECK_THROWS_AS(register_true_cost({"obstacle", "1", "twice", {}, true, true_cost("obstacle").value}),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(register_true_cost({"nothing", "1", "no value", {}, true, nullptr}), std::invalid_argument);
 }
 
 TEST_CASE("true cost config validation names the field", "[true_costs]") {
@@ -187,7 +193,6 @@ TEST_CASE("true cost config validation names the field", "[true_costs]") {
   config = TrueCostConfig{};
   config.los_epsilon_m = -1.0;
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("los_epsilon_m"));
-  CHECK_THROWS_AS(make_true_cost("obstacle", config), std::invalid_argument);
 }
 
 TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {
@@ -195,12 +200,13 @@ TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {
   const std::vector<Vec2> obstacles{Vec2(0.3, -0.4), Vec2(-0.2, 0.1)};
   const CostContext context{Vec2(0.1, 0.05), &threats, &obstacles};
   const Eigen::Matrix2Xd agents = agents_at({Vec2(0.4, 0.1), Vec2(-0.3, 0.3), Vec2(0.2, -0.25)});
-  const auto violation = make_true_cost("violation", TrueCostConfig{});
+  const TrueCostDefinition& violation = true_cost("violation");
+  std::vector<double> values(true_cost_registry().size());
   const formbench_test::AllocationCounter counter;
-  const TrueCostValues values = evaluate_true_costs(agents, context, TrueCostConfig{});
-  const double v = violation->value(agents, context);
+  evaluate_true_costs(agents, context, TrueCostConfig{}, values);
+  const double v = evaluate_true_cost(violation, agents, context, TrueCostConfig{});
   CHECK(counter.allocations() == 0);
-  CHECK(v == values.violation);
+  CHECK(v == values[static_cast<std::size_t>(true_cost_index("violation"))]);
 }
 
 TEST_CASE("a cost context from a scene, and the agents taken from robot poses", "[context]") {

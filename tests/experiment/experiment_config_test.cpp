@@ -5,7 +5,8 @@
 
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/experiment_config.hpp"
-#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/planning_parameters.hpp"
+#include "formbench/methods/shape_parameters.hpp"
 
 using namespace formbench;
 namespace fs = std::filesystem;
@@ -73,8 +74,8 @@ TEST_CASE("overrides given with --set change experiment and method values", "[ex
   const Experiment e = load_experiment(f, {"trials=3", "methods.FP-AW.planner.adam.iterations=7",
                                            "methods.FS.box.half_length_m=0.3"});
   CHECK(e.trials == 3);
-  CHECK(e.methods[0].parameters->planner.adam.iterations == 7);
-  CHECK(e.methods[2].parameters->box.half_length_m == 0.3);
+  CHECK(dynamic_cast<const PlanningParameters&>(*e.methods[0].parameters).planner.planner.adam.iterations == 7);
+  CHECK(dynamic_cast<const ShapeParameters&>(*e.methods[2].parameters).box.half_length_m == 0.3);
   CHECK(e.resolved["methods"][0]["config"]["planner"]["adam"]["iterations"] == 7);
   CHECK(e.output == scratch() / "out");
 }
@@ -118,5 +119,5 @@ TEST_CASE("bad method configs are rejected at load", "[experiment][bad-input]") 
              Catch::Contains("planner.adam"));
   const MethodConfig ok = load_method_config(c + "/af.yaml");
   CHECK(ok.kind == "af");
-  CHECK(ok.parameters->certificate_enabled);
+  CHECK(dynamic_cast<const ShapeParameters&>(*ok.parameters).certificate.enabled);
 }

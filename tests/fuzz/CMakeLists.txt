@@ -9,10 +9,8 @@ if(NOT FORMBENCH_SANITIZE)
 endif()
 
 # Coverage feedback needs the libraries instrumented, not only the target.
-foreach(unit core solvers qp ipopt scene sim costs planner control methods experiment)
-  if(TARGET formbench_${unit})
-    target_compile_options(formbench_${unit} PRIVATE -fsanitize=fuzzer-no-link)
-  endif()
+foreach(unit core qp ipopt scene sim costs planner control methods experiment)
+  target_compile_options(formbench_${unit} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
 add_executable(loaders_fuzz loaders_fuzz.cpp)

@@ -223,9 +223,9 @@ TEST_CASE("the planner puts an agent between a threat and the payload", "[planne
   Eigen::VectorXd weights(2);
   weights << 0.7, 0.3;
   const TrueCostConfig true_config;
-  const double before = evaluate_true_costs(agent, context, true_config).protection_raw;
+  const double before = evaluate_true_costs(agent, context, true_config).at("protection_raw");
   const FormationPlan& plan = planner.plan(agent, context, weights);
-  const double after = evaluate_true_costs(plan.positions, context, true_config).protection_raw;
+  const double after = evaluate_true_costs(plan.positions, context, true_config).at("protection_raw");
   INFO("los before " << before << ", after " << after << ", plan " << plan.positions.transpose());
   CHECK(before > 0.0);
   CHECK(after < -0.95);

@@ -67,7 +67,7 @@ std::string format_bench_report(const nlohmann::json& r) {
     for (const auto& c : s["cases"])
       t.add({c["label"].get<std::string>(), spread(c["steps_per_s"], 0), format_fixed(c["us_per_step"].get<double>(), 2)});
     if (s.contains("fs_step_kernel"))
-      t.add({"FS step kernel", spread(s["fs_step_kernel"]["steps_per_s"], 0),
+      t.add({"FS step (ClosedLoopTrial::step)", spread(s["fs_step_kernel"]["steps_per_s"], 0),
              format_fixed(s["fs_step_kernel"]["us_per_step"].get<double>(), 2)});
     out << t.str();
   }

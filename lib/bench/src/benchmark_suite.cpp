@@ -6,9 +6,9 @@
 #include "formbench/bench/allocation_counter.hpp"
 #include "formbench/bench/certificate_timing.hpp"
 #include "formbench/bench/experiment_timing.hpp"
-#include "formbench/bench/fs_step_kernel.hpp"
 #include "formbench/bench/machine_info.hpp"
 #include "formbench/bench/method_throughput.hpp"
+#include "formbench/methods/shape_parameters.hpp"
 #include "formbench/bench/planner_timing.hpp"
 #include "formbench/bench/sample_summary.hpp"
 #include "formbench/bench/step_allocations.hpp"
@@ -107,8 +107,8 @@ nlohmann::json bench_methods(const BenchPlan& p, const Scene& scene, const std::
                << format_fixed(rates[i].back(), 0) << " steps/s\n";
     }
     if (fs_case) {
-      kernel_rates.push_back(fs_kernel_steps_per_second(scene, *fs_case->config.parameters, settings, p.trial_steps));
-      progress << "bench: methods " << r + 1 << "/" << p.repeats << " FS step kernel: "
+      kernel_rates.push_back(closed_loop_steps_per_second(scene, *fs_case, settings, p.trial_steps, seed));
+      progress << "bench: methods " << r + 1 << "/" << p.repeats << " FS step (ClosedLoopTrial::step): "
                << format_fixed(kernel_rates.back(), 0) << " steps/s\n";
     }
   }
@@ -187,7 +187,7 @@ nlohmann::json bench_certificate(const BenchPlan& p, const Scene& scene, const B
 
 nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const MethodCase& fp_aw,
                              const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
-  const MethodParameters& params = *fp_aw.config.parameters;
+  const auto& params = dynamic_cast<const PlanningParameters&>(*fp_aw.config.parameters);
   std::vector<double> plan_us;
   for (int r = 0; r < p.repeats; ++r)
     plan_us.push_back(1e6 * adam_plan_seconds(scene, params, p.plan_calls, derive_seed(seed, {"plan"})));
@@ -212,8 +212,8 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
   progress << "bench: planner: weight fit exact " << format_fixed(e.median, 2) << " us, ipopt " << format_fixed(i.median, 1)
            << " us (ratio " << format_fixed(q.median, 0) << ")\n";
   const double weight_gap = (exact.result.weights - ipopt.result.weights).cwiseAbs().maxCoeff();
-  return {{"adam_iterations", params.planner.adam.iterations},
-          {"basis_functions", params.basis.size()},
+  return {{"adam_iterations", params.planner.planner.adam.iterations},
+          {"basis_functions", params.planner.basis.size()},
           {"plan_calls", p.plan_calls},
           {"plan_us", to_json(plan)},
           {"fit_mode", to_string(params.adaptive.fit.fit)},
@@ -304,7 +304,9 @@ nlohmann::json run_benchmarks(const BenchOptions& options, std::ostream& progres
   if (wants(p, "allocations"))
     results["allocations"] = bench_allocations(p, scene, cases, settings, options.seed, progress);
   if (wants(p, "certificate"))
-    results["certificate"] = bench_certificate(p, scene, fs_case->config.parameters->certificate, options.seed, progress);
+    results["certificate"] = bench_certificate(
+        p, scene, dynamic_cast<const ShapeParameters&>(*fs_case->config.parameters).certificate.certificate,
+        options.seed, progress);
   if (wants(p, "planner")) results["planner"] = bench_planner(p, scene, cases.front(), settings, options.seed, progress);
   if (wants(p, "experiment")) results["experiment"] = bench_experiment(p, root, progress);
   results["targets"] = evaluate_targets(results);

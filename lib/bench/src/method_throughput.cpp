@@ -23,23 +23,38 @@ std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root
           load("FP", "fp.yaml"), load("FS", "fs.yaml"), load("AF", "af.yaml")};
 }
 
-nlohmann::json run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
-                                   int steps, std::uint64_t seed, const std::string& purpose) {
+TrialResult run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
+                                int steps, std::uint64_t seed, const std::string& purpose) {
   TrialRequest request;
   request.steps = steps;
   request.seed = seed;
   request.observed_true_cost = method.observed_true_cost;
-  nlohmann::json record = run_trial(scene, method.config, settings, request);
-  if (record.value("status", std::string()) != "ok")
-    throw std::runtime_error(purpose + " trial of " + method.label + " failed: " +
-                             record.value("reason", std::string("no reason given")));
-  return record;
+  TrialResult result = run_trial(scene, method.config, settings, request);
+  if (!result.ok()) throw std::runtime_error(purpose + " trial of " + method.label + " failed: " + result.reason);
+  return result;
 }
 
 double trial_steps_per_second(const Scene& scene, const MethodCase& method,
                               const TrialSettings& settings, int steps, std::uint64_t seed) {
   const auto start = std::chrono::steady_clock::now();
-  const nlohmann::json record = run_benchmark_trial(scene, method, settings, steps, seed, "benchmark");
+  const TrialResult result = run_benchmark_trial(scene, method, settings, steps, seed, "benchmark");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return wall_s > 0.0 ? steps / wall_s : 0.0;
+}
+
+}  // namespace formbench
+
+namespace formbench {
+
+double closed_loop_steps_per_second(const Scene& scene, const MethodCase& method,
+                                    const TrialSettings& settings, int steps, std::uint64_t seed) {
+  TrialRequest request;
+  request.steps = steps;
+  request.seed = seed;
+  request.observed_true_cost = method.observed_true_cost;
+  ClosedLoopTrial trial(scene, method.config, settings, request);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) trial.step();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return wall_s > 0.0 ? steps / wall_s : 0.0;
 }

@@ -34,10 +34,10 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-double adam_plan_seconds(const Scene& scene, const MethodParameters& params, int calls, std::uint64_t seed) {
+double adam_plan_seconds(const Scene& scene, const PlanningParameters& params, int calls, std::uint64_t seed) {
   if (calls < 1) throw std::invalid_argument("adam_plan_seconds: calls must be >= 1");
-  FormationPlanner planner(params.planner, BasisSet(params.basis), scene.arena, scene.num_agents());
-  const int n = static_cast<int>(params.basis.size());
+  FormationPlanner planner(params.planner.planner, BasisSet(params.planner.basis), scene.arena, scene.num_agents());
+  const int n = static_cast<int>(params.planner.basis.size());
   const Eigen::VectorXd weights = Eigen::VectorXd::Constant(n, 1.0 / n);
   const CostContext context = make_cost_context(scene, scene.leader.head<2>());
   Rng rng(seed);
@@ -57,11 +57,11 @@ double adam_plan_seconds(const Scene& scene, const MethodParameters& params, int
   return wall_s / calls;
 }
 
-RankOneStatistics weight_fit_statistics(const Scene& scene, const MethodParameters& params,
+RankOneStatistics weight_fit_statistics(const Scene& scene, const PlanningParameters& params,
                                         const TrialSettings& settings, const std::string& true_cost,
                                         int samples, std::uint64_t seed) {
   if (samples < 1) throw std::invalid_argument("weight_fit_statistics: samples must be >= 1");
-  const BasisSet basis(params.basis);
+  const BasisSet basis(params.planner.basis);
   RankOneStatistics statistics(basis.size());
   const CostContext context = make_cost_context(scene, scene.leader.head<2>());
   const Eigen::Matrix2Xd start = initial_agents(scene);
@@ -73,7 +73,7 @@ RankOneStatistics weight_fit_statistics(const Scene& scene, const MethodParamete
       agents.data()[i] = start.data()[i] + rng.uniform(-kSampleSpreadM, kSampleSpreadM);
     clamp_into(scene.arena, agents);
     basis.values(agents, context, values);
-    const double cost = true_cost_value(evaluate_true_costs(agents, context, settings.true_costs), true_cost);
+    const double cost = evaluate_true_cost(formbench::true_cost(true_cost), agents, context, settings.true_costs);
     statistics.add(values, cost, params.adaptive.forgetting);
   }
   return statistics;

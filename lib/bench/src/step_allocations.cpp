@@ -5,19 +5,6 @@
 #include "formbench/bench/allocation_counter.hpp"
 
 namespace formbench {
-namespace {
-
-AllocationTally trial_allocations(const Scene& scene, const MethodCase& method,
-                                  const TrialSettings& settings, int steps, std::uint64_t seed) {
-  const AllocationTally before = allocation_tally();
-  const nlohmann::json record = run_benchmark_trial(scene, method, settings, steps, seed, "allocation-count");
-  const AllocationTally after = allocation_tally();
-  // The record's allocations are the same in both trials (same keys, same string lengths), and
-  // the status check on an ok record allocates nothing, so both cancel in the difference.
-  return {after.calls - before.calls, after.bytes - before.bytes};
-}
-
-}  // namespace
 
 StepAllocations count_step_allocations(const Scene& scene, const MethodCase& method,
                                        const TrialSettings& settings, int warmup_steps,
@@ -29,13 +16,19 @@ StepAllocations count_step_allocations(const Scene& scene, const MethodCase& met
   a.label = method.label;
   a.warmup_steps = warmup_steps;
   a.measured_steps = measured_steps;
-  const AllocationTally shorter = trial_allocations(scene, method, settings, warmup_steps, seed);
-  const AllocationTally longer =
-      trial_allocations(scene, method, settings, warmup_steps + measured_steps, seed);
-  a.warmup_trial_calls = shorter.calls;
-  a.longer_trial_calls = longer.calls;
-  a.warmup_trial_bytes = shorter.bytes;
-  a.longer_trial_bytes = longer.bytes;
+  TrialRequest request;
+  request.steps = warmup_steps + measured_steps;
+  request.seed = seed;
+  request.observed_true_cost = method.observed_true_cost;
+  ClosedLoopTrial trial(scene, method.config, settings, request);
+  for (int k = 0; k < warmup_steps; ++k) trial.step();
+  const AllocationTally before = allocation_tally();
+  for (int k = 0; k < measured_steps; ++k) trial.step();
+  const AllocationTally after = allocation_tally();
+  a.calls_before = before.calls;
+  a.calls_after = after.calls;
+  a.bytes_before = before.bytes;
+  a.bytes_after = after.bytes;
   return a;
 }
 
@@ -43,11 +36,8 @@ nlohmann::json to_json(const StepAllocations& a) {
   return {{"label", a.label},
           {"warmup_steps", a.warmup_steps},
           {"measured_steps", a.measured_steps},
-          {"warmup_trial_calls", a.warmup_trial_calls},
-          {"longer_trial_calls", a.longer_trial_calls},
           {"measured_calls", a.measured_calls()},
-          {"measured_bytes", static_cast<std::int64_t>(a.longer_trial_bytes) -
-                                 static_cast<std::int64_t>(a.warmup_trial_bytes)},
+          {"measured_bytes", static_cast<std::int64_t>(a.bytes_after) - static_cast<std::int64_t>(a.bytes_before)},
           {"calls_per_step", a.calls_per_step()}};
 }
 

@@ -261,6 +261,8 @@ void YamlReader::fail_section(const std::string& reason) const {
       if (leaf == named) throw InputError({"--set " + full, 0, 0}, full, reason);
     }
   }
+  // Point at the named field's line when this section has it.
+  if (!named.empty() && has(std::string(named))) fail(std::string(named), reason);
   fail("", reason);
 }
 

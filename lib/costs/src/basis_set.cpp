@@ -43,11 +43,12 @@ void BasisSet::values_and_gradients(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
   }
 }
 
-double smallest_singular_value(const Eigen::Ref<const Eigen::MatrixXd>& gradients) {
+double smallest_singular_value(const Eigen::MatrixXd& gradients,
+                               Eigen::JacobiSVD<Eigen::MatrixXd>& workspace) {
   if (gradients.cols() == 0) return 0.0;
   if (gradients.rows() < gradients.cols()) return 0.0;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(gradients);
-  return svd.singularValues()(svd.singularValues().size() - 1);
+  workspace.compute(gradients);
+  return workspace.singularValues()(workspace.singularValues().size() - 1);
 }
 
 }  // namespace formbench

@@ -9,94 +9,30 @@
 namespace formbench {
 namespace {
 
-struct ProtectionTerms {
-  double raw = 0.0;      // c1
-  int uncovered = 0;     // threats with min_j los > tau_p
-  int threats = 0;
-};
-
-ProtectionTerms protection_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-                                 const CostContext& context, const TrueCostConfig& config) {
-  ProtectionTerms terms;
-  for (const Vec2& threat : context.threat_positions()) {
-    double best = 1.0;  // min over an empty set of agents: not covered
-    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
-      const Vec2 agent = agents.col(j);
-      best = std::min(best, line_of_sight(threat - agent, context.payload - agent,
-                                          config.los_epsilon_m));
-    }
-    terms.raw += best;
-    if (best > config.protection_threshold_tau_p) ++terms.uncovered;
-    ++terms.threats;
-  }
-  return terms;
+double protection_value(const TrueCostInput& in) {
+  if (in.terms.threats == 0) return 0.0;
+  const double t = static_cast<double>(in.terms.threats);
+  return (in.terms.protection_raw + t) / (2.0 * t);
+}
+double protection_raw_value(const TrueCostInput& in) { return in.terms.protection_raw; }
+double obstacle_value(const TrueCostInput& in) { return in.terms.inverse_distance_sum; }
+double violation_value(const TrueCostInput& in) {
+  return static_cast<double>(in.terms.uncovered_threats + in.terms.pairs_within_tau_o);
 }
 
-struct ObstacleTerms {
-  double inverse_distance_sum = 0.0;  // c2
-  int crossings = 0;                  // distance < floor
-  int too_close = 0;                  // distance < tau_o
-};
-
-ObstacleTerms obstacle_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-                             const CostContext& context, const TrueCostConfig& config) {
-  ObstacleTerms terms;
-  for (const Vec2& obstacle : context.obstacle_positions()) {
-    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
-      const double distance = (obstacle - agents.col(j)).norm();
-      if (distance < config.obstacle_distance_floor_m) ++terms.crossings;
-      if (distance < config.obstacle_threshold_tau_o_m) ++terms.too_close;
-      terms.inverse_distance_sum += 1.0 / std::max(distance, config.obstacle_distance_floor_m);
-    }
-  }
-  return terms;
+std::vector<TrueCostDefinition>& registry() {
+  static std::vector<TrueCostDefinition> entries{
+      {"protection", "1", "(c1 + T) / (2T) in [0, 1], c1 of eq. (protection_cost)",
+       {"tau_p", "los_epsilon_m"}, true, &protection_value},
+      {"protection_raw", "cosine sum", "c1 of eq. (protection_cost) in [-T, T] (diagnostic)",
+       {"los_epsilon_m"}, false, &protection_raw_value},
+      {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m",
+       {"obstacle_distance_floor_m"}, true, &obstacle_value},
+      {"violation", "count", "c3 of eq. (violation_cost)", {"tau_p", "tau_o_m", "los_epsilon_m"}, true,
+       &violation_value},
+  };
+  return entries;
 }
-
-double normalised_protection(const ProtectionTerms& terms) {
-  if (terms.threats == 0) return 0.0;
-  const double t = static_cast<double>(terms.threats);
-  return (terms.raw + t) / (2.0 * t);
-}
-
-class ProtectionTrueCost final : public TrueCost {
- public:
-  explicit ProtectionTrueCost(const TrueCostConfig& config) : config_(config) {}
-  std::string name() const override { return "protection"; }
-  double value(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-               const CostContext& context) const override {
-    return normalised_protection(protection_terms(agents, context, config_));
-  }
-
- private:
-  TrueCostConfig config_;
-};
-
-class ObstacleTrueCost final : public TrueCost {
- public:
-  explicit ObstacleTrueCost(const TrueCostConfig& config) : config_(config) {}
-  std::string name() const override { return "obstacle"; }
-  double value(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-               const CostContext& context) const override {
-    return obstacle_terms(agents, context, config_).inverse_distance_sum;
-  }
-
- private:
-  TrueCostConfig config_;
-};
-
-class ViolationTrueCost final : public TrueCost {
- public:
-  explicit ViolationTrueCost(const TrueCostConfig& config) : config_(config) {}
-  std::string name() const override { return "violation"; }
-  double value(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-               const CostContext& context) const override {
-    return static_cast<double>(protection_terms(agents, context, config_).uncovered +
-                               obstacle_terms(agents, context, config_).too_close);
-  }
-
- private:
-  TrueCostConfig config_;
-};
 
 std::string known_names() {
   std::string text;
@@ -128,37 +64,93 @@ void TrueCostConfig::validate() const {
   }
 }
 
-TrueCostValues evaluate_true_costs(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-                                   const CostContext& context, const TrueCostConfig& config) {
-  const ProtectionTerms protection = protection_terms(agents, context, config);
-  const ObstacleTerms obstacle = obstacle_terms(agents, context, config);
-  TrueCostValues values;
-  values.protection = normalised_protection(protection);
-  values.protection_raw = protection.raw;
-  values.obstacle = obstacle.inverse_distance_sum;
-  values.violation = static_cast<double>(protection.uncovered + obstacle.too_close);
-  values.obstacle_crossings = obstacle.crossings;
-  return values;
+TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                              const CostContext& context, const TrueCostConfig& config) {
+  TrueCostTerms terms;
+  for (const Vec2& threat : context.threat_positions()) {
+    double best = 1.0;  // min over an empty set of agents: not covered
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      const Vec2 agent = agents.col(j);
+      best = std::min(best, line_of_sight(threat - agent, context.payload - agent,
+                                          config.los_epsilon_m));
+    }
+    terms.protection_raw += best;
+    if (best > config.protection_threshold_tau_p) ++terms.uncovered_threats;
+    ++terms.threats;
+  }
+  for (const Vec2& obstacle : context.obstacle_positions()) {
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      const double distance = (obstacle - agents.col(j)).norm();
+      if (distance < config.obstacle_distance_floor_m) ++terms.obstacle_crossings;
+      if (distance < config.obstacle_threshold_tau_o_m) ++terms.pairs_within_tau_o;
+      terms.inverse_distance_sum += 1.0 / std::max(distance, config.obstacle_distance_floor_m);
+    }
+  }
+  return terms;
 }
 
-double true_cost_value(const TrueCostValues& values, const std::string& name) {
-  if (name == "protection") return values.protection;
-  if (name == "obstacle") return values.obstacle;
-  if (name == "violation") return values.violation;
-  throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_names());
+const std::vector<TrueCostDefinition>& true_cost_registry() { return registry(); }
+
+bool register_true_cost(TrueCostDefinition definition) {
+  if (definition.name.empty()) throw std::invalid_argument("a true cost needs a name");
+  if (!definition.value)
+    throw std::invalid_argument("true cost '" + definition.name + "' has no value function");
+  if (true_cost_index(definition.name) >= 0)
+    throw std::invalid_argument("true cost '" + definition.name + "' is registered twice");
+  registry().push_back(std::move(definition));
+  return true;
 }
 
-const std::vector<std::string>& true_cost_names() {
-  static const std::vector<std::string> names{"protection", "obstacle", "violation"};
+std::vector<std::string> true_cost_names() {
+  std::vector<std::string> names;
+  for (const TrueCostDefinition& d : registry())
+    if (d.tabulated) names.push_back(d.name);
   return names;
 }
 
-std::unique_ptr<TrueCost> make_true_cost(const std::string& name, const TrueCostConfig& config) {
-  config.validate();
-  if (name == "protection") return std::make_unique<ProtectionTrueCost>(config);
-  if (name == "obstacle") return std::make_unique<ObstacleTrueCost>(config);
-  if (name == "violation") return std::make_unique<ViolationTrueCost>(config);
-  throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_names());
+int true_cost_index(const std::string& name) {
+  const auto& all = registry();
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+const TrueCostDefinition& true_cost(const std::string& name) {
+  const int i = true_cost_index(name);
+  if (i < 0) throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_names());
+  return registry()[static_cast<std::size_t>(i)];
+}
+
+double evaluate_true_cost(const TrueCostDefinition& cost,
+                          const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                          const CostContext& context, const TrueCostConfig& config) {
+  const TrueCostTerms terms = true_cost_terms(agents, context, config);
+  return cost.value(TrueCostInput{agents, context, config, terms});
+}
+
+TrueCostTerms evaluate_true_costs(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                                  const CostContext& context, const TrueCostConfig& config,
+                                  std::span<double> values) {
+  const auto& all = registry();
+  if (values.size() != all.size())
+    throw std::invalid_argument("evaluate_true_costs needs one slot per registered true cost");
+  const TrueCostTerms terms = true_cost_terms(agents, context, config);
+  const TrueCostInput input{agents, context, config, terms};
+  for (std::size_t i = 0; i < all.size(); ++i) values[i] = all[i].value(input);
+  return terms;
+}
+
+double TrueCostValues::at(const std::string& name) const {
+  const TrueCostDefinition& cost = true_cost(name);
+  return values[static_cast<std::size_t>(true_cost_index(cost.name))];
+}
+
+TrueCostValues evaluate_true_costs(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                                   const CostContext& context, const TrueCostConfig& config) {
+  TrueCostValues out;
+  out.values.resize(registry().size());
+  out.terms = evaluate_true_costs(agents, context, config, out.values);
+  return out;
 }
 
 }  // namespace formbench

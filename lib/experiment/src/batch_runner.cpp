@@ -9,13 +9,14 @@
 #include <thread>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
 
 nlohmann::json failed_record(const RunSpec& spec, const std::string& reason) {
   nlohmann::json r = to_json(spec);
-  r["status"] = "failed";
+  r["status"] = to_string(RunStatus::kFailed);
   r["reason"] = reason;
   return r;
 }
@@ -72,7 +73,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
         record = failed_record(spec, "unknown exception");
       }
       const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-      const bool failed = record.value("status", std::string("failed")) != "ok";
+      const bool failed = run_status_from_string(record.value("status", std::string())) != RunStatus::kOk;
       try {
         write_file_atomically(output_dir / "timing" / (spec.id + ".json"),
                               nlohmann::json({{"id", spec.id}, {"wall_s", wall}}).dump() + "\n");

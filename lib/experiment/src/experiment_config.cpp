@@ -8,6 +8,7 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
+#include "formbench/costs/true_costs.hpp"
 #include "formbench/scene/scene_io.hpp"
 
 namespace formbench {
@@ -33,7 +34,6 @@ std::string json_digest(const nlohmann::json& value) {
 
 namespace {
 
-const std::vector<std::string> kKnownTrueCosts = {"protection", "obstacle", "violation"};
 
 fs::path resolve_relative(const fs::path& base_file, const std::string& p) {
   const fs::path path(p);
@@ -74,8 +74,12 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   if (e.true_costs.empty()) r.fail("true_costs", "needs at least one true cost");
   for (std::size_t i = 0; i < e.true_costs.size(); ++i) {
     const std::string& c = e.true_costs[i];
-    if (std::find(kKnownTrueCosts.begin(), kKnownTrueCosts.end(), c) == kKnownTrueCosts.end())
-      r.fail("true_costs", "unknown true cost '" + c + "' (known: protection, obstacle, violation)");
+    const std::vector<std::string> known = true_cost_names();
+    if (std::find(known.begin(), known.end(), c) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      r.fail("true_costs", "unknown true cost '" + c + "' (known: " + list + ")");
+    }
     if (std::find(e.true_costs.begin(), e.true_costs.begin() + i, c) != e.true_costs.begin() + i)
       r.fail("true_costs", "true cost '" + c + "' listed twice");
   }

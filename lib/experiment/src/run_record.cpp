@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "formbench/methods/trial_result.hpp"
+
 namespace formbench {
 
 nlohmann::json to_json(const RunSpec& s) {
@@ -17,9 +19,9 @@ RunOutcome run_outcome_from_json(const nlohmann::json& r) {
     o.method = r.at("method").get<std::string>();
     o.true_cost = r.at("true_cost").get<std::string>();
     o.trial = r.at("trial").get<int>();
-    const std::string status = r.at("status").get<std::string>();
-    o.ok = status == "ok";
-    if (!o.ok && status != "failed") throw std::runtime_error("status must be ok or failed");
+    const std::optional<RunStatus> status = run_status_from_string(r.at("status").get<std::string>());
+    if (!status) throw std::runtime_error("status must be ok or failed");
+    o.ok = *status == RunStatus::kOk;
     o.reason = r.value("reason", std::string());
     if (o.ok) o.means = r.at("means");
   } catch (const nlohmann::json::exception& e) {

@@ -11,9 +11,8 @@ nlohmann::json run_one(const Experiment& e, const RunSpec& spec) {
   request.observed_true_cost = spec.true_cost == kAllTrueCosts ? "" : spec.true_cost;
   nlohmann::json record = to_json(spec);
   record["schema"] = "formbench.run/1";
-  const nlohmann::json outcome = run_trial(e.environments.at(spec.environment),
-                                           e.methods.at(spec.method), e.trial, request);
-  record.update(outcome);
+  record.update(to_json(run_trial(e.environments.at(spec.environment), e.methods.at(spec.method),
+                                  e.trial, request)));
   return record;
 }
 

@@ -3,39 +3,213 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "builtin_method_kinds.hpp"
+#include "formbench/core/fields.hpp"
+
 namespace formbench {
 namespace {
 /// Theorem 1: weights cannot change the planner's minimiser where A = [grad f_i] is singular.
 /// sigma_min below this (relative to the largest singular value) counts as rank-deficient.
 constexpr double kRankDeficientRelative = 1e-6;
+
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+/// Uniform on the probability simplex: normalised i.i.d. exponentials (Dirichlet(1, ..., 1)).
+Eigen::VectorXd uniform_simplex(int n, Rng& rng) {
+  Eigen::VectorXd w(n);
+  for (int i = 0; i < n; ++i) {
+    double u = rng.uniform01();
+    while (u <= 0.0) u = rng.uniform01();
+    w[i] = -std::log(u);
+  }
+  return w / w.sum();
+}
+
+struct PlanningSummary final : MethodSummary {
+  std::vector<double> weights_final;
+  std::vector<std::string> basis;
+  long plans = 0, rank_deficient_plans = 0;
+  double mean_sigma_min = 0.0;
+  std::string observed_true_cost;  ///< "" for FP
+  AdaptiveWeightsStats adaptive;
+  double forgetting_final = 0.0, tau_x_final_m = 0.0;
+  std::optional<CertificateSummary> certificate;
+
+  nlohmann::json to_json() const override {
+    nlohmann::json j;
+    j["weights_final"] = weights_final;
+    j["basis"] = basis;
+    j["plans"] = plans;
+    j["theorem1"] = {{"rank_deficient_plans", rank_deficient_plans}, {"mean_sigma_min", mean_sigma_min}};
+    if (!observed_true_cost.empty()) {
+      const AdaptiveWeightsStats& s = adaptive;
+      j["observed_true_cost"] = observed_true_cost;
+      j["adaptive"] = {{"steps", s.steps},
+                       {"gate_open", s.gate_open},
+                       {"gate_open_fraction", s.steps ? static_cast<double>(s.gate_open) / s.steps : 0.0},
+                       {"fits_ok", s.fits_ok},
+                       {"fits_failed", s.fits_failed},
+                       {"adopted", s.adopted},
+                       {"redraws", s.redraws},
+                       {"last_status", s.last_status},
+                       {"last_solver_message", s.last_solver_message},
+                       {"last_mean_residual", s.last_residual},
+                       {"last_scale", s.last_scale},
+                       {"last_intercept", s.last_intercept},
+                       {"forgetting_final", forgetting_final},
+                       {"tau_x_final_m", tau_x_final_m}};
+    }
+    if (certificate) j["certificate"] = certificate->to_json();
+    return j;
+  }
+  std::string brief() const override {
+    std::string text = std::to_string(plans) + " plans";
+    if (!observed_true_cost.empty())
+      text += ", weights adopted " + std::to_string(adaptive.adopted) + " times observing " + observed_true_cost;
+    return text;
+  }
+};
+
+/// Reads a weight list, or the word `default_text` meaning "the kind's default".
+std::optional<std::vector<double>> read_weights(YamlReader& r, const std::string& key, std::size_t n,
+                                                const std::string& default_text) {
+  if (!r.has(key)) {
+    r.string(key, default_text);
+    return std::nullopt;
+  }
+  YAML::Node node = r.raw(key);
+  if (node.IsScalar() && node.Scalar() == default_text) return std::nullopt;
+  std::vector<double> w = r.numbers(key, n);
+  double sum = 0;
+  for (double x : w) {
+    if (x <= 0) r.fail(key, "weights must be > 0");
+    sum += x;
+  }
+  if (std::fabs(sum - 1.0) > 1e-9) r.fail(key, "weights must sum to 1");
+  return w;
+}
+
+/// Ipopt's options as a free-form map; numbers keep Ipopt's type (tolerances are doubles).
+IpoptOptions read_ipopt_options(YamlReader& r, IpoptOptions options) {
+  YAML::Node n = r.raw("ipopt");
+  if (!n.IsDefined() || n.IsNull()) return options;
+  if (!n.IsMap()) r.fail("ipopt", "expected a map of Ipopt options");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsScalar()) r.fail("ipopt", "option '" + key + "' must be a scalar");
+    const std::string s = kv.second.Scalar();
+    char* end = nullptr;
+    const long long i = std::strtoll(s.c_str(), &end, 10);
+    if (!s.empty() && *end == '\0') {
+      if (key.find("tol") != std::string::npos || key.find("bound") != std::string::npos)
+        options[key] = static_cast<double>(i);  // Ipopt's numeric options reject integer setters
+      else
+        options[key] = static_cast<int>(i);
+      continue;
+    }
+    const double d = std::strtod(s.c_str(), &end);
+    if (!s.empty() && *end == '\0') {
+      if (!std::isfinite(d)) r.fail("ipopt", "option '" + key + "' must be finite");
+      options[key] = d;
+      continue;
+    }
+    options[key] = s;
+  }
+  return options;
+}
+
+/// The sections both planning kinds share, then the kind's own weights section.
+std::shared_ptr<MethodParameters> parse_planning(YamlReader& r, bool adaptive) {
+  auto p = std::make_shared<PlanningParameters>();
+  FieldReader fields(r);
+  YamlReader planner = r.child("planner");  // required: a planner needs its basis
+  FieldReader::read_into(planner, p->planner);
+  const std::size_t n = p->planner.basis.size();
+  if (adaptive) {
+    YamlReader aw = r.child("adaptive_weights", true);
+    FieldReader a(aw);
+    p->adaptive.serialize(a);
+    p->adaptive.fit.ipopt = read_ipopt_options(aw, p->adaptive.fit.ipopt);
+    p->initial_weights = read_weights(aw, "initial_weights", n, "uniform");
+    validate_at(p->adaptive, aw);
+    try {
+      p->adaptive.fit.validate_for(static_cast<int>(n));
+    } catch (const std::invalid_argument& e) {
+      aw.fail_section(e.what());
+    }
+    aw.finish();
+  } else {
+    YamlReader sw = r.child("static_weights", true);
+    p->static_weights = read_weights(sw, "weights", n, "uniform_simplex");
+    sw.finish();
+  }
+  fields.field("controller", p->controller);
+  fields.field("barrier_certificate", p->certificate);
+  return p;
+}
+
+std::unique_ptr<FormationMethod> make_fp_aw(const MethodParameters& parameters, const MethodContext& c) {
+  const auto& p = dynamic_cast<const PlanningParameters&>(parameters);
+  if (c.observed_true_cost.empty()) throw std::invalid_argument("an fp-aw method needs the true cost it observes");
+  const int n = static_cast<int>(p.planner.basis.size());
+  Eigen::VectorXd w = p.initial_weights ? Eigen::Map<const Eigen::VectorXd>(p.initial_weights->data(), n).eval()
+                                        : Eigen::VectorXd::Constant(n, 1.0 / n);
+  return std::make_unique<PlanningMethod>(p, c.scene, c.settings, &true_cost(c.observed_true_cost), w,
+                                          Rng(c.rng.next_u64()));
+}
+
+std::unique_ptr<FormationMethod> make_fp(const MethodParameters& parameters, const MethodContext& c) {
+  const auto& p = dynamic_cast<const PlanningParameters&>(parameters);
+  const int n = static_cast<int>(p.planner.basis.size());
+  Eigen::VectorXd w = p.static_weights ? Eigen::Map<const Eigen::VectorXd>(p.static_weights->data(), n).eval()
+                                       : uniform_simplex(n, c.rng);
+  return std::make_unique<PlanningMethod>(p, c.scene, c.settings, nullptr, w, Rng(c.rng.next_u64()));
+}
+
 }  // namespace
 
-PlanningMethod::PlanningMethod(const MethodParameters& params, const Scene& scene,
-                               const TrialSettings& settings, const std::string& observed_true_cost,
+void PlannerSettings::validate() const {
+  if (basis.empty()) throw std::invalid_argument("basis needs at least one basis function");
+  planner.validate();
+  if (replan_every_steps < 1 || replan_every_steps > 100000)
+    throw std::invalid_argument("replan_every_steps must lie in [1, 100000], got " +
+                                std::to_string(replan_every_steps));
+}
+
+MethodKind fp_aw_method_kind() {
+  return {"fp-aw", "formation planning with adaptive weights (Algorithm 1), Lyapunov controller", true,
+          [](YamlReader& r) { return parse_planning(r, true); }, &make_fp_aw};
+}
+
+MethodKind fp_method_kind() {
+  return {"fp", "formation planning with static random weights, Lyapunov controller", false,
+          [](YamlReader& r) { return parse_planning(r, false); }, &make_fp};
+}
+
+PlanningMethod::PlanningMethod(const PlanningParameters& params, const Scene& scene,
+                               const TrialSettings& settings, const TrueCostDefinition* observed,
                                Eigen::VectorXd weights, Rng rng)
     : params_(params),
       scene_(scene),
       settings_(settings),
-      observed_(observed_true_cost),
-      planner_(params.planner, BasisSet(params.basis), scene.arena, scene.num_agents()),
+      observed_(observed),
+      planner_(params.planner.planner, BasisSet(params.planner.basis), scene.arena, scene.num_agents()),
       controller_(scene.num_agents(), params.controller),
+      certificate_(params.certificate, params.faults, scene),
       static_weights_(weights),
       rng_(rng) {
   const int m = scene.num_agents();
-  const int n = static_cast<int>(params.basis.size());
-  if (!observed_.empty()) adaptive_.emplace(weights, params.adaptive);
-  if (params.certificate_enabled) certificate_.emplace(params.certificate, scene.arena);
+  const int n = static_cast<int>(params.planner.basis.size());
+  if (observed_) adaptive_.emplace(weights, params.adaptive);
   agents_.resize(2, m);
   look_agents_.resize(2, m);
   u_.resize(2, m);
   plan_.resize(2, m);
-  certified_.resize(2, scene.num_robots());
   basis_now_.resize(n);
   gradients_.resize(2 * m, n);
   svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(2 * m, n);
-  trace_.desired.resize(2, m);
-  trace_.weights = weights;
-  trace_.basis = Eigen::VectorXd::Constant(n, NAN);
+  weights_ = weights;
+  basis_at_plan_ = Eigen::VectorXd::Constant(n, NAN);
 }
 
 void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
@@ -49,7 +223,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
   look_agents_ = in.lookahead->block(0, 1, 2, m);
   const Vec2 leader = in.poses->col(0).head<2>();
 
-  if (in.step % params_.replan_every_steps == 0) {
+  if (in.step % params_.planner.replan_every_steps == 0) {
     planner_.basis().values(agents_, ctx, basis_now_);
     if (in.step == params_.faults.nan_basis_at_step) basis_now_[0] = NAN;
     for (int k = 0; k < basis_now_.size(); ++k)
@@ -58,7 +232,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
                                  "' returned a non-finite value at step " + std::to_string(in.step));
     double observed_now = NAN;
     if (adaptive_) {
-      observed_now = true_cost_value(evaluate_true_costs(agents_, ctx, settings_.true_costs), observed_);
+      observed_now = evaluate_true_cost(*observed_, agents_, ctx, settings_.true_costs);
       adaptive_->observe(observed_now, basis_now_, agents_);  // Algorithm 1, lines 1-7
     }
     const Eigen::VectorXd& w = adaptive_ ? adaptive_->weights() : static_weights_;
@@ -66,66 +240,60 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     const FormationPlan& plan = planner_.plan(agents_, ctx, w);  // line 9
     plan_ = plan.positions;
     if (adaptive_) {  // lines 10-19
-      const double observed_next =
-          true_cost_value(evaluate_true_costs(plan_, ctx, settings_.true_costs), observed_);
+      const double observed_next = evaluate_true_cost(*observed_, plan_, ctx, settings_.true_costs);
       adaptive_->validate(surrogate_now, observed_next, plan.surrogate, rng_);
     }
     // Theorem 1 diagnostic at the plan.
     planner_.basis().values_and_gradients(plan_, ctx, basis_now_, gradients_);
-    svd_.compute(gradients_);  // preallocated: no allocation per step
+    const double sigma = smallest_singular_value(gradients_, svd_);
     const auto& sv = svd_.singularValues();
-    const double sigma = sv.size() ? sv[sv.size() - 1] : 0.0;
     const double largest = sv.size() ? sv[0] : 0.0;
     if (!(sigma > kRankDeficientRelative * std::max(largest, 1e-300))) ++rank_deficient_steps_;
     sigma_min_sum_ += sigma;
     ++plans_;
-    trace_.sigma_min = sigma;
-    trace_.surrogate = plan.surrogate;
-    trace_.weights = w;
-    trace_.basis = basis_now_;  // f(plan), from values_and_gradients above
-    trace_.observed_true_cost = observed_now;
+    sigma_min_ = sigma;
+    surrogate_ = plan.surrogate;
+    weights_ = w;
+    basis_at_plan_ = basis_now_;  // f(plan), from values_and_gradients above
+    observed_value_ = observed_now;
   }
-  trace_.desired = plan_;
   controller_.compute(look_agents_, plan_, leader, leader, in.leader_velocity, u_);
   si.block(0, 1, 2, m) = u_;
-  if (certificate_) {
-    static const std::vector<Vec2> kNone;
-    const CertificateStatus status = certificate_->apply(
-        *in.lookahead, si, params_.certificate_obstacle_rows ? scene_.obstacles : kNone, certified_);
-    (void)status;  // counted inside the certificate; reported in summary()
-    si = certified_;
-  }
+  certificate_.apply(in.step, *in.lookahead, si);
 }
 
-nlohmann::json PlanningMethod::summary() const {
-  nlohmann::json j;
-  j["weights_final"] = std::vector<double>(trace_.weights.data(), trace_.weights.data() + trace_.weights.size());
-  j["basis"] = planner_.basis().names();
-  j["plans"] = plans_;
-  j["theorem1"] = {{"rank_deficient_plans", rank_deficient_steps_},
-                   {"mean_sigma_min", plans_ ? sigma_min_sum_ / plans_ : 0.0}};
+std::vector<std::string> PlanningMethod::trace_columns() const {
+  std::vector<std::string> names;
+  for (int k = 0; k < weights_.size(); ++k) names.push_back("w" + std::to_string(k));
+  for (int k = 0; k < basis_at_plan_.size(); ++k) names.push_back("f" + std::to_string(k));
+  for (const char* name : {"surrogate", "observed_true_cost", "sigma_min"}) names.emplace_back(name);
+  return names;
+}
+
+void PlanningMethod::trace_values(std::span<double> out) const {
+  std::size_t i = 0;
+  for (int k = 0; k < weights_.size(); ++k) out[i++] = weights_[k];
+  for (int k = 0; k < basis_at_plan_.size(); ++k) out[i++] = basis_at_plan_[k];
+  out[i++] = surrogate_;
+  out[i++] = observed_value_;
+  out[i++] = sigma_min_;
+}
+
+std::unique_ptr<MethodSummary> PlanningMethod::summary() const {
+  auto s = std::make_unique<PlanningSummary>();
+  s->weights_final = as_vector(weights_);
+  s->basis = planner_.basis().names();
+  s->plans = plans_;
+  s->rank_deficient_plans = rank_deficient_steps_;
+  s->mean_sigma_min = plans_ ? sigma_min_sum_ / plans_ : 0.0;
   if (adaptive_) {
-    const AdaptiveWeightsStats& s = adaptive_->stats();
-    j["observed_true_cost"] = observed_;
-    j["adaptive"] = {{"steps", s.steps},
-                     {"gate_open", s.gate_open},
-                     {"gate_open_fraction", s.steps ? static_cast<double>(s.gate_open) / s.steps : 0.0},
-                     {"fits_ok", s.fits_ok},
-                     {"fits_failed", s.fits_failed},
-                     {"adopted", s.adopted},
-                     {"redraws", s.redraws},
-                     {"last_status", s.last_status},
-                     {"last_solver_message", s.last_solver_message},
-                     {"last_mean_residual", s.last_residual},
-                     {"last_scale", s.last_scale},
-                     {"last_intercept", s.last_intercept},
-                     {"forgetting_final", adaptive_->forgetting()},
-                     {"tau_x_final_m", adaptive_->tau_x_m()}};
+    s->observed_true_cost = observed_->name;
+    s->adaptive = adaptive_->stats();
+    s->forgetting_final = adaptive_->forgetting();
+    s->tau_x_final_m = adaptive_->tau_x_m();
   }
-  if (certificate_)
-    j["certificate"] = {{"calls", certificate_->calls()}, {"infeasible", certificate_->infeasible_count()},
-                        {"iteration_limit", certificate_->iteration_limit_count()}};
-  return j;
+  s->certificate = certificate_.summary();
+  return s;
 }
 
 }  // namespace formbench

@@ -4,47 +4,51 @@
 // weights online with Algorithm 1 while observing one true cost; FP keeps weights drawn once per
 // trial uniformly on the simplex. No barrier certificate unless configured: avoidance is the
 // planner's job.
-#include <memory>
 #include <optional>
 
+#include "certificate_stage.hpp"
 #include "formbench/control/lyapunov_formation_controller.hpp"
 #include "formbench/costs/basis_set.hpp"
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/methods/formation_method.hpp"
-#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/planning_parameters.hpp"
 #include "formbench/methods/trial_settings.hpp"
 #include "formbench/planner/adaptive_weights.hpp"
 #include "formbench/planner/formation_planner.hpp"
 #include "formbench/scene/scene.hpp"
-#include "formbench/sim/barrier_certificate.hpp"
 
 namespace formbench {
 
 class PlanningMethod : public FormationMethod {
  public:
-  /// `observed_true_cost` non-empty makes it FP-AW; otherwise FP with `weights`.
-  PlanningMethod(const MethodParameters& params, const Scene& scene, const TrialSettings& settings,
-                 const std::string& observed_true_cost, Eigen::VectorXd weights, Rng rng);
+  /// `observed` non-null makes it FP-AW (adapting `weights` while observing that true cost);
+  /// otherwise FP with the static `weights`.
+  PlanningMethod(const PlanningParameters& params, const Scene& scene, const TrialSettings& settings,
+                 const TrueCostDefinition* observed, Eigen::VectorXd weights, Rng rng);
   void step(const MethodStepInput& input, Eigen::Matrix2Xd& si) override;
-  const MethodTraceValues& trace_values() const override { return trace_; }
-  nlohmann::json summary() const override;
+  const Eigen::Matrix2Xd& desired() const override { return plan_; }
+  std::vector<std::string> trace_columns() const override;
+  void trace_values(std::span<double> out) const override;
+  std::unique_ptr<MethodSummary> summary() const override;
 
  private:
-  const MethodParameters& params_;
+  const PlanningParameters& params_;
   const Scene& scene_;
-  TrialSettings settings_;
-  std::string observed_;
+  const TrialSettings& settings_;
+  const TrueCostDefinition* observed_;
   FormationPlanner planner_;
   LyapunovFormationController controller_;
   std::optional<AdaptiveWeights> adaptive_;
-  std::optional<BarrierCertificate> certificate_;
+  CertificateStage certificate_;
   Eigen::VectorXd static_weights_;
   Rng rng_;
-  Eigen::Matrix2Xd agents_, look_agents_, u_, plan_, gradients_buffer_, certified_;
+  Eigen::Matrix2Xd agents_, look_agents_, u_, plan_;
   Eigen::VectorXd basis_now_;
   Eigen::MatrixXd gradients_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  MethodTraceValues trace_;
+  // The last plan's values, for traces and the summary.
+  Eigen::VectorXd weights_, basis_at_plan_;
+  double surrogate_ = NAN, sigma_min_ = NAN, observed_value_ = NAN;
   long rank_deficient_steps_ = 0;
   double sigma_min_sum_ = 0.0;
   long plans_ = 0;

@@ -3,28 +3,106 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "builtin_method_kinds.hpp"
+#include "formbench/core/fields.hpp"
+
 namespace formbench {
+
+UndirectedGraph affine_graph(AffineGraphKind kind) {
+  switch (kind) {
+    case AffineGraphKind::kComplete: return UndirectedGraph::complete(5);
+    case AffineGraphKind::kWheel: return UndirectedGraph::box_wheel();
+    case AffineGraphKind::kSpokesDiagonals: {
+      UndirectedGraph g(5);  // L=0, FL=1, FR=2, RR=3, RL=4
+      for (int i = 1; i <= 4; ++i) g.add_edge(0, i);
+      g.add_edge(1, 3);
+      g.add_edge(2, 4);
+      return g;
+    }
+  }
+  return UndirectedGraph::complete(5);
+}
 
 namespace {
 /// AF with A = R(psi_L) needs the leader's heading tracked even when the box config says
 /// world-fixed: the heading filter of BoxShape is what supplies psi_L.
-BoxShapeConfig heading_box(ShapeMethod::Kind kind, const MethodParameters& p) {
+BoxShapeConfig heading_box(const ShapeParameters& p) {
   BoxShapeConfig c = p.box;
-  if (kind == ShapeMethod::Kind::kAffine && p.affine.leader_frame == AffineLeaderFrame::kLeaderHeading)
+  if (p.kind == ShapeParameters::Controller::kAffine &&
+      p.affine.control.leader_frame == AffineLeaderFrame::kLeaderHeading)
     c.orientation = BoxOrientation::kLeaderHeading;
   return c;
 }
+
+struct ShapeSummary final : MethodSummary {
+  double mean_slot_error_m = 0.0;
+  std::optional<CertificateSummary> certificate;
+  nlohmann::json to_json() const override {
+    nlohmann::json j;
+    j["mean_slot_error_m"] = mean_slot_error_m;
+    if (certificate) j["certificate"] = certificate->to_json();
+    return j;
+  }
+  std::string brief() const override {
+    char text[64];
+    std::snprintf(text, sizeof text, "mean slot error %.3f m", mean_slot_error_m);
+    return text;
+  }
+};
+
+std::shared_ptr<MethodParameters> parse_fs(YamlReader& r) {
+  auto p = std::make_shared<ShapeParameters>();
+  p->kind = ShapeParameters::Controller::kLyapunov;
+  FieldReader fields(r);
+  fields.field("box", p->box);
+  fields.field("controller", p->controller);
+  fields.field("barrier_certificate", p->certificate);
+  return p;
+}
+
+std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
+  auto p = std::make_shared<ShapeParameters>();
+  p->kind = ShapeParameters::Controller::kAffine;
+  FieldReader fields(r);
+  fields.field("box", p->box);
+  YamlReader a = r.child("affine", true);
+  FieldReader affine(a);
+  p->affine.serialize(affine);
+  validate_at(p->affine, a);
+  // An invalid stress design is a config error now, not a silent bad controller later.
+  try {
+    AffineFormationController probe(box_nominal_configuration(p->box), affine_graph(p->affine.graph),
+                                    p->affine.control);
+  } catch (const std::invalid_argument& e) {
+    a.fail("graph", std::string("invalid affine formation design: ") + e.what());
+  }
+  a.finish();
+  fields.field("barrier_certificate", p->certificate);
+  return p;
+}
+
+std::unique_ptr<FormationMethod> make_shape(const MethodParameters& parameters, const MethodContext& c) {
+  return std::make_unique<ShapeMethod>(dynamic_cast<const ShapeParameters&>(parameters), c.scene,
+                                       c.settings.robotarium);
+}
 }  // namespace
 
-ShapeMethod::ShapeMethod(Kind kind, const MethodParameters& params, const Scene& scene,
-                         const RobotariumConstants& constants)
-    : kind_(kind),
-      params_(params),
+MethodKind fs_method_kind() {
+  return {"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape};
+}
+
+MethodKind af_method_kind() {
+  return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape};
+}
+
+ShapeMethod::ShapeMethod(const ShapeParameters& params, const Scene& scene, const RobotariumConstants& constants)
+    : params_(params),
       scene_(scene),
       dt_s_(constants.dt_s),
-      box_(heading_box(kind, params), 0.0) {
+      box_(heading_box(params), 0.0),
+      certificate_(params.certificate, params.faults, scene) {
   const int m = scene.num_agents();
-  if (kind == Kind::kFixedShape) {
+  if (params.kind == ShapeParameters::Controller::kLyapunov) {
     if (m != kBoxCorners)
       throw std::invalid_argument("the box shape needs exactly 4 agents, the scene has " + std::to_string(m));
     lyapunov_.emplace(m, params.controller);
@@ -32,15 +110,12 @@ ShapeMethod::ShapeMethod(Kind kind, const MethodParameters& params, const Scene&
     if (m != kBoxCorners)
       throw std::invalid_argument("the affine box design needs exactly 4 agents, the scene has " +
                                   std::to_string(m));
-    affine_.emplace(box_nominal_configuration(params.box), affine_graph(params.affine_graph), params.affine);
+    affine_.emplace(box_nominal_configuration(params.box), affine_graph(params.affine.graph),
+                    params.affine.control);
   }
-  if (params.certificate_enabled) certificate_.emplace(params.certificate, scene.arena);
-  if (params.certificate_obstacle_rows) obstacles_ = scene.obstacles;
   look_agents_.resize(2, m);
   slots_.resize(2, m);
   u_.resize(2, m);
-  certified_.resize(2, scene.num_robots());
-  trace_.desired.resize(2, m);
 }
 
 void ShapeMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
@@ -62,32 +137,15 @@ void ShapeMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
   }
   formation_error_sum_ += (look_agents_ - slots_).colwise().norm().mean();
   ++steps_;
-  trace_.desired = slots_;
   si.block(0, 1, 2, m) = u_;
-  if (certificate_) {
-    if (in.step == params_.faults.infeasible_certificate_at_step) {
-      // Two robots on the same spot: the pair row is 0 <= gamma h^3 < 0, which nothing satisfies.
-      Eigen::Matrix2Xd broken = *in.lookahead;
-      broken.col(1) = broken.col(0);
-      certificate_->apply(broken, si, obstacles_, certified_);
-    } else {
-      certificate_->apply(*in.lookahead, si, obstacles_, certified_);
-    }
-    if (certificate_->last_status() != CertificateStatus::kOptimal && params_.certificate_fail_on_infeasible)
-      throw std::runtime_error(std::string("barrier certificate QP ") +
-                               to_string(certificate_->last_status()) + " at step " +
-                               std::to_string(in.step));
-    si = certified_;
-  }
+  certificate_.apply(in.step, *in.lookahead, si);
 }
 
-nlohmann::json ShapeMethod::summary() const {
-  nlohmann::json j;
-  j["mean_slot_error_m"] = steps_ ? formation_error_sum_ / steps_ : 0.0;
-  if (certificate_)
-    j["certificate"] = {{"calls", certificate_->calls()}, {"infeasible", certificate_->infeasible_count()},
-                        {"iteration_limit", certificate_->iteration_limit_count()}};
-  return j;
+std::unique_ptr<MethodSummary> ShapeMethod::summary() const {
+  auto s = std::make_unique<ShapeSummary>();
+  s->mean_slot_error_m = steps_ ? formation_error_sum_ / steps_ : 0.0;
+  s->certificate = certificate_.summary();
+  return s;
 }
 
 }  // namespace formbench

@@ -5,41 +5,36 @@
 // through the barrier certificate (pairs, walls, obstacles) on the look-ahead points.
 #include <optional>
 
+#include "certificate_stage.hpp"
 #include "formbench/control/affine_formation_controller.hpp"
 #include "formbench/control/box_shape.hpp"
 #include "formbench/control/lyapunov_formation_controller.hpp"
 #include "formbench/methods/formation_method.hpp"
-#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/shape_parameters.hpp"
 #include "formbench/scene/scene.hpp"
-#include "formbench/sim/barrier_certificate.hpp"
 #include "formbench/sim/robotarium_constants.hpp"
 
 namespace formbench {
 
 class ShapeMethod : public FormationMethod {
  public:
-  enum class Kind { kFixedShape, kAffine };
-  ShapeMethod(Kind kind, const MethodParameters& params, const Scene& scene,
-              const RobotariumConstants& constants);
+  ShapeMethod(const ShapeParameters& params, const Scene& scene, const RobotariumConstants& constants);
   void step(const MethodStepInput& input, Eigen::Matrix2Xd& si) override;
-  const MethodTraceValues& trace_values() const override { return trace_; }
-  nlohmann::json summary() const override;
+  const Eigen::Matrix2Xd& desired() const override { return slots_; }
+  std::unique_ptr<MethodSummary> summary() const override;
 
  private:
-  Kind kind_;
-  const MethodParameters& params_;
+  const ShapeParameters& params_;
   const Scene& scene_;
   double dt_s_;
   BoxShape box_;
   std::optional<LyapunovFormationController> lyapunov_;
   std::optional<AffineFormationController> affine_;
-  std::optional<BarrierCertificate> certificate_;
-  Eigen::Matrix2Xd look_agents_, slots_, u_, certified_;
-  std::vector<Vec2> obstacles_;
+  CertificateStage certificate_;
+  Eigen::Matrix2Xd look_agents_, slots_, u_;
   double previous_heading_ = 0.0;
   double formation_error_sum_ = 0.0;
   long steps_ = 0;
-  MethodTraceValues trace_;
 };
 
 }  // namespace formbench

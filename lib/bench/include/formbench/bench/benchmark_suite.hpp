@@ -3,7 +3,7 @@
 // summarised by median and spread (sample_summary.hpp), in sections:
 //   methods      steps/s of whole single-threaded trials on environments/env1.yaml (5 robots)
 //                for FP-AW (exact and ipopt weights solver), FP, FS, AF, and the FS step
-//                kernel (fs_step_kernel.hpp)
+//                step alone (ClosedLoopTrial::step, method_throughput.hpp)
 //   allocations  heap allocations per step of each method (step_allocations.hpp); only when
 //                the counting allocator is linked, otherwise recorded as not measured
 //   certificate  barrier-certificate QP per call at N = 5, 10, 20, 50, warm and cold

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "formbench/methods/method_config.hpp"
+#include "formbench/methods/trial.hpp"
 #include "formbench/methods/trial_settings.hpp"
 #include "formbench/scene/scene.hpp"
 
@@ -30,12 +31,17 @@ std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root
 
 /// run_trial of `steps` steps for a benchmark case; its record. Throws std::runtime_error naming
 /// `purpose` when the trial fails (a benchmark of a failing run would measure the wrong thing).
-nlohmann::json run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
+TrialResult run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,
                                    int steps, std::uint64_t seed, const std::string& purpose);
 
 /// Time one trial of `steps` steps and return steps / wall seconds. Throws std::runtime_error
 /// when the trial fails (a benchmark of a failing run would time the wrong thing).
 double trial_steps_per_second(const Scene& scene, const MethodCase& method,
                               const TrialSettings& settings, int steps, std::uint64_t seed);
+
+/// Steps per second of the real step, ClosedLoopTrial::step(), alone: no construction, no
+/// result. What the FS step target of docs/performance.md counts.
+double closed_loop_steps_per_second(const Scene& scene, const MethodCase& method,
+                                    const TrialSettings& settings, int steps, std::uint64_t seed);
 
 }  // namespace formbench

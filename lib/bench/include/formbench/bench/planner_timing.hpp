@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string>
 
-#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/planning_parameters.hpp"
 #include "formbench/methods/trial_settings.hpp"
 #include "formbench/planner/rank_one_statistics.hpp"
 #include "formbench/planner/weight_fit.hpp"
@@ -21,10 +21,10 @@
 namespace formbench {
 
 /// Seconds per FormationPlanner::plan call over `calls` >= 1 calls (planner from `params`).
-double adam_plan_seconds(const Scene& scene, const MethodParameters& params, int calls, std::uint64_t seed);
+double adam_plan_seconds(const Scene& scene, const PlanningParameters& params, int calls, std::uint64_t seed);
 
 /// Statistics as above for the basis of `params` and the true cost `true_cost`.
-RankOneStatistics weight_fit_statistics(const Scene& scene, const MethodParameters& params,
+RankOneStatistics weight_fit_statistics(const Scene& scene, const PlanningParameters& params,
                                         const TrialSettings& settings, const std::string& true_cost,
                                         int samples, std::uint64_t seed);
 

@@ -1,9 +1,6 @@
 #pragma once
-// Heap allocations per simulation step of a method, measured from outside the trial loop.
-// run_trial is one call for a whole trial, so count the allocating calls of a trial of W steps
-// and of a trial of W + S steps with the same seed (whose first W steps are the same steps):
-//   allocations in steps W .. W+S-1  =  count(W + S) - count(W)
-// Set-up and the final run record allocate the same in both, so they cancel. W warm-up steps let
+// Heap allocations per simulation step of a method: the real step (ClosedLoopTrial::step) runs W
+// warm-up steps, then the allocator's counters are read around S more steps. The warm-up lets
 // buffers that grow to a high-water mark (an active set, a row list) reach it first. Needs the
 // counting allocator (allocation_counter.hpp); single-threaded.
 #include <cstdint>
@@ -18,13 +15,11 @@ struct StepAllocations {
   std::string label;
   int warmup_steps = 0;
   int measured_steps = 0;
-  std::uint64_t warmup_trial_calls = 0;  ///< allocating calls of the W-step trial
-  std::uint64_t longer_trial_calls = 0;  ///< allocating calls of the (W + S)-step trial
-  std::uint64_t warmup_trial_bytes = 0;
-  std::uint64_t longer_trial_bytes = 0;
-  /// Allocating calls in the S measured steps (negative would mean the two trials diverged).
+  std::uint64_t calls_before = 0, calls_after = 0;  ///< allocator counters around the measured steps
+  std::uint64_t bytes_before = 0, bytes_after = 0;
+  /// Allocating calls in the measured steps.
   std::int64_t measured_calls() const {
-    return static_cast<std::int64_t>(longer_trial_calls) - static_cast<std::int64_t>(warmup_trial_calls);
+    return static_cast<std::int64_t>(calls_after) - static_cast<std::int64_t>(calls_before);
   }
   double calls_per_step() const {
     return measured_steps > 0 ? static_cast<double>(measured_calls()) / measured_steps : 0.0;

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/control/speed_limit.hpp"
 #include "formbench/control/undirected_graph.hpp"
 #include "formbench/scene/scene.hpp"
@@ -27,6 +28,11 @@ enum class AffineLeaderFrame { kWorldFixed, kLeaderHeading };
 const char* to_string(AffineLeaderFrame frame);
 /// "world_fixed" | "leader_heading"; throws std::invalid_argument listing the known names.
 AffineLeaderFrame affine_leader_frame_from_string(std::string_view name);
+inline std::span<const EnumChoice<AffineLeaderFrame>> enum_choices(AffineLeaderFrame) {
+  static constexpr EnumChoice<AffineLeaderFrame> kChoices[] = {
+      {AffineLeaderFrame::kWorldFixed, "world_fixed"}, {AffineLeaderFrame::kLeaderHeading, "leader_heading"}};
+  return kChoices;
+}
 
 struct AffineFormationConfig {
   double follower_gain_per_s = 1.0;  ///< k_p of law (20): formation error ~ exp(-k_p t)
@@ -38,6 +44,14 @@ struct AffineFormationConfig {
   std::vector<int> informed_leaders = {1, 2};
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
+  /// The YAML fields (informed_leaders is fixed by the box design, not configurable).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("follower_gain_per_s", follower_gain_per_s);
+    a.field("leader_gain_per_s", leader_gain_per_s);
+    a.field("speed_limit_m_s", speed_limit_m_s);
+    a.field("leader_frame", leader_frame);
+  }
 };
 
 class AffineFormationController {

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <string_view>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/scene/scene.hpp"
 
 namespace formbench {
@@ -19,6 +20,11 @@ enum class BoxOrientation { kWorldFixed, kLeaderHeading };
 const char* to_string(BoxOrientation orientation);
 /// "world_fixed" | "leader_heading"; throws std::invalid_argument listing the known names.
 BoxOrientation box_orientation_from_string(std::string_view name);
+inline std::span<const EnumChoice<BoxOrientation>> enum_choices(BoxOrientation) {
+  static constexpr EnumChoice<BoxOrientation> kChoices[] = {
+      {BoxOrientation::kWorldFixed, "world_fixed"}, {BoxOrientation::kLeaderHeading, "leader_heading"}};
+  return kChoices;
+}
 
 enum class BoxCorner { kFrontLeft = 0, kFrontRight = 1, kRearRight = 2, kRearLeft = 3 };
 inline constexpr int kBoxCorners = 4;
@@ -35,6 +41,14 @@ struct BoxShapeConfig {
 
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("half_length_m", half_length_m);
+    a.field("half_width_m", half_width_m);
+    a.field("orientation", orientation);
+    a.field("heading_min_speed_m_s", heading_min_speed_m_s);
+    a.field("heading_time_constant_s", heading_time_constant_s);
+  }
   /// The smallest distance between two slots or between a slot and the leader [m]; compare it
   /// with the barrier certificate's safety radius.
   double min_slot_separation_m() const;

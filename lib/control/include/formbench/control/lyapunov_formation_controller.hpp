@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/control/formation_edges.hpp"
 #include "formbench/control/least_squares_edge_solver.hpp"
 #include "formbench/control/speed_limit.hpp"
@@ -36,6 +37,13 @@ struct LyapunovControllerConfig {
   bool agent_entity_edges = false;  ///< edges from every agent to every extra entity
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
+  /// The YAML fields (agent_entity_edges is set by code, not by configs).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("gain_per_s", gain_per_s);
+    a.field("speed_limit_m_s", speed_limit_m_s);
+    a.field("agent_agent_edges", agent_agent_edges);
+  }
 };
 
 class LyapunovFormationController {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/costs/cost_context.hpp"
 #include "formbench/costs/line_of_sight.hpp"
 #include "formbench/costs/neighbour_weight.hpp"
@@ -29,6 +30,10 @@ namespace formbench {
 /// slope peaks at d = 1/sqrt(2 zeta) = 0.14 m, just outside contact.
 inline constexpr double kDefaultZetaPerM2 = 25.0;
 
+/// Registered names in a fixed order: proximity, protection, obstacle, agent_avoidance,
+/// payload_avoidance.
+const std::vector<std::string>& basis_function_names();
+
 /// How to build one basis function. Fields a function does not use are ignored:
 /// zeta_per_m2 by obstacle, agent_avoidance and payload_avoidance; los_epsilon_m by protection;
 /// neighbours by protection (threats), obstacle (obstacles) and agent_avoidance (other agents).
@@ -39,6 +44,13 @@ struct BasisSpec {
   NeighbourSpec neighbours;
   /// Throws std::invalid_argument naming the bad field (the name is checked by the factory).
   void validate() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("name", name, basis_function_names());
+    a.field("zeta_per_m2", zeta_per_m2);
+    a.field("los_epsilon_m", los_epsilon_m);
+    a.field("neighbours", neighbours);
+  }
 };
 
 class BasisFunction {
@@ -55,9 +67,6 @@ class BasisFunction {
                                     Eigen::Ref<Eigen::Matrix2Xd> grad) const = 0;
 };
 
-/// Registered names in a fixed order: proximity, protection, obstacle, agent_avoidance,
-/// payload_avoidance.
-const std::vector<std::string>& basis_function_names();
 /// Throws std::invalid_argument for an unknown name (listing the known ones) or a bad spec.
 std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec);
 

@@ -39,7 +39,8 @@ class BasisSet {
 
 /// sigma_min(A) for Theorem 1's diagnostic: the smallest of the N singular values of the 2M x N
 /// gradient matrix, or 0 when 2M < N (then N gradients in R^{2M} are always dependent).
-/// A diagnostic, not a hot path: it allocates (Jacobi SVD).
-double smallest_singular_value(const Eigen::Ref<const Eigen::MatrixXd>& gradients);
+/// `workspace` is a Jacobi SVD of the gradients' size (built once per trial): then no allocation.
+double smallest_singular_value(const Eigen::MatrixXd& gradients,
+                               Eigen::JacobiSVD<Eigen::MatrixXd>& workspace);
 
 }  // namespace formbench

@@ -9,6 +9,7 @@
 // breaks Adam's gradient steps and Theorem 1's C1 assumption, so h > 0 is required; h < r keeps
 // w flat near d = 0, where the direction of d is undefined.
 #include <string>
+#include "formbench/core/fields.hpp"
 
 namespace formbench {
 
@@ -17,6 +18,11 @@ enum class NeighbourKind { all, within_radius };
 std::string to_string(NeighbourKind kind);
 /// Throws std::invalid_argument listing the known kinds.
 NeighbourKind neighbour_kind_from_string(const std::string& text);
+inline std::span<const EnumChoice<NeighbourKind>> enum_choices(NeighbourKind) {
+  static constexpr EnumChoice<NeighbourKind> kChoices[] = {{NeighbourKind::all, "all"},
+                                                           {NeighbourKind::within_radius, "within_radius"}};
+  return kChoices;
+}
 
 struct NeighbourSpec {
   NeighbourKind kind = NeighbourKind::all;
@@ -24,6 +30,12 @@ struct NeighbourSpec {
   double cutoff_width_m = 0.2;    ///< h: the weight falls from 1 at r - h to 0 at r
   /// Throws std::invalid_argument when, for within_radius, not 0 < h < r (finite).
   void validate() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("kind", kind);
+    a.field("radius_m", radius_m);
+    a.field("cutoff_width_m", cutoff_width_m);
+  }
 };
 
 /// The weight w(d) of a neighbour at distance d >= 0 [m] and dw/dd (0 for kind all).

@@ -1,12 +1,14 @@
 #pragma once
 // The true costs of the paper's section "True Costs": value only. The planner must never
-// differentiate them; FP-AW only observes their values.
+// differentiate them; FP-AW only observes their values. Every true cost is one entry of one
+// registry (true_cost_registry()): the trial loop, config validation, the CLI, the tables and the
+// traces iterate over it, so a new cost is one definition plus one registration.
 //
 // Agents x_j (j = 1..M), threats s_i (T of them), obstacles o_k, payload p:
 //   protection, eq. (protection_cost):  c1 = sum_i min_j los(s_i - x_j, p - x_j)   in [-T, T]
 //       reported as protection = (c1 + T) / (2 T) in [0, 1] (0 when T = 0), because the tables
-//       divide means by the lowest mean and need a cost >= 0; the raw c1 is kept beside it.
-//       With no agents the min over an empty set is taken as +1 (the threat is not covered).
+//       divide means by the lowest mean and need a cost >= 0; the raw c1 is kept beside it as the
+//       diagnostic `protection_raw`. With no agents the min over an empty set is +1 (not covered).
 //   obstacle, eq. (obstacle_cost):      c2 = sum_k sum_j 1 / max(|o_k - x_j|, d_floor)
 //       The floor (the robot radius by default) keeps c2 finite when an agent drives over an
 //       obstacle's centre; such pairs (distance < d_floor) are counted as "crossings".
@@ -16,14 +18,16 @@
 //       agent-obstacle pair closer than tau_o counts once.
 // los is the exact cosine (epsilon 0, line_of_sight.hpp), 0 when an agent sits exactly on a
 // threat or on the payload.
-#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/costs/cost_context.hpp"
 
 namespace formbench {
 
+/// The parameters every true cost reads (YAML section `true_cost_parameters` of an experiment).
 struct TrueCostConfig {
   /// tau_p, a cosine: a threat with min_j los > tau_p is not covered.
   double protection_threshold_tau_p = -0.5;
@@ -32,36 +36,83 @@ struct TrueCostConfig {
   double los_epsilon_m = 0.0;                ///< smoothing of los in c1 and c3 (0 = exact cosine)
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
+
+  /// The field list: YAML keys, resolved config and defaults (formbench/core/fields.hpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("tau_p", protection_threshold_tau_p);
+    a.field("tau_o_m", obstacle_threshold_tau_o_m);
+    a.field("obstacle_distance_floor_m", obstacle_distance_floor_m);
+    a.field("los_epsilon_m", los_epsilon_m);
+  }
 };
 
+/// The sums every built-in cost is a function of, computed in one pass over the pairs.
+struct TrueCostTerms {
+  int threats = 0;
+  double protection_raw = 0.0;        ///< c1
+  int uncovered_threats = 0;          ///< threats with min_j los > tau_p
+  double inverse_distance_sum = 0.0;  ///< c2
+  int pairs_within_tau_o = 0;         ///< agent-obstacle pairs closer than tau_o
+  int obstacle_crossings = 0;         ///< agent-obstacle pairs closer than the distance floor
+};
+
+/// The terms for the 2 x M agents' positions. Does not allocate.
+TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                              const CostContext& context, const TrueCostConfig& config);
+
+/// What a true cost's value function sees: the state and the shared terms of that state.
+struct TrueCostInput {
+  const Eigen::Ref<const Eigen::Matrix2Xd>& agents;
+  const CostContext& context;
+  const TrueCostConfig& config;
+  const TrueCostTerms& terms;
+};
+
+struct TrueCostDefinition {
+  std::string name;         ///< key in experiments, run records, tables and traces
+  std::string unit;
+  std::string description;  ///< one line, with the paper's equation
+  std::vector<std::string> parameters;  ///< the TrueCostConfig keys it reads
+  /// false: a diagnostic mean reported in run records and traces (it may be negative), not a
+  /// cost an experiment can tabulate or a method can observe.
+  bool tabulated = true;
+  double (*value)(const TrueCostInput& input) = nullptr;
+};
+
+/// Every registered cost, built-ins first (protection, protection_raw, obstacle, violation), then
+/// extensions in registration order. The order is that of run records' means and trace columns.
+const std::vector<TrueCostDefinition>& true_cost_registry();
+/// Adds an extension (call it from a static initialiser). Throws std::invalid_argument on a
+/// duplicate or empty name or a missing value function. Returns true so it can initialise a bool.
+bool register_true_cost(TrueCostDefinition definition);
+/// The names of the tabulated costs, in registry order.
+std::vector<std::string> true_cost_names();
+/// The registered cost `name`; throws std::invalid_argument for an unknown name, listing the
+/// tabulated ones.
+const TrueCostDefinition& true_cost(const std::string& name);
+/// Index of `name` in true_cost_registry(), or -1.
+int true_cost_index(const std::string& name);
+
+/// One cost's value (computes the terms).
+double evaluate_true_cost(const TrueCostDefinition& cost,
+                          const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                          const CostContext& context, const TrueCostConfig& config);
+
+/// Every registered cost's value, written into `values` (sized true_cost_registry().size()) in
+/// registry order; returns the terms (for the crossing count). Does not allocate.
+TrueCostTerms evaluate_true_costs(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
+                                  const CostContext& context, const TrueCostConfig& config,
+                                  std::span<double> values);
+
+/// Every registered cost's value by name, for tests and tools (allocates).
 struct TrueCostValues {
-  double protection = 0.0;      ///< (c1 + T) / (2T) in [0, 1]; 0 when there are no threats
-  double protection_raw = 0.0;  ///< c1 in [-T, T]
-  double obstacle = 0.0;        ///< c2 [1/m]
-  double violation = 0.0;       ///< c3 (a count, as a double)
-  int obstacle_crossings = 0;   ///< agent-obstacle pairs closer than obstacle_distance_floor_m
+  std::vector<double> values;  ///< registry order
+  TrueCostTerms terms;
+  /// Throws std::invalid_argument for an unknown name.
+  double at(const std::string& name) const;
 };
-
-/// All true costs at once (one pass over the pairs; no allocation). agents is 2 x M.
 TrueCostValues evaluate_true_costs(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
                                    const CostContext& context, const TrueCostConfig& config);
-
-/// The value the registry's cost `name` reports, picked from values (protection is the
-/// normalised one). Throws std::invalid_argument for an unknown name, listing the known ones.
-double true_cost_value(const TrueCostValues& values, const std::string& name);
-
-/// One true cost behind a name, for code that is handed a cost by configuration.
-class TrueCost {
- public:
-  virtual ~TrueCost() = default;
-  virtual std::string name() const = 0;
-  virtual double value(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
-                       const CostContext& context) const = 0;
-};
-
-/// Registered names in a fixed order: protection, obstacle, violation.
-const std::vector<std::string>& true_cost_names();
-/// Throws std::invalid_argument for an unknown name (listing the known ones) or a bad config.
-std::unique_ptr<TrueCost> make_true_cost(const std::string& name, const TrueCostConfig& config);
 
 }  // namespace formbench

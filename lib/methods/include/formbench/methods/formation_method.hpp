@@ -1,10 +1,12 @@
 #pragma once
-// FormationMethod: one formation system (FP-AW, FP, FS, AF) behind one interface.
-// Each step it receives the state and the leader's velocity and returns single-integrator
-// velocities of every robot's look-ahead point (column 0 = the leader). The trial loop maps them
-// to unicycle commands and steps the simulator (architecture.md §1).
+// FormationMethod: one formation system (FP-AW, FP, FS, AF, or an extension) behind one
+// interface. Each step it receives the state and the leader's velocity and returns
+// single-integrator velocities of every robot's look-ahead point (column 0 = the leader). The
+// trial loop maps them to unicycle commands and steps the simulator (docs/architecture.md).
 #include <Eigen/Dense>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,14 +23,14 @@ struct MethodStepInput {
   const CostContext* context = nullptr;         ///< payload = the leader's centre
 };
 
-/// Per-step values a method exposes to traces (absent ones stay NaN).
-struct MethodTraceValues {
-  Eigen::Matrix2Xd desired;        ///< 2 x M desired agent positions (plan or shape slots)
-  Eigen::VectorXd weights;         ///< surrogate weights (empty for FS, AF)
-  Eigen::VectorXd basis;           ///< basis values f(plan), so sum_k w_k f_k = surrogate
-  double surrogate = NAN;          ///< weighted surrogate value at the plan
-  double sigma_min = NAN;          ///< Theorem 1 diagnostic: smallest singular value of A
-  double observed_true_cost = NAN; ///< the true cost FP-AW observed this step
+/// What a method reports at the end of a trial: typed until the run record is written.
+class MethodSummary {
+ public:
+  virtual ~MethodSummary() = default;
+  /// The run record's `method_summary` object (docs/results.md).
+  virtual nlohmann::json to_json() const = 0;
+  /// A few words for the one-line report ("weights adopted 12 times").
+  virtual std::string brief() const = 0;
 };
 
 class FormationMethod {
@@ -37,9 +39,13 @@ class FormationMethod {
   /// Fill `si` (2 x N, column 0 preset to the leader velocity) with the commanded SI velocities.
   /// Throws std::runtime_error on a failure that must fail the run (NaN, solver failure).
   virtual void step(const MethodStepInput& input, Eigen::Matrix2Xd& si) = 0;
-  virtual const MethodTraceValues& trace_values() const = 0;
-  /// Method-specific summary for the run record (weights, fit counts, certificate statistics).
-  virtual nlohmann::json summary() const = 0;
+  /// The desired agent positions of the last step (2 x M: a plan or shape slots), for traces.
+  virtual const Eigen::Matrix2Xd& desired() const = 0;
+  /// Names of the trace columns this method adds after the desired positions.
+  virtual std::vector<std::string> trace_columns() const { return {}; }
+  /// This step's values of trace_columns() (NaN where a value is absent), written into `out`.
+  virtual void trace_values(std::span<double> out) const { (void)out; }
+  virtual std::unique_ptr<MethodSummary> summary() const = 0;
 };
 
 }  // namespace formbench

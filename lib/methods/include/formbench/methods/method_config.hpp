@@ -1,6 +1,7 @@
 #pragma once
 // MethodConfig: one formation system as configured in configs/methods/<name>.yaml.
-// kind selects the system (fp-aw, fp, fs, af); `parameters` holds its typed settings.
+// kind selects the system's entry in the method registry (method_registry.hpp), which reads the
+// kind's sections into its own typed parameters.
 #include <yaml-cpp/yaml.h>
 
 #include <memory>
@@ -13,12 +14,9 @@ namespace formbench {
 
 struct MethodParameters;  // method_parameters.hpp
 
-/// The method kinds formbench knows, in the order they are listed in errors.
-const std::vector<std::string>& known_method_kinds();
-
 struct MethodConfig {
   std::string name;          ///< label in tables and run ids ("FP-AW"); a safe file-name component
-  std::string kind;          ///< one of known_method_kinds()
+  std::string kind;          ///< one of method_kind_names()
   bool observes_true_cost = false;  ///< FP-AW: runs once per true cost
   std::string source_file;
   nlohmann::json resolved;   ///< every value used, defaults filled in

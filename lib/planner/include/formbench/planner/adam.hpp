@@ -7,6 +7,7 @@
 // with m_0 = v_0 = 0. The step is invariant to the gradient's scale, and each coordinate moves
 // by at most about lr per iteration, so lr is a length [m] when x holds positions.
 #include <Eigen/Dense>
+#include "formbench/core/fields.hpp"
 
 namespace formbench {
 
@@ -25,6 +26,15 @@ struct AdamConfig {
   bool warm_start_from_previous_plan = true;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("learning_rate", learning_rate);
+    a.field("beta1", beta1);
+    a.field("beta2", beta2);
+    a.field("epsilon", epsilon);
+    a.field("iterations", iterations);
+    a.field("warm_start", warm_start_from_previous_plan, "previous_plan", "current_positions");
+  }
 };
 
 class Adam {

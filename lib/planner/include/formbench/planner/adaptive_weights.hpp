@@ -36,6 +36,17 @@ struct AdaptiveWeightsConfig {
   std::array<double, 2> tau_x_range_m{0.001, 0.01};   ///< (l_tau_x, u_tau_x) of the redraw
   bool fail_on_solver_failure = true;  ///< a failed fit fails the run (else: keep the weights)
   void validate() const;               ///< throws std::invalid_argument naming the field
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.inline_fields(fit);
+    a.field("tau_c", tau_c);
+    a.field("tau_x_m", tau_x_m);
+    a.field("tau_e", tau_e);
+    a.field("forgetting", forgetting);
+    a.field("forgetting_range", forgetting_range);
+    a.field("tau_x_range_m", tau_x_range_m);
+    a.field("fail_on_solver_failure", fail_on_solver_failure);
+  }
 };
 
 struct AdaptiveWeightsStats {

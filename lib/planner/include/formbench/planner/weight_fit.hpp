@@ -23,6 +23,7 @@
 #include <string>
 #include <string_view>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/planner/rank_one_statistics.hpp"
 #include "formbench/solvers/dense_qp.hpp"
 #include "formbench/solvers/ipopt_qp.hpp"
@@ -39,11 +40,21 @@ enum class FitMode { kSimplex, kScaled, kAffine };
 const char* to_string(FitMode mode);
 /// "simplex", "scaled", "affine"; nullopt for anything else.
 std::optional<FitMode> fit_mode_from_string(std::string_view name);
+inline std::span<const EnumChoice<FitMode>> enum_choices(FitMode) {
+  static constexpr EnumChoice<FitMode> kChoices[] = {
+      {FitMode::kSimplex, "simplex"}, {FitMode::kScaled, "scaled"}, {FitMode::kAffine, "affine"}};
+  return kChoices;
+}
 
 enum class WeightsSolverKind { kIpopt, kExact };
 const char* to_string(WeightsSolverKind kind);
 /// "ipopt", "exact"; nullopt for anything else.
 std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name);
+inline std::span<const EnumChoice<WeightsSolverKind>> enum_choices(WeightsSolverKind) {
+  static constexpr EnumChoice<WeightsSolverKind> kChoices[] = {
+      {WeightsSolverKind::kIpopt, "ipopt"}, {WeightsSolverKind::kExact, "exact"}};
+  return kChoices;
+}
 
 /// default_ipopt_options() with tol 1e-14 and bound_relax_factor 0: the weight QP is small and
 /// well scaled, and an interior-point solution is only as exact as its final barrier parameter
@@ -69,6 +80,15 @@ struct WeightFitConfig {
   void validate() const;
   /// validate() plus the checks that need the basis count: 1 <= N <= kMaxWeightBasis, N l < 1.
   void validate_for(int num_basis) const;
+  /// The YAML fields, written flat in `adaptive_weights` (ipopt is a free-form map read apart).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("fit", fit);
+    a.field("weights_solver", solver);
+    a.field("weight_lower_bound", weight_lower_bound);
+    a.field("min_scale", min_scale);
+    a.field("regularization", regularization);
+  }
 };
 
 enum class WeightFitStatus {

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/scene/scene.hpp"
 #include "formbench/sim/projection_qp.hpp"
 
@@ -34,6 +35,11 @@ enum class InfeasibleCertificatePolicy {
 const char* to_string(InfeasibleCertificatePolicy policy);
 /// Inverse of to_string; throws std::invalid_argument listing the known names.
 InfeasibleCertificatePolicy infeasible_certificate_policy_from_string(std::string_view name);
+inline std::span<const EnumChoice<InfeasibleCertificatePolicy>> enum_choices(InfeasibleCertificatePolicy) {
+  static constexpr EnumChoice<InfeasibleCertificatePolicy> kChoices[] = {
+      {InfeasibleCertificatePolicy::kStop, "stop"}, {InfeasibleCertificatePolicy::kPassNominal, "pass_nominal"}};
+  return kChoices;
+}
 
 struct BarrierCertificateConfig {
   double barrier_gain = 100.0;          ///< gamma (1/(m^4 s) for the cubic class-K term)
@@ -47,6 +53,19 @@ struct BarrierCertificateConfig {
   bool warm_start = true;               ///< try the previous call's active rows first
   ProjectionQpOptions qp;
   void validate() const;
+  /// The YAML fields (qp keeps its defaults).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("barrier_gain", barrier_gain);
+    a.field("safety_radius_m", safety_radius_m);
+    a.field("magnitude_limit_m_s", magnitude_limit_m_s);
+    a.field("boundary_gain_factor", boundary_gain_factor);
+    a.field("boundary", boundary);
+    a.field("obstacle_safety_radius_m", obstacle_safety_radius_m);
+    a.field("obstacle_gain", obstacle_gain);
+    a.field("on_infeasible", on_infeasible);
+    a.field("warm_start", warm_start);
+  }
 };
 
 enum class CertificateStatus { kNotSet, kOptimal, kInfeasible, kIterationLimit };

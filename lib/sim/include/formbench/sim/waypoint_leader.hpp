@@ -9,6 +9,7 @@
 // one waypoint is passed per call, so reaching a waypoint costs one step of its own.
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/scene/scene.hpp"
 
 namespace formbench {
@@ -18,6 +19,12 @@ struct WaypointLeaderConfig {
   double speed_limit_m_s = 0.1;    ///< magnitude limit of the SI velocity
   double switch_radius_m = 0.05;   ///< a waypoint counts as reached within this distance
   void validate() const;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("gain", gain);
+    a.field("speed_limit_m_s", speed_limit_m_s);
+    a.field("switch_radius_m", switch_radius_m);
+  }
 };
 
 class WaypointLeader {

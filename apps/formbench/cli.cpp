@@ -1,0 +1,41 @@
+// The formbench command line: every subcommand on one CLI11 app, errors turned into exit codes.
+#include <iostream>
+
+#include "commands.hpp"
+#include "formbench/core/input_error.hpp"
+
+#ifndef FORMBENCH_VERSION
+#define FORMBENCH_VERSION "0.0.0"
+#endif
+
+namespace formbench::cli {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
+  app.set_version_flag("--version", std::string(FORMBENCH_VERSION) + " (" FORMBENCH_GIT_COMMIT ")");
+  app.require_subcommand(1);
+  Action action;
+  register_env_commands(app, action);
+  register_trial_command(app, action);
+  register_run_commands(app, action);
+  register_bench_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line like every other input error (CLI11's own output is two lines, unprefixed).
+    std::cerr << "formbench: error: " << e.what() << " (see formbench --help)\n";
+    return kExitBadInput;
+  }
+  try {
+    return action ? action() : kExitOk;
+  } catch (const formbench::InputError& e) {
+    std::cerr << "formbench: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "formbench: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
+
+}  // namespace formbench::cli

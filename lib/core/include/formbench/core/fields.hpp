@@ -1,0 +1,193 @@
+#pragma once
+// Field lists. A config struct declares its YAML keys once, next to its members:
+//
+//   template <class Archive> void serialize(Archive& a) {
+//     a.field("gain_per_s", gain_per_s);
+//     a.field("orientation", orientation);   // an enum: names from enum_choices(BoxOrientation)
+//     a.field("adam", adam);                 // a nested struct with its own serialize()
+//   }
+//
+// (after Drake's Serialize(Archive*)). The same list reads YAML strictly (FieldReader: types,
+// unknown keys, located errors, every value recorded into the resolved config; a struct's
+// member initialisers are its defaults) and writes a struct as JSON (FieldWriter: e.g. the
+// defaults of a default-built struct). Range checks live only in the struct's validate(), which
+// the reader runs once the struct's fields are read.
+#include <array>
+#include <climits>
+#include <concepts>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "formbench/core/yaml_reader.hpp"
+
+namespace formbench {
+
+/// An enum's YAML names: each enum declares, next to itself,
+///   std::span<const EnumChoice<E>> enum_choices(E);
+template <class E>
+struct EnumChoice {
+  E value;
+  const char* name;
+};
+
+template <class E>
+concept ChoiceEnum = std::is_enum_v<E> && requires(E e) {
+  { enum_choices(e) } -> std::convertible_to<std::span<const EnumChoice<E>>>;
+};
+
+/// The YAML name of `value`.
+template <ChoiceEnum E>
+const char* enum_name(E value) {
+  for (const EnumChoice<E>& c : enum_choices(value))
+    if (c.value == value) return c.name;
+  throw std::logic_error("enum value without a name");
+}
+
+/// The value named `name`, or false when there is none.
+template <ChoiceEnum E>
+bool enum_from_name(std::string_view name, E& out) {
+  for (const EnumChoice<E>& c : enum_choices(E{}))
+    if (name == c.name) {
+      out = c.value;
+      return true;
+    }
+  return false;
+}
+
+template <ChoiceEnum E>
+std::vector<std::string> enum_names() {
+  std::vector<std::string> names;
+  for (const EnumChoice<E>& c : enum_choices(E{})) names.emplace_back(c.name);
+  return names;
+}
+
+template <class T, class Archive>
+concept Serializable = requires(T& t, Archive& a) { t.serialize(a); };
+
+template <class T>
+concept Validatable = requires(const T& t) { t.validate(); };
+
+/// Run `config.validate()`, turning its std::invalid_argument into an InputError located in
+/// `reader`'s section (or at the --set override of the field the message names).
+template <class Config>
+void validate_at(const Config& config, const YamlReader& reader) {
+  try {
+    config.validate();
+  } catch (const std::invalid_argument& e) {
+    reader.fail_section(e.what());
+  }
+}
+
+/// Reads a struct's fields from one YAML map, the struct's current values as defaults.
+class FieldReader {
+ public:
+  explicit FieldReader(YamlReader& reader) : r_(reader) {}
+
+  void field(const char* key, double& v) { v = r_.number(key, v); }
+  void field(const char* key, int& v) { v = static_cast<int>(r_.integer(key, INT_MIN, INT_MAX, v)); }
+  void field(const char* key, bool& v) { v = r_.boolean(key, v); }
+  void field(const char* key, std::string& v) { v = r_.string(key, v); }
+  void field(const char* key, std::array<double, 2>& v) {
+    const std::vector<double> read = r_.numbers(key, 2, std::vector<double>{v[0], v[1]});
+    v = {read[0], read[1]};
+  }
+  /// A string that must be one of `choices` (e.g. a registry's names).
+  void field(const char* key, std::string& v, const std::vector<std::string>& choices) {
+    v = r_.choice(key, choices, v.empty() ? std::nullopt : std::optional<std::string>(v));
+  }
+  /// A bool written in YAML as one of two words.
+  void field(const char* key, bool& v, const char* true_name, const char* false_name) {
+    v = r_.choice(key, {true_name, false_name}, v ? true_name : false_name) == true_name;
+  }
+  template <ChoiceEnum E>
+  void field(const char* key, E& v) {
+    const std::string name = r_.choice(key, enum_names<E>(), std::string(enum_name(v)));
+    enum_from_name(name, v);
+  }
+  /// A nested map, absent = defaults; validated when read.
+  template <Serializable<FieldReader> T>
+  void field(const char* key, T& v) {
+    YamlReader child = r_.child(key, true);
+    read_into(child, v);
+  }
+  /// A list of maps (required; the struct's validate() says whether it may be empty).
+  template <Serializable<FieldReader> T>
+  void field(const char* key, std::vector<T>& v) {
+    std::vector<YamlReader> items = r_.children(key);
+    v.clear();
+    for (YamlReader& item : items) {
+      T element;
+      read_into(item, element);
+      v.push_back(std::move(element));
+    }
+  }
+  /// Fields of another struct written flat in this map.
+  template <Serializable<FieldReader> T>
+  void inline_fields(T& v) {
+    v.serialize(*this);
+  }
+  YamlReader& reader() { return r_; }
+
+  /// Read `v`'s fields from `reader`, validate, and reject keys that were never read.
+  template <Serializable<FieldReader> T>
+  static void read_into(YamlReader& reader, T& v) {
+    FieldReader a(reader);
+    v.serialize(a);
+    if constexpr (Validatable<T>) validate_at(v, reader);
+    reader.finish();
+  }
+
+ private:
+  YamlReader& r_;
+};
+
+/// Writes a struct's fields into a JSON object (enums by name).
+class FieldWriter {
+ public:
+  explicit FieldWriter(nlohmann::json& out) : j_(out) {}
+
+  template <class T>
+  void field(const char* key, T& v) {
+    if constexpr (ChoiceEnum<T>) {
+      j_[key] = enum_name(v);
+    } else if constexpr (Serializable<T, FieldWriter>) {
+      nlohmann::json sub = nlohmann::json::object();
+      FieldWriter a(sub);
+      v.serialize(a);
+      j_[key] = std::move(sub);
+    } else if constexpr (requires { v.begin(); v[0].serialize(std::declval<FieldWriter&>()); }) {
+      nlohmann::json list = nlohmann::json::array();
+      for (auto& element : v) list.push_back(to_json_fields(element));
+      j_[key] = std::move(list);
+    } else {
+      j_[key] = v;
+    }
+  }
+  void field(const char* key, std::string& v, const std::vector<std::string>&) { j_[key] = v; }
+  void field(const char* key, bool& v, const char* true_name, const char* false_name) {
+    j_[key] = v ? true_name : false_name;
+  }
+  template <class T>
+  void inline_fields(T& v) {
+    v.serialize(*this);
+  }
+
+  template <class T>
+  static nlohmann::json to_json_fields(T v) {
+    nlohmann::json out = nlohmann::json::object();
+    FieldWriter a(out);
+    v.serialize(a);
+    return out;
+  }
+
+ private:
+  nlohmann::json& j_;
+};
+
+}  // namespace formbench

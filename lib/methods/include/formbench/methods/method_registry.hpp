@@ -1,0 +1,57 @@
+#pragma once
+// The method registry: one entry per kind of formation system (fp-aw, fp, fs, af, and any
+// extension). An entry owns everything kind-specific: its description, whether it observes a
+// true cost, how its sections are read from a method config (its own parameter struct, defaults
+// and validation) and how a method is built for a trial. No code outside the registry dispatches
+// on a kind's name.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "formbench/core/random.hpp"
+#include "formbench/core/yaml_reader.hpp"
+#include "formbench/methods/formation_method.hpp"
+#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/trial_settings.hpp"
+#include "formbench/scene/scene.hpp"
+
+namespace formbench {
+
+/// What a method is built from at the start of a trial.
+struct MethodContext {
+  const Scene& scene;
+  const TrialSettings& settings;
+  const std::string& observed_true_cost;  ///< "" for kinds that observe none
+  Rng& rng;  ///< the run's generator (FP draws its weights from it, FP-AW its redraws)
+};
+
+struct MethodKind {
+  std::string kind;  ///< the `kind:` of a method config
+  std::string description;
+  bool observes_true_cost = false;  ///< runs once per true cost of an experiment
+  /// Reads the kind's sections of a method document (everything but name, kind, description and
+  /// fault_injection); `document` is finished by the caller. Throws InputError.
+  std::shared_ptr<MethodParameters> (*parse)(YamlReader& document) = nullptr;
+  /// Builds the method for one trial. Throws std::invalid_argument when the scene does not suit.
+  std::unique_ptr<FormationMethod> (*make)(const MethodParameters& parameters,
+                                           const MethodContext& context) = nullptr;
+};
+
+/// Every registered kind: fp-aw, fp, fs, af, then extensions in registration order.
+const std::vector<MethodKind>& method_registry();
+/// Adds an extension (call it from a static initialiser). Throws std::invalid_argument on a
+/// duplicate or empty kind or a missing function. Returns true so it can initialise a bool.
+bool register_method_kind(MethodKind kind);
+/// The entry of `kind`, or nullptr.
+const MethodKind* find_method_kind(const std::string& kind);
+/// The registered kinds' names, in registry order.
+std::vector<std::string> method_kind_names();
+
+}  // namespace formbench
+
+namespace formbench {
+struct MethodConfig;  // method_config.hpp
+/// Build `config`'s method through its kind's entry. Throws std::invalid_argument for a config
+/// without parameters or of an unregistered kind.
+std::unique_ptr<FormationMethod> make_method(const MethodConfig& config, const MethodContext& context);
+}  // namespace formbench

@@ -1,0 +1,44 @@
+#pragma once
+// The settings of the shape kinds (fs, af; configs/methods/fs.yaml, af.yaml): the box, its
+// controller (Lyapunov for fs, affine formation control for af) and the barrier certificate.
+#include "formbench/control/affine_formation_controller.hpp"
+#include "formbench/control/box_shape.hpp"
+#include "formbench/control/lyapunov_formation_controller.hpp"
+#include "formbench/control/undirected_graph.hpp"
+#include "formbench/methods/certificate_settings.hpp"
+#include "formbench/methods/method_parameters.hpp"
+
+namespace formbench {
+
+enum class AffineGraphKind { kComplete, kSpokesDiagonals, kWheel };
+inline std::span<const EnumChoice<AffineGraphKind>> enum_choices(AffineGraphKind) {
+  static constexpr EnumChoice<AffineGraphKind> kChoices[] = {{AffineGraphKind::kComplete, "complete"},
+                                                             {AffineGraphKind::kSpokesDiagonals, "spokes_diagonals"},
+                                                             {AffineGraphKind::kWheel, "wheel"}};
+  return kChoices;
+}
+/// The 5-node graph (L, FL, FR, RR, RL) of an affine design.
+UndirectedGraph affine_graph(AffineGraphKind kind);
+
+/// YAML section `affine`.
+struct AffineSettings {
+  AffineFormationConfig control;
+  AffineGraphKind graph = AffineGraphKind::kComplete;
+  void validate() const { control.validate(); }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.inline_fields(control);
+    a.field("graph", graph);
+  }
+};
+
+struct ShapeParameters : MethodParameters {
+  enum class Controller { kLyapunov, kAffine };
+  Controller kind = Controller::kLyapunov;
+  BoxShapeConfig box;
+  LyapunovControllerConfig controller;  ///< fs
+  AffineSettings affine;                ///< af
+  CertificateSettings certificate{.enabled = true};
+};
+
+}  // namespace formbench
