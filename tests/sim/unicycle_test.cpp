@@ -1,4 +1,4 @@
-// Wheel saturation, the unicycle step and the look-ahead maps (robotarium.md sections 1-2, v1).
+// Wheel saturation, unicycle step, look-ahead maps (v1, docs/design/robotarium.md sections 1-2).
 #include <catch2/catch.hpp>
 
 #include <cmath>

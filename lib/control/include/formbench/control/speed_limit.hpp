@@ -5,7 +5,7 @@
 
 namespace formbench {
 
-/// Robotarium GRITSbot maximum linear speed [m/s] (docs: robotarium.md, "max linear velocity").
+/// Robotarium GRITSbot maximum linear speed [m/s] (docs/design/robotarium.md, section 1).
 inline constexpr double kRobotariumSpeedLimitMS = 0.2;
 
 /// Clip each column of `velocities` to norm <= `speed_limit_m_s` (> 0). Allocation-free.

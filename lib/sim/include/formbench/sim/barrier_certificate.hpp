@@ -1,8 +1,8 @@
 #pragma once
 // BarrierCertificate: the Robotarium v1 single-integrator barrier certificate with boundary
-// (create_single_integrator_barrier_certificate_with_boundary, robotarium.md section 3; the BC of
-// the FS and AF methods in the paper's Sec. exp_and_results, after Wilson et al. 2020), plus rows
-// that keep robots off static points (obstacles).
+// (create_single_integrator_barrier_certificate_with_boundary, docs/design/robotarium.md
+// section 3; the BC of the FS and AF methods in the paper's Sec. exp_and_results, after Wilson et
+// al. 2020), plus rows that keep robots off static points (obstacles).
 //
 //   u_hat_i = nominal_i, scaled to |u_hat_i| = magnitude_limit when longer
 //   minimize ||U - U_hat||^2 over U = [u_1 .. u_N] subject to

@@ -1,7 +1,7 @@
 #pragma once
 // The look-ahead-point map of the Robotarium v1 simulator (create_si_to_uni_mapping and
-// create_uni_to_si_dynamics; robotarium.md section 2). Every formbench controller speaks
-// single-integrator velocities of the point xi a distance d ahead of a robot's centre:
+// create_uni_to_si_dynamics; docs/design/robotarium.md section 2). Every formbench controller
+// speaks single-integrator velocities of the point xi a distance d ahead of a robot's centre:
 //
 //   xi = p + d (cos th, sin th)
 //   SI -> unicycle:  v = cos th ux + sin th uy,   w = (-sin th ux + cos th uy) / d,

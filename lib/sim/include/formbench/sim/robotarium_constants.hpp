@@ -1,7 +1,7 @@
 #pragma once
 // RobotariumConstants: the GRITSBot and arena constants of the Robotarium Python simulator as it
 // was when the paper's experiments ran (pre-2.0 "v1", robotarium_python_simulator @ 5ec16db;
-// every value is listed in docs/design robotarium.md section 1). The paper (Sec. exp_and_results)
+// every value is listed in docs/design/robotarium.md section 1). The paper (Sec. exp_and_results)
 // runs every trial in that simulator, so formbench reproduces it rather than a newer version.
 //
 //   max linear speed  = r * max wheel speed = 0.016 * 12.5 = 0.2 m/s

@@ -1,7 +1,7 @@
 #pragma once
-// SafetyMonitor: the per-step checks of the Robotarium v1 simulator (_validate, robotarium.md
-// section 5). They only record; they never stop a run. Call check() at the start of each step,
-// on the poses before the step and the commands before the wheel clip.
+// SafetyMonitor: the per-step checks of the Robotarium v1 simulator (_validate,
+// docs/design/robotarium.md section 5). They only record; they never stop a run. Call check() at
+// the start of each step, on the poses before the step and the commands before the wheel clip.
 //
 //   boundary   robot i's centre has x < x_min, x > x_max, y < y_min or y > y_max (no margin)
 //              -> boundary[i] += 1

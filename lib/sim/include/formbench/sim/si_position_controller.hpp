@@ -1,6 +1,6 @@
 #pragma once
 // Single-integrator position controller of the Robotarium v1 simulator
-// (create_si_position_controller, robotarium.md section 4):
+// (create_si_position_controller, docs/design/robotarium.md section 4):
 //
 //   u_i = gain (goal_i - p_i),  then any column with |u_i| > limit is scaled to |u_i| = limit
 //

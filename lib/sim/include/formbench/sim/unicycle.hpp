@@ -1,6 +1,6 @@
 #pragma once
-// Unicycle kinematics and per-wheel saturation of the Robotarium v1 simulator
-// (robotarium.md section 1; the paper runs every trial in this simulator, Sec. exp_and_results).
+// Unicycle kinematics and per-wheel saturation of the Robotarium v1 simulator (the paper runs
+// every trial in it, Sec. exp_and_results; docs/design/robotarium.md section 1).
 //
 //   wheels   wl = (2v - l w) / (2r),   wr = (2v + l w) / (2r)
 //   inverse  v = r (wl + wr) / 2,      w = r (wr - wl) / l

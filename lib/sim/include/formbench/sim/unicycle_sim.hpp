@@ -1,6 +1,6 @@
 #pragma once
-// UnicycleSim: the Robotarium v1 step() in one object: record the safety checks on the current
-// poses and the unclipped commands, then clip the wheels and integrate (robotarium.md section 1,
+// UnicycleSim: the Robotarium v1 step() in one object: safety checks on the current poses and
+// the unclipped commands, then wheel clip and integration (docs/design/robotarium.md section 1,
 // steps 1-4; no figure, no real-time wait). Poses are owned here; read them between steps.
 #include <Eigen/Dense>
 
