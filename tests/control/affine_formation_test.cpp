@@ -1,6 +1,6 @@
 // Affine formation controller on the 5-robot box: exact follower targets, rigid motion as an
 // equilibrium, closed loop with a Robotarium-style waypoint leader (single integrators, Euler,
-// dt 0.033 s) against the e^{-k_p t} decay and the table of affine_formation.md §7.
+// dt 0.033 s) against the e^{-k_p t} decay and the table of docs/design/affine_formation.md §7.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -139,8 +139,8 @@ TEST_CASE("AF closed loop without clip: formation error decays exactly as (1 - k
 }
 
 TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} table", "[control][affine]") {
-  // affine_formation.md §7, row "(20), exact, |u| <= 0.2": e_aff 0.27, 3.6e-2, 4.7e-3, 2.2e-4 at
-  // 1, 3, 5, 8 s (corners start up to 0.3 m off their slots); max e_slot after 15 s 1.4e-7.
+  // docs/design/affine_formation.md §7, row "(20), exact, |u| <= 0.2": e_aff 0.27, 3.6e-2,
+  // 4.7e-3, 2.2e-4 at 1, 3, 5, 8 s (corners up to 0.3 m off); max e_slot after 15 s 1.4e-7.
   // While the clip is active the decay is slower; once it is not, e_aff falls as e^{-k_p t}.
   const Eigen::Matrix2Xd r = box_nominal();
   AffineFormationController controller(r, UndirectedGraph::complete(5), AffineFormationConfig{});

@@ -1,6 +1,6 @@
-// Stress matrix design and checks: the affine_formation.md §4.3 check list on the box with its
-// centre, the alternative graphs of §5.2, the wheel graph's rejection, the leader-set table, and
-// the min-eigenvalue maximiser against a grid search.
+// Stress matrix design and checks: the check list of docs/design/affine_formation.md §4.3 on the
+// box with its centre, the alternative graphs of §5.2, the wheel graph's rejection, the leader-set
+// table, and the min-eigenvalue maximiser against a grid search.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -24,7 +24,7 @@ Eigen::Matrix2Xd box_nominal(double a = 0.3, double b = 0.25) {
   return box_nominal_configuration(config);
 }
 
-Eigen::MatrixXd note_stress() {  // affine_formation.md §5.2, Omega = 5 (I - Pbar Pbar^+)
+Eigen::MatrixXd note_stress() {  // docs/design/affine_formation.md §5.2: 5 (I - Pbar Pbar^+)
   Eigen::MatrixXd omega(5, 5);
   omega << 4.0, -1.0, -1.0, -1.0, -1.0,  //
       -1.0, 1.5, -1.0, 1.5, -1.0,         //

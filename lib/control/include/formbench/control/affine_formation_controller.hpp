@@ -1,5 +1,5 @@
 #pragma once
-// Affine formation controller (AF; Zhao 2018, design note affine_formation.md §5-§6), single
+// Affine formation controller (AF; Zhao 2018, docs/design/affine_formation.md §5-§6), single
 // integrators, one physical leader L (node 0) and informed leaders (default FL, FR):
 //
 //   informed leader i (§6.3):  u_i = v_L + Adot (r_i - r_L) - k_l (p_i - p_L - A (r_i - r_L)),

@@ -1,7 +1,7 @@
 #pragma once
 // Box shape (the FS method's fixed formation, and the AF nominal configuration).
 //
-//   slots in the box frame, order FL, FR, RR, RL (affine_formation.md §0):
+//   slots in the box frame, order FL, FR, RR, RL (docs/design/affine_formation.md §0):
 //     FL (+a, +b), FR (+a, -b), RR (-a, -b), RL (-a, +b)      a = half length, b = half width
 //   world slot_c = p_L + R(psi) offset_c, with psi = 0 (world-fixed box) or the leader's direction
 //   of travel psi <- psi + (1 - exp(-dt/tau)) wrap(atan2(v_L) - psi), held while |v_L| is ~0.

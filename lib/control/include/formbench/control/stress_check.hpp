@@ -1,5 +1,5 @@
 #pragma once
-// Checks that a stress matrix is a valid affine-formation design (affine_formation.md §3, §4.3):
+// Checks that a stress matrix is a valid affine design (docs/design/affine_formation.md §3, §4.3):
 //   nominal_spans   rank [P(r) 1] = 3                       (Zhao A1)
 //   symmetric       Omega = Omega^T
 //   balanced        Omega Pbar = 0 (rows sum to 0, Omega P = 0: equilibrium stress)

@@ -1,5 +1,5 @@
 #pragma once
-// Stress matrices for affine formation control (Zhao 2018; design note affine_formation.md §2-§4).
+// Stress matrices for affine formation control (Zhao 2018; docs/design/affine_formation.md §2-§4).
 //
 //   nominal configuration r_1..r_n in R^2, Pbar = [P(r) 1_n] (n x 3).
 //   A stress matrix Omega (n x n) is symmetric with Omega Pbar = 0, Omega_ij = 0 on non-edges, PSD
