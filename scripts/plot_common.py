@@ -1,17 +1,17 @@
 """Shared helpers of the formbench figure scripts: input errors, trace CSV and scene YAML reading.
 
-Only the Python standard library, numpy and matplotlib (Debian's python3-numpy and
-python3-matplotlib) are used. The YAML reader understands the subset formbench writes and
-a person writes by hand: block mappings and sequences, flow collections ({..}, [..]),
-quoted and plain scalars, comments. Anchors, tags and multi-line scalars are refused.
+Besides the Python standard library: numpy, matplotlib and PyYAML (Debian's python3-numpy,
+python3-matplotlib and python3-yaml, installed by scripts/setup.sh).
 """
 
 import csv
 import math
 import os
+import re
 import sys
 
 import numpy as np
+import yaml
 
 # Colours shared by every figure so that a method keeps its colour across figures.
 METHOD_COLOURS = {"FP-AW": "#1f77b4", "FP": "#ff7f0e", "FS": "#2ca02c", "AF": "#9467bd"}
@@ -164,277 +164,45 @@ def read_trace(path):
     return trace
 
 
-# ----------------------------------------------------------------------------- YAML subset
+# ----------------------------------------------------------------------------- YAML
 
-class _Line:
-    __slots__ = ("indent", "text", "number")
+class _FormbenchLoader(yaml.SafeLoader):
+    """yaml.SafeLoader that reads numbers and keys as formbench (yaml-cpp) does: 1e-3 is a number
+    (YAML 1.1, PyYAML's rules, would make it a string) and a key given twice is an error."""
 
-    def __init__(self, indent, text, number):
-        self.indent, self.text, self.number = indent, text, number
-
-
-def _strip_comment(text):
-    """Removes a '#' comment that is outside quotes and starts the text or follows a space."""
-    quote, escaped = None, False
-    for i, ch in enumerate(text):
-        if quote:
-            if escaped:
-                escaped = False
-            elif ch == "\\" and quote == '"':
-                escaped = True
-            elif ch == quote:
-                quote = None
-        elif ch in "\"'" and (i == 0 or text[i - 1] in " \t[{,:-"):
-            quote = ch
-        elif ch == "#" and (i == 0 or text[i - 1] in " \t"):
-            return text[:i].rstrip()
-    return text.rstrip()
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if not isinstance(key, (str, int, float, bool, type(None))):
+                continue  # SafeLoader itself refuses unhashable keys with a located error
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key '{key}' appears twice", key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
 
 
-def _bracket_depth(text):
-    depth, quote, escaped = 0, None, False
-    for ch in text:
-        if quote:
-            if escaped:
-                escaped = False
-            elif ch == "\\" and quote == '"':
-                escaped = True
-            elif ch == quote:
-                quote = None
-        elif ch in "\"'":
-            quote = ch
-        elif ch in "[{":
-            depth += 1
-        elif ch in "]}":
-            depth -= 1
-    return depth
-
-
-class _YamlParser:
-    def __init__(self, text, path):
-        self.path = path
-        self.lines = []
-        pending = None
-        for number, raw in enumerate(text.splitlines(), start=1):
-            if "\t" in raw[: len(raw) - len(raw.lstrip())]:
-                self.fail(number, "tabs are not allowed for indentation")
-            stripped = _strip_comment(raw)
-            if pending is not None:  # continuation of a flow collection spanning lines
-                pending.text += " " + stripped.strip()
-                if _bracket_depth(pending.text) <= 0:
-                    pending = None
-                continue
-            if not stripped.strip() or stripped.strip() in ("---", "..."):
-                continue
-            line = _Line(len(stripped) - len(stripped.lstrip()), stripped.strip(), number)
-            self.lines.append(line)
-            if _bracket_depth(line.text) > 0:
-                pending = line
-        if pending is not None:
-            self.fail(pending.number, "unclosed '[' or '{'")
-
-    def fail(self, number, message):
-        raise InputError(f"{self.path}:{number}: {message}")
-
-    def parse(self):
-        if not self.lines:
-            return None
-        value, i = self.block(0, self.lines[0].indent)
-        if i < len(self.lines):
-            self.fail(self.lines[i].number, "unexpected line: a list and a map mixed at one level?")
-        return value
-
-    def block(self, i, indent):
-        line = self.lines[i]
-        if line.text == "-" or line.text.startswith("- "):
-            return self.sequence(i, indent)
-        return self.mapping(i, indent)
-
-    def sequence(self, i, indent):
-        items = []
-        while i < len(self.lines) and self.lines[i].indent == indent:
-            line = self.lines[i]
-            if not (line.text == "-" or line.text.startswith("- ")):
-                break
-            rest = line.text[1:].lstrip()
-            if not rest:
-                if i + 1 < len(self.lines) and self.lines[i + 1].indent > indent:
-                    value, i = self.block(i + 1, self.lines[i + 1].indent)
-                else:
-                    value, i = None, i + 1
-            elif ((rest == "-" or rest.startswith("- "))
-                  or (rest[0] not in "[{\"'" and self.split_key(rest, line.number) is not None)):
-                # "- key: value" (or "- - x") opens a block whose lines sit where 'key' starts.
-                inner = indent + (len(line.text) - len(rest))
-                self.lines[i] = _Line(inner, rest, line.number)
-                value, i = self.block(i, inner)
-            else:
-                value, i = self.inline(rest, line.number), i + 1
-            items.append(value)
-        return items, i
-
-    def mapping(self, i, indent):
-        out = {}
-        while i < len(self.lines) and self.lines[i].indent == indent:
-            line = self.lines[i]
-            if line.text == "-" or line.text.startswith("- "):
-                break
-            split = self.split_key(line.text, line.number)
-            if split is None:
-                self.fail(line.number, f"expected 'key: value', got '{line.text}'")
-            key, rest = split
-            if key in out:
-                self.fail(line.number, f"key '{key}' appears twice")
-            i += 1
-            if rest:
-                out[key] = self.inline(rest, line.number)
-            elif i < len(self.lines) and self.lines[i].indent > indent:
-                out[key], i = self.block(i, self.lines[i].indent)
-            elif (i < len(self.lines) and self.lines[i].indent == indent
-                  and (self.lines[i].text == "-" or self.lines[i].text.startswith("- "))):
-                out[key], i = self.sequence(i, indent)  # a list at the key's own indentation
-            else:
-                out[key] = None
-        if i < len(self.lines) and self.lines[i].indent > indent:
-            self.fail(self.lines[i].number, "unexpected indentation")
-        return out, i
-
-    def split_key(self, text, number):
-        """(key, rest) when text is 'key: rest' with the colon outside quotes/brackets."""
-        if text[0] in "\"'":
-            value, end = self.flow_scalar(text, 0, number, quoted_only=True)
-            rest = text[end:].lstrip()
-            if rest.startswith(":"):
-                return str(value), rest[1:].strip()
-            return None
-        if text[0] in "[{":
-            return None
-        for j, ch in enumerate(text):
-            if ch == ":" and (j + 1 == len(text) or text[j + 1] == " "):
-                return text[:j].strip(), text[j + 1:].strip()
-        return None
-
-    def inline(self, text, number):
-        if text[0] in "&*!|>":
-            self.fail(number, f"YAML feature '{text[0]}' is not supported by this reader")
-        if text[0] not in "[{\"'":
-            return _plain_scalar(text)  # block context: a plain scalar runs to the line's end
-        value, end = self.flow_value(text, 0, number)
-        if text[end:].strip():
-            self.fail(number, f"unexpected text '{text[end:].strip()}'")
-        return value
-
-    @staticmethod
-    def skip_space(text, pos):
-        while pos < len(text) and text[pos] in " \t":
-            pos += 1
-        return pos
-
-    def flow_value(self, text, pos, number, stop=",]}"):
-        pos = self.skip_space(text, pos)
-        if pos >= len(text):
-            self.fail(number, "missing value")
-        ch = text[pos]
-        if ch == "[":
-            items = []
-            pos = self.skip_space(text, pos + 1)
-            if pos < len(text) and text[pos] == "]":
-                return items, pos + 1
-            while True:
-                value, pos = self.flow_value(text, pos, number)
-                items.append(value)
-                pos = self.skip_space(text, pos)
-                if pos < len(text) and text[pos] == ",":
-                    pos += 1
-                elif pos < len(text) and text[pos] == "]":
-                    return items, pos + 1
-                else:
-                    self.fail(number, "expected ',' or ']' in a flow list")
-        if ch == "{":
-            out = {}
-            pos = self.skip_space(text, pos + 1)
-            if pos < len(text) and text[pos] == "}":
-                return out, pos + 1
-            while True:
-                key, pos = self.flow_value(text, pos, number, stop=":,}")
-                pos = self.skip_space(text, pos)
-                if pos >= len(text) or text[pos] != ":":
-                    self.fail(number, f"expected ':' after key '{key}' in a flow map")
-                value, pos = self.flow_value(text, pos + 1, number)
-                if str(key) in out:
-                    self.fail(number, f"key '{key}' appears twice")
-                out[str(key)] = value
-                pos = self.skip_space(text, pos)
-                if pos < len(text) and text[pos] == ",":
-                    pos += 1
-                elif pos < len(text) and text[pos] == "}":
-                    return out, pos + 1
-                else:
-                    self.fail(number, "expected ',' or '}' in a flow map")
-        return self.flow_scalar(text, pos, number, stop=stop)
-
-    def flow_scalar(self, text, pos, number, stop=",]}", quoted_only=False):
-        ch = text[pos]
-        if ch == '"':
-            out, j = [], pos + 1
-            escapes = {"n": "\n", "t": "\t", '"': '"', "\\": "\\", "/": "/", "0": "\0"}
-            while j < len(text) and text[j] != '"':
-                if text[j] == "\\" and j + 1 < len(text):
-                    out.append(escapes.get(text[j + 1], text[j + 1]))
-                    j += 2
-                else:
-                    out.append(text[j])
-                    j += 1
-            if j >= len(text):
-                self.fail(number, "unterminated double-quoted string")
-            return "".join(out), j + 1
-        if ch == "'":
-            out, j = [], pos + 1
-            while True:
-                if j >= len(text):
-                    self.fail(number, "unterminated single-quoted string")
-                if text[j] == "'":
-                    if j + 1 < len(text) and text[j + 1] == "'":
-                        out.append("'")
-                        j += 2
-                        continue
-                    return "".join(out), j + 1
-                out.append(text[j])
-                j += 1
-        if quoted_only:
-            return None, pos
-        j = pos
-        while j < len(text) and text[j] not in stop:
-            if text[j] == ":" and ":" not in stop and j + 1 < len(text) and text[j + 1] == " ":
-                break
-            j += 1
-        return _plain_scalar(text[pos:j].strip()), j
-
-
-def _plain_scalar(token):
-    if token in ("", "~", "null", "Null", "NULL"):
-        return None
-    if token in ("true", "True", "TRUE"):
-        return True
-    if token in ("false", "False", "FALSE"):
-        return False
-    try:
-        return int(token, 10)
-    except ValueError:
-        pass
-    try:
-        return float(token)
-    except ValueError:
-        return token
+_FormbenchLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)$"), list("-+0123456789."))
 
 
 def load_yaml(path):
+    """The document of a YAML file: plain data (safe loading), numbers and keys as formbench reads
+    them."""
     with _open_text(path, "YAML file") as f:
         try:
             text = f.read()
         except UnicodeDecodeError:
             raise InputError(f"'{path}' is not a text file") from None
-    return _YamlParser(text, path).parse()
+    try:
+        return yaml.load(text, Loader=_FormbenchLoader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else path
+        reason = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise InputError(f"{where}: not valid YAML: {reason}") from None
 
 
 # ----------------------------------------------------------------------------- scene

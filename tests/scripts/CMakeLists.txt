@@ -1,8 +1,9 @@
 # The figure scripts (scripts/plot_*.py) run end to end on traces and smoke tables that the
 # built CLI writes into a temporary folder; each must write a real PNG and refuse bad input
-# with exit code 2. Needs Debian's python3-matplotlib and python3-numpy (scripts/setup.sh).
+# with exit code 2. Needs Debian's python3-matplotlib, python3-numpy and python3-yaml
+# (scripts/setup.sh).
 set(FORMBENCH_PLOT_PYTHON /usr/bin/python3 CACHE FILEPATH
-    "Python 3 with matplotlib and numpy that runs the figure scripts")
+    "Python 3 with matplotlib, numpy and yaml that runs the figure scripts")
 # The repository root from this file's place, so the test works when formbench is a subproject.
 get_filename_component(formbench_repo_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 add_test(NAME plot_scripts

@@ -121,11 +121,11 @@ def main():
     methods = os.path.join(args.source, "configs", "methods")
 
     try:
-        for module in ("matplotlib", "numpy"):
+        for module in ("matplotlib", "numpy", "yaml"):
             importlib.import_module(module)
     except ImportError as e:
-        print(f"{python} lacks matplotlib/numpy ({e}): install python3-matplotlib python3-numpy",
-              file=sys.stderr)
+        print(f"{python} lacks matplotlib/numpy/yaml ({e}): install python3-matplotlib "
+              f"python3-numpy python3-yaml", file=sys.stderr)
         return 1
 
     work = tempfile.mkdtemp(prefix="formbench-plot-")
