@@ -1,4 +1,4 @@
-# Reliability tests through the real CLI (docs/notes/reliability.md): bad inputs, faults inside
+# Reliability tests through the real CLI (docs/reliability.md): bad inputs, faults inside
 # a run, interruption and resume, output safety. They start FORMBENCH_BINARY as a child process.
 formbench_add_test(cli_test
   SOURCES cli_process.cpp bad_inputs_test.cpp faults_test.cpp interruption_test.cpp output_safety_test.cpp

@@ -98,8 +98,9 @@ TEST_CASE("a run writes only inside its output folder with one file per run id",
   const fs::path root = scratch_dir("ids-inside");
   const fs::path out = small_run(root);
   const auto manifest = nlohmann::json::parse(slurp(out / "manifest.json"));
-  std::set<std::string> expected = {"out", "out/manifest.json", "out/runs", "out/timing", "out/tables.csv",
-                                    "out/tables.json", "out/tables.md"};
+  std::set<std::string> expected = {"out"};
+  for (const char* f : {"manifest.json", "runs", "timing", "tables.csv", "tables.json", "tables.md"})
+    expected.insert(std::string("out/") + f);
   for (const auto& r : manifest.at("runs")) {
     const std::string id = r.at("id");
     INFO(id);
