@@ -1,4 +1,4 @@
-"""Shared helpers of the formbench figure scripts: input errors, trace CSV and scene YAML reading.
+"""Shared helpers of the formbench figure scripts: input errors, trace CSV, tables.csv and YAML.
 
 Besides the Python standard library: numpy, matplotlib and PyYAML (Debian's python3-numpy,
 python3-matplotlib and python3-yaml, installed by scripts/setup.sh).
@@ -13,9 +13,21 @@ import sys
 import numpy as np
 import yaml
 
-# Colours shared by every figure so that a method keeps its colour across figures.
-METHOD_COLOURS = {"FP-AW": "#1f77b4", "FP": "#ff7f0e", "FS": "#2ca02c", "AF": "#9467bd"}
-FALLBACK_COLOURS = ["#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf", "#d62728"]
+# Method colours by place in the list: the result files' method order for tables (so with the
+# paper's order FP-AW, FP, FS, AF they are blue, orange, green, purple), the traces' order for
+# traces. Names are never looked up: a new method simply gets the next colour.
+METHOD_PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+                  "#bcbd22", "#17becf", "#d62728"]
+
+# Presentation only: axis text for the true costs formbench has today, (title, symbol, unit).
+# Which costs are drawn, and in which order, comes from the files; a name missing here is drawn
+# under its own name.
+TRUE_COST_LABELS = {
+    "protection": ("protection (normalised)", "(c1 + T) / 2T", "[-]"),
+    "protection_raw": ("protection (raw)", "c1 = sum of cosines", "[-]"),
+    "obstacle": ("obstacle", "c2", "[1/m]"),
+    "violation": ("violation", "c3", "[count]"),
+}
 
 
 class InputError(Exception):
@@ -42,8 +54,14 @@ def pyplot():
     return plt
 
 
-def method_colour(label, index):
-    return METHOD_COLOURS.get(label, FALLBACK_COLOURS[index % len(FALLBACK_COLOURS)])
+def method_colour(index):
+    """The colour of the index-th method of a figure."""
+    return METHOD_PALETTE[index % len(METHOD_PALETTE)]
+
+
+def true_cost_label(name):
+    """(title, symbol, unit) of a true cost for axis text; unit "" when unknown."""
+    return TRUE_COST_LABELS.get(name, (name, name, ""))
 
 
 def _open_text(path, what):
@@ -83,8 +101,9 @@ class Trace:
     applicable"); agents is the number of agents found from the agent{i}_x/_y columns.
     """
 
-    def __init__(self, path, columns, rows):
+    def __init__(self, path, header, columns, rows):
         self.path = path
+        self.header = header
         self.columns = columns
         self.rows = rows
         self.agents = 0
@@ -110,8 +129,16 @@ class Trace:
     def time(self):
         return self.columns["time_s"]
 
+    def true_costs(self):
+        """The true-cost columns, in the trace's order."""
+        return [name for name in self.header if not TRACE_COLUMNS.fullmatch(name)]
+
 
 REQUIRED_TRACE_COLUMNS = ("step", "time_s", "leader_x", "leader_y")
+# The columns of a trace that are not true costs (docs/results.md, "Trace CSV"); every other
+# column is a true cost, named by its header.
+TRACE_COLUMNS = re.compile(r"step|time_s|leader_[xy]|agent\d+_[xy]|planned\d+_[xy]|w\d+|f\d+"
+                           r"|surrogate|observed_true_cost|sigma_min")
 
 
 def read_trace(path):
@@ -158,10 +185,82 @@ def read_trace(path):
     columns = {name: table[:, j] for j, name in enumerate(header)}
     if not np.all(np.isfinite(columns["time_s"])):
         raise InputError(f"trace '{path}': time_s has empty or non-finite cells")
-    trace = Trace(path, columns, len(data))
+    trace = Trace(path, header, columns, len(data))
     if trace.agents == 0:
         raise InputError(f"trace '{path}' has no agent0_x/agent0_y columns")
     return trace
+
+
+# ----------------------------------------------------------------------------- tables.csv
+
+TABLES_HEADER = ["true_cost", "environment", "method", "mean", "std", "relative", "trials", "failed"]
+TOTAL_ENV = "TOTAL"
+ALL_COSTS = "ALL"
+
+
+def _number(text, path, line_no, column, allow_empty):
+    text = text.strip()
+    if text == "":
+        if allow_empty:
+            return math.nan
+        raise InputError(f"{path} line {line_no}: column {column} is empty")
+    try:
+        return float(text)
+    except ValueError:
+        raise InputError(f"{path} line {line_no}: column {column}: '{text}' is not a number") from None
+
+
+def read_tables(path):
+    """A tables.csv of 'formbench run': its rows as dicts, and the true costs, environments and
+    methods in the order the file gives them (the order of manifest.json and tables.json)."""
+    with _open_text(path, "tables file") as f:
+        try:
+            rows = list(csv.reader(f))
+        except (csv.Error, UnicodeDecodeError) as e:
+            raise InputError(f"'{path}' is not a CSV file: {e}") from None
+    if not rows:
+        raise InputError(f"tables file '{path}' is empty")
+    header = [h.strip() for h in rows[0]]
+    if header != TABLES_HEADER:
+        got = ",".join(header)
+        got = got if len(got) <= 80 else got[:77] + "..."
+        raise InputError(f"'{path}' has the header '{got}', expected "
+                         f"'{','.join(TABLES_HEADER)}' (a tables.csv of 'formbench run')")
+    records, seen = [], set()
+    costs, envs, methods = [], [], []
+    for line_no, row in enumerate(rows[1:], start=2):
+        if not row:
+            continue
+        if len(row) != len(TABLES_HEADER):
+            raise InputError(f"{path} line {line_no}: {len(row)} cells, "
+                             f"expected {len(TABLES_HEADER)}")
+        cost, env, method = (c.strip() for c in row[:3])
+        if not cost or not env or not method:
+            raise InputError(f"{path} line {line_no}: true_cost, environment and method "
+                             f"must not be empty")
+        key = (cost, env, method)
+        if key in seen:
+            raise InputError(f"{path} line {line_no}: a second row for {cost}/{env}/{method}")
+        seen.add(key)
+        total = env == TOTAL_ENV
+        rec = {
+            "true_cost": cost, "environment": env, "method": method,
+            "mean": _number(row[3], path, line_no, "mean", allow_empty=total),
+            "std": _number(row[4], path, line_no, "std", allow_empty=total),
+            "relative": _number(row[5], path, line_no, "relative", allow_empty=True),
+            "trials": _number(row[6], path, line_no, "trials", allow_empty=False),
+            "failed": _number(row[7], path, line_no, "failed", allow_empty=False),
+        }
+        records.append(rec)
+        if cost != ALL_COSTS and cost not in costs:
+            costs.append(cost)
+        if env != TOTAL_ENV and env not in envs:
+            envs.append(env)
+        if method not in methods:
+            methods.append(method)
+    if not costs or not envs:
+        raise InputError(f"'{path}' has no per-environment rows")
+    return records, costs, envs, methods
 
 
 # ----------------------------------------------------------------------------- YAML

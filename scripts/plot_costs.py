@@ -5,9 +5,10 @@ For every trace of a planning method (FP-AW, FP: the trace has w{k} columns) one
 surrogate weights w_k over time and, beside it, the surrogate cost together with the true cost
 the method observes (FP-AW only). When the trace also holds the basis values f{k}, a second row
 shows the basis costs f_k and the weighted costs w_k * f_k (the paper's Figure 4 a-d) with
-their sum. A last row shows the four true costs of every trace (FS and AF included) over time:
-the per-step value (thin) and its running mean (thick; its last value is the trial's mean that
-the tables average).
+their sum. A last row shows every true cost of the traces (FS and AF included) over time, one
+panel per true-cost column (the trace's columns other than those of docs/results.md's fixed
+list): the per-step value (thin) and its running mean (thick; its last value is the trial's
+mean that the tables average). The k-th trace gets the k-th method colour.
 
 Example (the paper's Figure 4: FP-AW and FP in Environment 3, true cost: obstacle):
   for m in fp-aw fp; do build/apps/formbench/formbench trial --env environments/env3.yaml \\
@@ -26,15 +27,6 @@ import numpy as np  # noqa: E402
 
 import plot_common as pc  # noqa: E402
 
-# The true-cost columns of a trace: (column, panel title, y label).
-TRUE_COSTS = [
-    ("protection", "protection (normalised)", "(c1 + T) / 2T  [-]"),
-    ("protection_raw", "protection (raw)", "c1 = sum of cosines  [-]"),
-    ("obstacle", "obstacle", "c2  [1/m]"),
-    ("violation", "violation", "c3  [count]"),
-]
-
-
 def parse_args(argv):
     p = argparse.ArgumentParser(
         description="Plot surrogate weights, surrogate and true costs over time from trial "
@@ -44,8 +36,9 @@ def parse_args(argv):
                    help="per-step trace(s) written by 'formbench trial --trace'")
     p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
     p.add_argument("--labels", metavar="A,B,...",
-                   help="comma-separated names, one per trace (default: the file names); FP-AW, "
-                        "FP, FS and AF get the colours used in every formbench figure")
+                   help="comma-separated names, one per trace (default: the file names); the "
+                        "k-th trace gets the k-th method colour, as the k-th method of a tables "
+                        "figure does")
     names = p.add_mutually_exclusive_group()
     names.add_argument("--method", metavar="METHOD.yaml",
                        help="method file whose planner.basis names label w_k and f_k "
@@ -120,13 +113,8 @@ def observed_cost_name(trace):
     """
     observed = trace["observed_true_cost"]
     rows = np.isfinite(observed)
-    matches = []
-    for col in ("protection", "obstacle", "violation"):
-        if col in trace.columns:
-            values = trace[col][rows]
-            close = np.isclose(values, observed[rows], rtol=1e-6, atol=1e-9)
-            if np.mean(close) > 0.99:
-                matches.append(col)
+    matches = [col for col in trace.true_costs()
+               if np.mean(np.isclose(trace[col][rows], observed[rows], rtol=1e-6, atol=1e-9)) > 0.99]
     return matches[0] if len(matches) == 1 else None
 
 
@@ -173,23 +161,38 @@ def plot_basis(ax, trace, label, weights, basis, names, colours, weighted):
     finish_time_axis(ax)
 
 
-def plot_true_costs(fig, gs_row, traces, labels, mode):
+def true_cost_columns(traces):
+    """The true-cost columns of the traces, in the order they first appear."""
+    names = []
+    for trace in traces:
+        names += [c for c in trace.true_costs() if c not in names]
+    return names
+
+
+def is_count(values):
+    """True when every finite value is an integer (a count such as violation: drawn as steps)."""
+    finite = values[np.isfinite(values)]
+    return finite.size > 0 and bool(np.all(finite == np.round(finite)))
+
+
+def plot_true_costs(fig, gs_row, traces, labels, columns, mode):
     from matplotlib.lines import Line2D
     axes = []
-    for c, (col, title, ylabel) in enumerate(TRUE_COSTS):
+    for c, col in enumerate(columns):
+        title, symbol, unit = pc.true_cost_label(col)
         ax = fig.add_subplot(gs_row[c])
         axes.append(ax)
         drawn = False
         for k, (trace, label) in enumerate(zip(traces, labels)):
             if not trace.has(col):
                 continue
-            colour = pc.method_colour(label, k)
+            colour = pc.method_colour(k)
             t = trace.time()
             values = trace[col]
             if mode in ("both", "raw"):
                 ax.plot(t, values, color=colour, linewidth=0.7,
                         alpha=0.35 if mode == "both" else 0.9,
-                        drawstyle="steps-post" if col == "violation" else "default")
+                        drawstyle="steps-post" if is_count(values) else "default")
             if mode in ("both", "running-mean"):
                 ax.plot(t, running_mean(values), color=colour, linewidth=2.0)
             drawn = True
@@ -197,9 +200,9 @@ def plot_true_costs(fig, gs_row, traces, labels, mode):
             ax.text(0.5, 0.5, f"no '{col}' column", transform=ax.transAxes, ha="center")
         ax.set_title(f"true cost: {title}" + (" (running mean)" if mode == "running-mean" else ""),
                      fontsize=10)
-        ax.set_ylabel(ylabel)
+        ax.set_ylabel(f"{symbol}  {unit}" if unit else symbol)
         finish_time_axis(ax)
-    handles = [Line2D([], [], color=pc.method_colour(label, k), linewidth=2.0, label=label)
+    handles = [Line2D([], [], color=pc.method_colour(k), linewidth=2.0, label=label)
                for k, label in enumerate(labels)]
     if mode == "both":
         handles += [Line2D([], [], color="0.3", linewidth=0.7, alpha=0.5, label="per step"),
@@ -241,23 +244,31 @@ def main():
         if args.method:
             pc.read_basis_names(args.method)  # still report a bad --method file
     colours = basis_colours(weight_count or 0)
+    cost_columns = true_cost_columns(traces)
+    if not cost_columns:
+        raise pc.InputError("the trace(s) have no true-cost columns (see 'Trace CSV' in "
+                            "docs/results.md)")
 
     plt = pc.pyplot()
     from matplotlib.gridspec import GridSpec
 
+    # The last row has one panel per true cost; the rows above split the width in two halves.
     n_rows = len(rows) + 1
-    fig = plt.figure(figsize=(16, 3.6 * n_rows + 0.6))
-    gs = GridSpec(n_rows, 4, figure=fig, height_ratios=[1.0] * len(rows) + [0.9])
+    span = 1 if len(cost_columns) % 2 == 0 else 2
+    n_cols = span * len(cost_columns)
+    fig = plt.figure(figsize=(max(16, 4 * len(cost_columns)), 3.6 * n_rows + 0.6))
+    gs = GridSpec(n_rows, n_cols, figure=fig, height_ratios=[1.0] * len(rows) + [0.9])
     for r, (kind, trace, label, weights, basis) in enumerate(rows):
-        left = fig.add_subplot(gs[r, 0:2])
-        right = fig.add_subplot(gs[r, 2:4])
+        left = fig.add_subplot(gs[r, 0:n_cols // 2])
+        right = fig.add_subplot(gs[r, n_cols // 2:n_cols])
         if kind == "weights":
             plot_weights(left, trace, label, weights, names, colours)
             plot_surrogate(right, trace, label)
         else:
             plot_basis(left, trace, label, weights, basis, names, colours, weighted=False)
             plot_basis(right, trace, label, weights, basis, names, colours, weighted=True)
-    plot_true_costs(fig, [gs[n_rows - 1, c] for c in range(4)], traces, labels, args.true_costs)
+    plot_true_costs(fig, [gs[n_rows - 1, c * span:(c + 1) * span] for c in range(len(cost_columns))],
+                    traces, labels, cost_columns, args.true_costs)
     if args.title:
         fig.suptitle(args.title, fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.97 if args.title else 1))

@@ -15,7 +15,6 @@ Example:  scripts/plot_tables.py results/paper/tables.csv --out tables.png
 """
 
 import argparse
-import csv
 import math
 import os
 import sys
@@ -25,11 +24,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np  # noqa: E402
 
 import plot_common as pc  # noqa: E402
-
-HEADER = ["true_cost", "environment", "method", "mean", "std", "relative", "trials", "failed"]
-TOTAL_ENV = "TOTAL"
-ALL_COSTS = "ALL"
-UNITS = {"protection": "[-]", "protection_raw": "[-]", "obstacle": "[1/m]", "violation": "[count]"}
 
 
 def parse_args(argv):
@@ -47,69 +41,6 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
-def number(text, path, line_no, column, allow_empty):
-    text = text.strip()
-    if text == "":
-        if allow_empty:
-            return math.nan
-        raise pc.InputError(f"{path} line {line_no}: column {column} is empty")
-    try:
-        return float(text)
-    except ValueError:
-        raise pc.InputError(f"{path} line {line_no}: column {column}: '{text}' is not a number") from None
-
-
-def read_tables(path):
-    """Rows as dicts, plus the true costs, environments and methods in order of appearance."""
-    with pc._open_text(path, "tables file") as f:
-        try:
-            rows = list(csv.reader(f))
-        except (csv.Error, UnicodeDecodeError) as e:
-            raise pc.InputError(f"'{path}' is not a CSV file: {e}") from None
-    if not rows:
-        raise pc.InputError(f"tables file '{path}' is empty")
-    header = [h.strip() for h in rows[0]]
-    if header != HEADER:
-        got = ",".join(header)
-        got = got if len(got) <= 80 else got[:77] + "..."
-        raise pc.InputError(f"'{path}' has the header '{got}', expected "
-                            f"'{','.join(HEADER)}' (a tables.csv of 'formbench run')")
-    records, seen = [], set()
-    costs, envs, methods = [], [], []
-    for line_no, row in enumerate(rows[1:], start=2):
-        if not row:
-            continue
-        if len(row) != len(HEADER):
-            raise pc.InputError(f"{path} line {line_no}: {len(row)} cells, expected {len(HEADER)}")
-        cost, env, method = (c.strip() for c in row[:3])
-        if not cost or not env or not method:
-            raise pc.InputError(f"{path} line {line_no}: true_cost, environment and method "
-                                f"must not be empty")
-        key = (cost, env, method)
-        if key in seen:
-            raise pc.InputError(f"{path} line {line_no}: a second row for {cost}/{env}/{method}")
-        seen.add(key)
-        total = env == TOTAL_ENV
-        rec = {
-            "true_cost": cost, "environment": env, "method": method,
-            "mean": number(row[3], path, line_no, "mean", allow_empty=total),
-            "std": number(row[4], path, line_no, "std", allow_empty=total),
-            "relative": number(row[5], path, line_no, "relative", allow_empty=True),
-            "trials": number(row[6], path, line_no, "trials", allow_empty=False),
-            "failed": number(row[7], path, line_no, "failed", allow_empty=False),
-        }
-        records.append(rec)
-        if cost != ALL_COSTS and cost not in costs:
-            costs.append(cost)
-        if env != TOTAL_ENV and env not in envs:
-            envs.append(env)
-        if method not in methods:
-            methods.append(method)
-    if not costs or not envs:
-        raise pc.InputError(f"'{path}' has no per-environment rows")
-    return records, costs, envs, methods
-
-
 def lookup(records):
     return {(r["true_cost"], r["environment"], r["method"]): r for r in records}
 
@@ -121,7 +52,7 @@ def bar_group(ax, groups, methods, value_of, error_of, failed_of, show_values, v
     x = np.arange(len(groups))
     top = 0.0
     for m, method in enumerate(methods):
-        colour = pc.method_colour(method, m)
+        colour = pc.method_colour(m)
         values = np.array([value_of(g, method) for g in groups], dtype=float)
         errors = np.array([error_of(g, method) for g in groups], dtype=float)
         failed = [failed_of(g, method) for g in groups]
@@ -172,7 +103,7 @@ def main():
     pc.check_output_path(args.out)
     if args.dpi < 10:
         raise pc.InputError("--dpi must be >= 10")
-    records, costs, envs, methods = read_tables(args.tables)
+    records, costs, envs, methods = pc.read_tables(args.tables)
     table = lookup(records)
     relative = args.value == "relative"
 
@@ -186,7 +117,7 @@ def main():
     panel_w = min(max(5.5, group_width + 1.5), 11.0)
     fig, axes = plt.subplots(rows, cols, figsize=(panel_w * cols, 3.9 * rows + 0.9), squeeze=False)
     show_values = not args.no_values
-    has_all = any(r["true_cost"] == ALL_COSTS for r in records)
+    has_all = any(r["true_cost"] == pc.ALL_COSTS for r in records)
     max_groups = max(len(envs), (len(costs) + int(has_all)) if relative else 0)
 
     def get(cost, env, method):
@@ -219,22 +150,22 @@ def main():
             ax.set_title(f"true cost: {cost}", fontsize=11)
             ax.set_xlabel("environment")
             ax.set_ylabel("relative cost (mean / lowest mean)" if relative
-                          else f"mean {cost} cost {UNITS.get(cost, '')}  (+- std)")
+                          else f"mean {cost} cost {pc.true_cost_label(cost)[2]}  (+- std)")
         else:
-            groups = list(costs) + ([ALL_COSTS] if has_all else [])
+            groups = list(costs) + ([pc.ALL_COSTS] if has_all else [])
 
             def value(cost, method):
-                rec = get(cost, TOTAL_ENV, method)
+                rec = get(cost, pc.TOTAL_ENV, method)
                 return math.nan if rec is None else rec["relative"]
 
             def failed(cost, method):
-                rec = get(cost, TOTAL_ENV, method)
+                rec = get(cost, pc.TOTAL_ENV, method)
                 return 0 if rec is None else rec["failed"]
 
             top = bar_group(ax, groups, methods, value, lambda c, m: math.nan, failed, show_values,
                             relative_format)
             ax.set_title("totals: sum of relative costs over environments"
-                         + (" (ALL: and over true costs)" if ALL_COSTS in groups else ""), fontsize=11)
+                         + (" (ALL: and over true costs)" if pc.ALL_COSTS in groups else ""), fontsize=11)
             ax.set_xlabel("true cost")
             ax.set_ylabel("sum of relative costs")
         if relative and panel != "totals":
@@ -246,13 +177,13 @@ def main():
         floor = 1.0 if relative else 0.0
         ax.set_ylim(0, max(top, floor) * 1.22 if max(top, floor) > 0 else 1.0)
 
-    handles = [Patch(facecolor=pc.method_colour(m, i), edgecolor="black", label=m)
+    handles = [Patch(facecolor=pc.method_colour(i), edgecolor="black", label=m)
                for i, m in enumerate(methods)]
     if any(r["failed"] > 0 for r in records):
         handles.append(Patch(facecolor="white", edgecolor="black", hatch="///",
                              label="some trials failed"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=10, frameon=False)
-    trials = sorted({int(r["trials"]) for r in records if r["environment"] != TOTAL_ENV})
+    trials = sorted({int(r["trials"]) for r in records if r["environment"] != pc.TOTAL_ENV})
     title = args.title if args.title is not None else (
         f"{os.path.basename(os.path.dirname(os.path.abspath(args.tables)))}: "
         + ("relative cost per method (1 = lowest mean; error bars: std / lowest mean)" if relative

@@ -1,94 +1,208 @@
-#!/usr/bin/env python3
-"""Markdown tables for docs/reproduction.md from formbench tables.csv files (numpy-free).
+#!/usr/bin/python3
+"""Markdown tables for docs/reproduction.md from formbench result folders.
 
-  scripts/reproduction_tables.py table1 results/paper/tables.csv
-  scripts/reproduction_tables.py table2 results/paper/tables.csv
-  scripts/reproduction_tables.py fits results/paper-fit-simplex/tables.csv results/paper-fit-scaled/tables.csv results/paper/tables.csv
-  scripts/reproduction_tables.py ci results/paper-trials20/tables.csv     (means with 95% confidence intervals)
+  scripts/reproduction_tables.py table1 results/paper
+  scripts/reproduction_tables.py table2 results/paper
+  scripts/reproduction_tables.py fits results/paper-fit-simplex results/paper-fit-scaled results/paper
+  scripts/reproduction_tables.py ci results/paper-trials20         (means with 95% confidence intervals)
+
+Each argument is a result folder or its tables.csv. Environments, methods and true costs, and
+their order, are those of the folder's tables; the paper's printed values (below) are shown
+beside ours where the paper has the same name. `fits` compares folders that differ in the fit of
+the method that observes the true cost (the one with a run per true cost in manifest.json): one
+row per folder, labelled with that method's adaptive_weights.fit.
 """
-import csv
+
+import json
 import math
+import os
 import sys
 
-PAPER_T1 = {"env1": [1.00, 1.22, 3.59, 5.69], "env2": [1.80, 1.00, 4.21, 11.40],
-            "env3": [1.18, 1.00, 3.12, 7.76], "env4": [1.04, 1.00, 4.26, 4.85]}
-PAPER_T2 = {("env1", "protection"): [1.00, 1.22, 3.59, 5.69], ("env1", "obstacle"): [1.00, 16.65, 6.20, 1.41],
-            ("env1", "violation"): [1.00, 1.12, 1.24, 1.24], ("env2", "protection"): [1.80, 1.00, 4.21, 11.40],
-            ("env2", "obstacle"): [3.73, 14.52, 4.73, 1.00], ("env2", "violation"): [1.07, 1.00, 1.17, 2.03],
-            ("env3", "protection"): [1.18, 1.00, 3.12, 7.76], ("env3", "obstacle"): [2.29, 15.51, 2.59, 1.00],
-            ("env3", "violation"): [1.30, 1.00, 1.01, 1.52], ("env4", "protection"): [1.04, 1.00, 4.26, 4.85],
-            ("env4", "obstacle"): [10.59, 27.21, 12.75, 1.00], ("env4", "violation"): [1.00, 1.75, 1.49, 1.32]}
-METHODS = ["FP-AW", "FP", "FS", "AF"]
-# Student t quantiles (0.975) by degrees of freedom.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import plot_common as pc  # noqa: E402
+
+# The paper's printed tables, keyed by the paper's names. Table 1 is the relative protection cost.
+PAPER_TABLE1_COST = "protection"
+PAPER_TABLE1 = {
+    "env1": {"FP-AW": 1.00, "FP": 1.22, "FS": 3.59, "AF": 5.69},
+    "env2": {"FP-AW": 1.80, "FP": 1.00, "FS": 4.21, "AF": 11.40},
+    "env3": {"FP-AW": 1.18, "FP": 1.00, "FS": 3.12, "AF": 7.76},
+    "env4": {"FP-AW": 1.04, "FP": 1.00, "FS": 4.26, "AF": 4.85},
+}
+PAPER_TABLE2 = {
+    ("env1", "protection"): {"FP-AW": 1.00, "FP": 1.22, "FS": 3.59, "AF": 5.69},
+    ("env1", "obstacle"): {"FP-AW": 1.00, "FP": 16.65, "FS": 6.20, "AF": 1.41},
+    ("env1", "violation"): {"FP-AW": 1.00, "FP": 1.12, "FS": 1.24, "AF": 1.24},
+    ("env2", "protection"): {"FP-AW": 1.80, "FP": 1.00, "FS": 4.21, "AF": 11.40},
+    ("env2", "obstacle"): {"FP-AW": 3.73, "FP": 14.52, "FS": 4.73, "AF": 1.00},
+    ("env2", "violation"): {"FP-AW": 1.07, "FP": 1.00, "FS": 1.17, "AF": 2.03},
+    ("env3", "protection"): {"FP-AW": 1.18, "FP": 1.00, "FS": 3.12, "AF": 7.76},
+    ("env3", "obstacle"): {"FP-AW": 2.29, "FP": 15.51, "FS": 2.59, "AF": 1.00},
+    ("env3", "violation"): {"FP-AW": 1.30, "FP": 1.00, "FS": 1.01, "AF": 1.52},
+    ("env4", "protection"): {"FP-AW": 1.04, "FP": 1.00, "FS": 4.26, "AF": 4.85},
+    ("env4", "obstacle"): {"FP-AW": 10.59, "FP": 27.21, "FS": 12.75, "AF": 1.00},
+    ("env4", "violation"): {"FP-AW": 1.00, "FP": 1.75, "FS": 1.49, "AF": 1.32},
+}
+PAPER_TABLE2_TOTAL = {"FP-AW": 27.00, "FP": 82.98, "FS": 46.36, "AF": 40.23}
+PAPER_FIT = "simplex"  # the fit the paper prints
+# Student t quantiles (0.975) by degrees of freedom; 1.96 for others.
 T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,
         10: 2.228, 14: 2.145, 19: 2.093, 29: 2.045, 39: 2.023}
 
 
-def load(path):
-    with open(path, newline="") as f:
-        return {(r["true_cost"], r["environment"], r["method"]): r for r in csv.DictReader(f)}
+class Results:
+    """The tables of one result folder, with its names in the folder's order."""
+
+    def __init__(self, path):
+        self.tables_csv = os.path.join(path, "tables.csv") if os.path.isdir(path) else path
+        self.folder = os.path.dirname(os.path.abspath(self.tables_csv))
+        records, self.costs, self.envs, self.methods = pc.read_tables(self.tables_csv)
+        self.rows = {(r["true_cost"], r["environment"], r["method"]): r for r in records}
+
+    def relative(self, cost, env, method):
+        rec = self.rows.get((cost, env, method))
+        return math.nan if rec is None else rec["relative"]
+
+    def manifest(self):
+        path = os.path.join(self.folder, "manifest.json")
+        try:
+            with open(path, encoding="utf-8") as f:
+                return json.load(f)
+        except (OSError, ValueError) as e:
+            raise pc.InputError(f"cannot read '{path}': {e}") from None
 
 
-def rel(t, cost, env, m):
-    v = t.get((cost, env, m), {}).get("relative", "")
-    return float(v) if v else float("nan")
+def short_names(costs):
+    """P, O, V for protection, obstacle, violation: initials when they tell the costs apart."""
+    initials = [c[0].upper() for c in costs]
+    return dict(zip(costs, initials)) if len(set(initials)) == len(costs) else {c: c for c in costs}
+
+
+def cell(value):
+    return "n/a" if not math.isfinite(value) else f"{value:.2f}"
+
+
+def paper_methods(methods, paper):
+    """Which of our methods have a column in the paper's table."""
+    return {m for m in methods if any(m in row for row in paper.values())}
+
+
+def ours_and_paper(header_prefix, methods, in_paper):
+    cols = []
+    for m in methods:
+        cols += [f"{m} (ours)"] + ([f"{m} (paper)"] if m in in_paper else [])
+    print(f"| {header_prefix} | " + " | ".join(cols) + " |")
+    print("|---|" + "---|" * (header_prefix.count("|")) + "---:|" * len(cols))
+
+
+def row_cells(ours, paper_row, methods, in_paper, bold=False):
+    cells = []
+    for m in methods:
+        text = cell(ours(m))
+        cells.append(f"**{text}**" if bold else text)
+        if m in in_paper:
+            value = paper_row.get(m) if paper_row else None
+            cells.append("n/a" if value is None else f"{value:.2f}")
+    return cells
 
 
 def table1(path):
-    t = load(path)
-    print("| environment | " + " | ".join(f"{m} (ours) | {m} (paper)" for m in METHODS) + " |")
-    print("|---|" + "---:|" * (2 * len(METHODS)))
-    for env in ["env1", "env2", "env3", "env4"]:
-        cells = [f"{rel(t, 'protection', env, m):.2f} | {PAPER_T1[env][i]:.2f}" for i, m in enumerate(METHODS)]
+    r = Results(path)
+    if PAPER_TABLE1_COST not in r.costs:
+        raise pc.InputError(f"{r.tables_csv} has no '{PAPER_TABLE1_COST}' table (Table 1's cost)")
+    in_paper = paper_methods(r.methods, PAPER_TABLE1)
+    ours_and_paper("environment", r.methods, in_paper)
+    for env in r.envs:
+        cells = row_cells(lambda m: r.relative(PAPER_TABLE1_COST, env, m), PAPER_TABLE1.get(env),
+                          r.methods, in_paper)
         print(f"| {env} | " + " | ".join(cells) + " |")
-    paper_tot = [sum(PAPER_T1[e][i] for e in PAPER_T1) for i in range(4)]
-    cells = [f"**{rel(t, 'protection', 'TOTAL', m):.2f}** | {paper_tot[i]:.2f}" for i, m in enumerate(METHODS)]
+    paper_total = {m: sum(PAPER_TABLE1[e][m] for e in PAPER_TABLE1) for m in in_paper}
+    cells = row_cells(lambda m: r.relative(PAPER_TABLE1_COST, pc.TOTAL_ENV, m), paper_total,
+                      r.methods, in_paper, bold=True)
     print("| Total Sum | " + " | ".join(cells) + " |")
 
 
 def table2(path):
-    t = load(path)
-    print("| environment | true cost | " + " | ".join(f"{m} (ours) | {m} (paper)" for m in METHODS) + " |")
-    print("|---|---|" + "---:|" * (2 * len(METHODS)))
-    for env in ["env1", "env2", "env3", "env4"]:
-        for cost, short in [("protection", "P"), ("obstacle", "O"), ("violation", "V")]:
-            cells = [f"{rel(t, cost, env, m):.2f} | {PAPER_T2[(env, cost)][i]:.2f}" for i, m in enumerate(METHODS)]
-            print(f"| {env} | {short} | " + " | ".join(cells) + " |")
-    paper_tot = [27.00, 82.98, 46.36, 40.23]
-    cells = [f"**{rel(t, 'ALL', 'TOTAL', m):.2f}** | {paper_tot[i]:.2f}" for i, m in enumerate(METHODS)]
+    r = Results(path)
+    short = short_names(r.costs)
+    in_paper = paper_methods(r.methods, PAPER_TABLE2)
+    ours_and_paper("environment | true cost", r.methods, in_paper)
+    for env in r.envs:
+        for cost in r.costs:
+            cells = row_cells(lambda m: r.relative(cost, env, m), PAPER_TABLE2.get((env, cost)),
+                              r.methods, in_paper)
+            print(f"| {env} | {short[cost]} | " + " | ".join(cells) + " |")
+    cells = row_cells(lambda m: r.relative(pc.ALL_COSTS, pc.TOTAL_ENV, m), PAPER_TABLE2_TOTAL,
+                      r.methods, in_paper, bold=True)
     print("| Total Sum | | " + " | ".join(cells) + " |")
 
 
+def observing_method(results):
+    """The method with one run per true cost in the folder's manifest (FP-AW), and its config."""
+    manifest = results.manifest()
+    names = []
+    for run in manifest.get("runs", []):
+        if run.get("true_cost") != "all" and run.get("method") not in names:
+            names.append(run.get("method"))
+    if len(names) != 1:
+        raise pc.InputError(f"{results.folder}: 'fits' needs exactly one method that observes the "
+                            f"true cost, the manifest has {len(names)}")
+    for entry in manifest.get("config", {}).get("methods", []):
+        if entry.get("config", {}).get("name") == names[0]:
+            return names[0], entry["config"]
+    return names[0], {}
+
+
 def fits(paths):
-    tables = [load(p) for p in paths]
-    labels = ["simplex (as printed)", "scaled", "affine"]
-    print("| FP-AW fit | P total | O total | V total | ALL total | FP ALL | FS ALL | AF ALL |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
-    for label, t in zip(labels, tables):
-        row = [rel(t, c, "TOTAL", "FP-AW") for c in ["protection", "obstacle", "violation", "ALL"]]
-        row += [rel(t, "ALL", "TOTAL", m) for m in ["FP", "FS", "AF"]]
-        print(f"| {label} | " + " | ".join(f"{v:.2f}" for v in row) + " |")
+    folders = [Results(p) for p in paths]
+    first = folders[0]
+    focus, _ = observing_method(first)
+    short = short_names(first.costs)
+    others = [m for m in first.methods if m != focus]
+    print(f"| {focus} fit | " + " | ".join(f"{short[c]} total" for c in first.costs)
+          + f" | {pc.ALL_COSTS} total | " + " | ".join(f"{m} {pc.ALL_COSTS}" for m in others) + " |")
+    print("|---|" + "---:|" * (len(first.costs) + 1 + len(others)))
+    for r in folders:
+        name, config = observing_method(r)
+        if name != focus or r.costs != first.costs or r.methods != first.methods:
+            raise pc.InputError(f"{r.folder} has other methods or true costs than {first.folder}")
+        fit = config.get("adaptive_weights", {}).get("fit")
+        label = os.path.basename(r.folder) if fit is None else (
+            f"{fit} (as printed)" if fit == PAPER_FIT else fit)
+        row = [r.relative(c, pc.TOTAL_ENV, focus) for c in first.costs + [pc.ALL_COSTS]]
+        row += [r.relative(pc.ALL_COSTS, pc.TOTAL_ENV, m) for m in others]
+        print(f"| {label} | " + " | ".join(cell(v) for v in row) + " |")
 
 
 def ci(path):
-    t = load(path)
-    print("| true cost | environment | " + " | ".join(METHODS) + " |")
-    print("|---|---|" + "---:|" * len(METHODS))
-    for cost in ["protection", "obstacle", "violation"]:
-        for env in ["env1", "env2", "env3", "env4"]:
+    r = Results(path)
+    print("| true cost | environment | " + " | ".join(r.methods) + " |")
+    print("|---|---|" + "---:|" * len(r.methods))
+    for cost in r.costs:
+        for env in r.envs:
             cells = []
-            for m in METHODS:
-                r = t[(cost, env, m)]
-                n = int(r["trials"])
-                mean, sd = float(r["mean"]), float(r["std"])
+            for m in r.methods:
+                rec = r.rows.get((cost, env, m))
+                n = 0 if rec is None else int(rec["trials"])
+                if n == 0 or not math.isfinite(rec["mean"]):
+                    cells.append("n/a")
+                    continue
                 q = T975.get(n - 1, 1.96)
-                cells.append(f"{mean:.4g} ± {q * sd / math.sqrt(n):.2g}")
+                cells.append(f"{rec['mean']:.4g} ± {q * rec['std'] / math.sqrt(n):.2g}")
             print(f"| {cost} | {env} | " + " | ".join(cells) + " |")
 
 
-if __name__ == "__main__":
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
+def main():
+    commands = {"table1": 1, "table2": 1, "fits": None, "ci": 1}
+    if len(sys.argv) < 3 or sys.argv[1] not in commands:
+        sys.exit(__doc__.split("\n\n")[1])
     kind, args = sys.argv[1], sys.argv[2:]
+    if commands[kind] is not None and len(args) != commands[kind]:
+        raise pc.InputError(f"'{kind}' takes one result folder, got {len(args)}")
     {"table1": lambda: table1(args[0]), "table2": lambda: table2(args[0]), "fits": lambda: fits(args),
      "ci": lambda: ci(args[0])}[kind]()
+
+
+if __name__ == "__main__":
+    pc.run_main(main)

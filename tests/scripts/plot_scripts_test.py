@@ -5,13 +5,18 @@ Writes 200-step traces and smoke tables with the built CLI into a temporary fold
 figure script on them and checks that each writes a PNG that has the PNG signature, is larger
 than 10 kB and is not blank (enough non-background pixels); then checks that bad input ends
 with exit code 2 and a one-line 'error:' message, never a Python traceback.
+The scripts must take method and true-cost names from the files: a smoke run whose FS is renamed
+(--set) and whose obstacle cost is renamed in every result file and trace column must give
+figures (SVG, whose text is searchable) and reproduction tables that show the new names.
 Usage: plot_scripts_test.py --formbench BIN --source REPO [--keep]
 """
 
 import argparse
 import csv
 import importlib
+import json
 import math
+import re
 import os
 import shutil
 import struct
@@ -109,6 +114,118 @@ def add_basis_columns(src, dst):
         csv.writer(f).writerows(out)
 
 
+# Names no script has heard of: the renamed FS and the renamed obstacle cost.
+NEW_METHOD = "Nimbus-7"
+OLD_COST, NEW_COST = "obstacle", "clutter_index"
+
+
+def rename_true_cost(folder, old, new):
+    """Renames a true cost wherever a result folder names one (docs/results.md): the tables, the
+    manifest's lists and runs, and every run record's true_cost and means."""
+    with open(os.path.join(folder, "tables.csv"), newline="") as f:
+        rows = list(csv.reader(f))
+    with open(os.path.join(folder, "tables.csv"), "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows(
+            [[new if i == 0 and c == old else c for i, c in enumerate(r)] for r in rows])
+
+    def edit(path, change):
+        with open(path) as f:
+            doc = json.load(f)
+        change(doc)
+        with open(path, "w") as f:
+            json.dump(doc, f, indent=1)
+
+    def swap(names):
+        return [new if n == old else n for n in names]
+
+    def tables(doc):
+        doc["true_costs"] = swap(doc["true_costs"])
+        doc["tables"] = {new if k == old else k: v for k, v in doc["tables"].items()}
+
+    def manifest(doc):
+        doc["true_costs"] = swap(doc["true_costs"])
+        doc["config"]["experiment"]["true_costs"] = swap(doc["config"]["experiment"]["true_costs"])
+        for run in doc["runs"]:
+            run["true_cost"] = new if run["true_cost"] == old else run["true_cost"]
+            run["id"] = run["id"].replace(f"__{old}__", f"__{new}__")
+
+    def record(doc):
+        doc["true_cost"] = new if doc["true_cost"] == old else doc["true_cost"]
+        doc["id"] = doc["id"].replace(f"__{old}__", f"__{new}__")
+        doc["means"] = {new if k == old else k: v for k, v in doc.get("means", {}).items()}
+
+    edit(os.path.join(folder, "tables.json"), tables)
+    edit(os.path.join(folder, "manifest.json"), manifest)
+    runs = os.path.join(folder, "runs")
+    for name in os.listdir(runs):
+        edit(os.path.join(runs, name), record)
+        os.rename(os.path.join(runs, name), os.path.join(runs, name.replace(f"__{old}__", f"__{new}__")))
+
+
+def rename_column(src, dst, old, new):
+    with open(src, newline="") as f:
+        rows = list(csv.reader(f))
+    rows[0] = [new if h == old else h for h in rows[0]]
+    with open(dst, "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows(rows)
+
+
+def svg_texts(path):
+    """The texts of a matplotlib SVG (it writes each text as a comment before its glyphs)."""
+    if not os.path.isfile(path):
+        return set()
+    with open(path) as f:
+        return set(re.findall(r"<!-- (.*?) -->", f.read()))
+
+
+def check_names_from_files(args, run, script, out, traces):
+    """Figures and tables of a folder with a method and a true cost named as no script knows."""
+    renamed = out("renamed")
+    proc = run([args.formbench, "run", os.path.join(args.source, "configs", "smoke.yaml"),
+                "--jobs", "1", "--quiet", "--out", renamed, "--set", f"methods.FS.name={NEW_METHOD}"])
+    if not check(proc.returncode == 0, f"formbench run with FS renamed: {proc.stderr.strip()}"):
+        return
+    rename_true_cost(renamed, OLD_COST, NEW_COST)
+    with open(os.path.join(renamed, "manifest.json")) as f:
+        manifest = json.load(f)
+    check(NEW_METHOD in manifest["methods"] and NEW_COST in manifest["true_costs"],
+          f"renamed folder lacks its new names: {manifest['methods']} {manifest['true_costs']}")
+
+    tables = os.path.join(renamed, "tables.csv")
+    check_script_ok(script("plot_tables.py", tables, "--out", out("renamed_tables.svg")),
+                    "plot_tables on renamed names")
+    texts = svg_texts(out("renamed_tables.svg"))
+    for want in (NEW_METHOD, f"true cost: {NEW_COST}"):
+        check(want in texts, f"plot_tables: the figure lacks the text '{want}'")
+    check(f"true cost: {OLD_COST}" not in texts, f"plot_tables still draws '{OLD_COST}'")
+
+    fs_trace, fpaw_trace = out("renamed_fs.csv"), out("renamed_fp-aw.csv")
+    rename_column(traces["fs"], fs_trace, OLD_COST, NEW_COST)
+    rename_column(traces["fp-aw"], fpaw_trace, OLD_COST, NEW_COST)
+    check_script_ok(script("plot_costs.py", fpaw_trace, fs_trace, "--labels", f"FP-AW,{NEW_METHOD}",
+                           "--out", out("renamed_costs.svg")), "plot_costs on renamed names")
+    texts = svg_texts(out("renamed_costs.svg"))
+    for want in (NEW_METHOD, f"true cost: {NEW_COST}", "true cost: violation"):
+        check(want in texts, f"plot_costs: the figure lacks the text '{want}'")
+    check(not any(OLD_COST in t and "true cost" in t for t in texts),
+          f"plot_costs still draws a '{OLD_COST}' panel")
+
+    table2 = script("reproduction_tables.py", "table2", renamed)
+    check_script_ok(table2, "reproduction_tables table2 on renamed names")
+    header = table2.stdout.splitlines()[0] if table2.stdout else ""
+    check(f"| {NEW_METHOD} (ours) |" in header and f"{NEW_METHOD} (paper)" not in header,
+          f"reproduction_tables table2: header '{header}' should have {NEW_METHOD} (ours) only")
+    check(any(re.match(r"\| env1 \| C \| ", line) for line in table2.stdout.splitlines()),
+          f"reproduction_tables table2: no row for {NEW_COST} (C):\n{table2.stdout}")
+    ci = script("reproduction_tables.py", "ci", tables)
+    check_script_ok(ci, "reproduction_tables ci on renamed names")
+    check(f"| {NEW_COST} | env1 |" in ci.stdout, f"reproduction_tables ci lacks {NEW_COST}:\n{ci.stdout}")
+    fits = script("reproduction_tables.py", "fits", renamed, renamed)
+    check_script_ok(fits, "reproduction_tables fits on renamed names")
+    check(f"| {NEW_METHOD} ALL |" in fits.stdout and "C total" in fits.stdout,
+          f"reproduction_tables fits lacks {NEW_METHOD} or {NEW_COST}:\n{fits.stdout}")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--formbench", required=True, help="the built formbench CLI")
@@ -177,12 +294,16 @@ def main():
         check_script_ok(script("plot_tables.py", tables, "--value", "mean",
                                "--out", out("tables_mean.png")), "plot_tables --value mean")
         check_png(out("tables_mean.png"), "plot_tables --value mean")
+        check_names_from_files(args, run, script, out, traces)
 
         # Bad input: exit code 2 with a message, no traceback, no output file.
         truncated = out("truncated.csv")
         with open(traces["fs"]) as f, open(truncated, "w") as g:
             g.write(f.read(400))
         missing = out("does-not-exist.csv")
+        twice = out("key-twice.yaml")
+        with open(env_file) as f, open(twice, "w") as g:
+            g.write(f.read() + "name: again\n")
         bad_cases = [
             ("plot_trajectories.py", [missing, "--env", env_file, "--out", out("bad1.png")],
              "missing trace"),
@@ -200,11 +321,15 @@ def main():
             ("plot_tables.py", [traces["fs"], "--out", out("bad7.png")], "a trace given as tables"),
             ("plot_tables.py", [missing, "--out", out("bad8.png")], "missing tables"),
             ("plot_tables.py", [tables], "no --out"),
+            ("plot_trajectories.py", [traces["fs"], "--env", twice, "--out", out("bad9.png")],
+             "an environment with a key given twice"),
+            ("reproduction_tables.py", ["table2", missing], "missing tables"),
+            ("reproduction_tables.py", ["ci", traces["fs"]], "a trace given as tables"),
         ]
         for name, extra, what in bad_cases:
             proc = script(name, *extra)
             check_input_error(proc, name, f"{name} with {what}")
-        for k in range(1, 9):
+        for k in range(1, 10):
             check(not os.path.exists(out(f"bad{k}.png")), f"bad input still wrote bad{k}.png")
     finally:
         if failures or args.keep:
