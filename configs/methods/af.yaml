@@ -1,4 +1,4 @@
-# AF: affine formation control (Zhao 2018) on the box, barrier certificate (docs: affine formation design).
+# AF: affine formation control (Zhao 2018) on the box, barrier certificate (docs/design/affine_formation.md).
 name: AF
 kind: af
 description: affine formation control with leaders L, FL, FR and followers RR, RL, barrier certificate
