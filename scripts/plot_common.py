@@ -193,7 +193,8 @@ def read_trace(path):
 
 # ----------------------------------------------------------------------------- tables.csv
 
-TABLES_HEADER = ["true_cost", "environment", "method", "mean", "std", "relative", "trials", "failed"]
+TABLES_HEADER = ["true_cost", "environment", "method", "mean", "std", "relative", "trials",
+                 "failed"]
 TOTAL_ENV = "TOTAL"
 ALL_COSTS = "ALL"
 
@@ -207,7 +208,8 @@ def _number(text, path, line_no, column, allow_empty):
     try:
         return float(text)
     except ValueError:
-        raise InputError(f"{path} line {line_no}: column {column}: '{text}' is not a number") from None
+        raise InputError(f"{path} line {line_no}: column {column}: '{text}' is not a "
+                         f"number") from None
 
 
 def read_tables(path):
@@ -284,7 +286,8 @@ class _FormbenchLoader(yaml.SafeLoader):
 
 _FormbenchLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)$"), list("-+0123456789."))
+    re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)$"),
+    list("-+0123456789."))
 
 
 def load_yaml(path):

@@ -114,7 +114,8 @@ def observed_cost_name(trace):
     observed = trace["observed_true_cost"]
     rows = np.isfinite(observed)
     matches = [col for col in trace.true_costs()
-               if np.mean(np.isclose(trace[col][rows], observed[rows], rtol=1e-6, atol=1e-9)) > 0.99]
+               if np.mean(np.isclose(trace[col][rows], observed[rows], rtol=1e-6, atol=1e-9))
+               > 0.99]
     return matches[0] if len(matches) == 1 else None
 
 
@@ -267,8 +268,8 @@ def main():
         else:
             plot_basis(left, trace, label, weights, basis, names, colours, weighted=False)
             plot_basis(right, trace, label, weights, basis, names, colours, weighted=True)
-    plot_true_costs(fig, [gs[n_rows - 1, c * span:(c + 1) * span] for c in range(len(cost_columns))],
-                    traces, labels, cost_columns, args.true_costs)
+    last_row = [gs[n_rows - 1, c * span:(c + 1) * span] for c in range(len(cost_columns))]
+    plot_true_costs(fig, last_row, traces, labels, cost_columns, args.true_costs)
     if args.title:
         fig.suptitle(args.title, fontsize=13)
     fig.tight_layout(rect=(0, 0, 1, 0.97 if args.title else 1))

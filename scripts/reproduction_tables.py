@@ -4,7 +4,7 @@
   scripts/reproduction_tables.py table1 results/paper
   scripts/reproduction_tables.py table2 results/paper
   scripts/reproduction_tables.py fits results/paper-fit-simplex results/paper-fit-scaled results/paper
-  scripts/reproduction_tables.py ci results/paper-trials20         (means with 95% confidence intervals)
+  scripts/reproduction_tables.py ci results/paper-trials20      (means with 95% confidence intervals)
 
 Each argument is a result folder or its tables.csv. Environments, methods and true costs, and
 their order, are those of the folder's tables; the paper's printed values (below) are shown
@@ -160,8 +160,9 @@ def fits(paths):
     focus, _ = observing_method(first)
     short = short_names(first.costs)
     others = [m for m in first.methods if m != focus]
-    print(f"| {focus} fit | " + " | ".join(f"{short[c]} total" for c in first.costs)
-          + f" | {pc.ALL_COSTS} total | " + " | ".join(f"{m} {pc.ALL_COSTS}" for m in others) + " |")
+    columns = ([f"{focus} fit"] + [f"{short[c]} total" for c in first.costs]
+               + [f"{pc.ALL_COSTS} total"] + [f"{m} {pc.ALL_COSTS}" for m in others])
+    print("| " + " | ".join(columns) + " |")
     print("|---|" + "---:|" * (len(first.costs) + 1 + len(others)))
     for r in folders:
         name, config = observing_method(r)
@@ -200,8 +201,10 @@ def main():
     kind, args = sys.argv[1], sys.argv[2:]
     if commands[kind] is not None and len(args) != commands[kind]:
         raise pc.InputError(f"'{kind}' takes one result folder, got {len(args)}")
-    {"table1": lambda: table1(args[0]), "table2": lambda: table2(args[0]), "fits": lambda: fits(args),
-     "ci": lambda: ci(args[0])}[kind]()
+    if kind == "fits":
+        fits(args)
+    else:
+        {"table1": table1, "table2": table2, "ci": ci}[kind](args[0])
 
 
 if __name__ == "__main__":

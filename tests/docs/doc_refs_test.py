@@ -61,6 +61,8 @@ def git_files(root):
 
 
 class Repo:
+    """The files of a checkout, their names, stems and folders."""
+
     def __init__(self, root, files):
         self.root = root
         self.files = set(files)
@@ -76,8 +78,8 @@ class Repo:
 
     def ignored(self, path):
         if path not in self._ignored:
-            proc = subprocess.run(["git", "-C", self.root, "check-ignore", "-q", "--no-index", path],
-                                  capture_output=True)
+            proc = subprocess.run(["git", "-C", self.root, "check-ignore", "-q", "--no-index",
+                                   path], capture_output=True)
             self._ignored[path] = proc.returncode == 0
         return self._ignored[path]
 
@@ -139,7 +141,7 @@ def words(text):
     return out
 
 
-def resolve(doc, ref, repo, from_doc):
+def resolve(doc, ref, from_doc):
     """The repo-relative path of ref, or None when it leaves the repository."""
     base = os.path.dirname(doc) if from_doc else ""
     path = os.path.normpath(os.path.join(base, ref))
@@ -150,7 +152,7 @@ def resolve(doc, ref, repo, from_doc):
 
 def check_path(doc, line, ref, repo, from_doc, problems, also_root=False):
     for alt in expand(ref):
-        path = resolve(doc, alt, repo, from_doc)
+        path = resolve(doc, alt, from_doc)
         if path is None:
             problems.append(f"{doc}:{line}: '{ref}' points outside the repository")
             continue
@@ -181,7 +183,8 @@ def check_document(doc, repo, problems):
                     if "/" in name:
                         check_path(doc, line_no, name, repo, True, problems, also_root=True)
                     elif name not in repo.names and not placeholder(name, repo):
-                        problems.append(f"{doc}:{line_no}: no file named '{name}' in the repository")
+                        problems.append(f"{doc}:{line_no}: no file named '{name}' in the "
+                                        f"repository")
 
 
 def check_source(path, repo, problems):
@@ -193,8 +196,8 @@ def check_source(path, repo, problems):
         for m in MD_NAME.finditer(line):
             ref = m.group(1)
             if "/" in ref:
-                ok = any(repo.exists(p) for p in
-                         (ref, "docs/" + ref, os.path.normpath(os.path.join(os.path.dirname(path), ref))))
+                beside = os.path.normpath(os.path.join(os.path.dirname(path), ref))
+                ok = any(repo.exists(p) for p in (ref, "docs/" + ref, beside))
             else:
                 ok = ref in repo.names
             if not ok:
@@ -233,8 +236,8 @@ SELF_TEST_README = """# r
 [ok](docs/notes/a@md) [ok anchor](docs/notes/a@md#top) [url](https://example.org/x@md)
 [bad link](docs/notes/b@md) ![bad image](docs/img.png)
 Prose: configs/x.yaml and lib/a/src/, lib/nope/ and scripts/gone.sh.
-`./scripts/run.sh` `configs/methods/*.yaml` `configs/methods/m{1,2}.yaml` `configs/methods/m1..2.yaml`
-`lib/.../a.cpp` `configs/*.json` `configs/methods/m{1,3}.yaml` `lib/.../b.cpp`
+`./scripts/run.sh` `configs/methods/*.yaml` `configs/methods/m{1,2}.yaml` `lib/.../a.cpp`
+`configs/methods/m1..2.yaml` `configs/*.json` `configs/methods/m{1,3}.yaml` `lib/.../b.cpp`
 Names: a@md, a.cpp, x.yaml; missing: b@md, c.hpp, ../outside@md.
 Not checked: build/apps/x, results/local/y.csv, --out fig.png, `--trace /tmp/t.csv`, OUT/shard-K,
 configs/methods/$m.yaml, runs/<id>.json, DIR/tables.csv, 1/k, m/s, *bold*.

@@ -159,7 +159,8 @@ def rename_true_cost(folder, old, new):
     runs = os.path.join(folder, "runs")
     for name in os.listdir(runs):
         edit(os.path.join(runs, name), record)
-        os.rename(os.path.join(runs, name), os.path.join(runs, name.replace(f"__{old}__", f"__{new}__")))
+        renamed = name.replace(f"__{old}__", f"__{new}__")
+        os.rename(os.path.join(runs, name), os.path.join(runs, renamed))
 
 
 def rename_column(src, dst, old, new):
@@ -182,7 +183,8 @@ def check_names_from_files(args, run, script, out, traces):
     """Figures and tables of a folder with a method and a true cost named as no script knows."""
     renamed = out("renamed")
     proc = run([args.formbench, "run", os.path.join(args.source, "configs", "smoke.yaml"),
-                "--jobs", "1", "--quiet", "--out", renamed, "--set", f"methods.FS.name={NEW_METHOD}"])
+                "--jobs", "1", "--quiet", "--out", renamed,
+                "--set", f"methods.FS.name={NEW_METHOD}"])
     if not check(proc.returncode == 0, f"formbench run with FS renamed: {proc.stderr.strip()}"):
         return
     rename_true_cost(renamed, OLD_COST, NEW_COST)
@@ -219,7 +221,8 @@ def check_names_from_files(args, run, script, out, traces):
           f"reproduction_tables table2: no row for {NEW_COST} (C):\n{table2.stdout}")
     ci = script("reproduction_tables.py", "ci", tables)
     check_script_ok(ci, "reproduction_tables ci on renamed names")
-    check(f"| {NEW_COST} | env1 |" in ci.stdout, f"reproduction_tables ci lacks {NEW_COST}:\n{ci.stdout}")
+    check(f"| {NEW_COST} | env1 |" in ci.stdout,
+          f"reproduction_tables ci lacks {NEW_COST}:\n{ci.stdout}")
     fits = script("reproduction_tables.py", "fits", renamed, renamed)
     check_script_ok(fits, "reproduction_tables fits on renamed names")
     check(f"| {NEW_METHOD} ALL |" in fits.stdout and "C total" in fits.stdout,
