@@ -24,12 +24,8 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
-# Version and git commit, baked into the binary for manifests.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE FORMBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT FORMBENCH_GIT_COMMIT)
-  set(FORMBENCH_GIT_COMMIT "unknown")
-endif()
+# Version and git commit of manifests and --version, stamped on every build.
+include(cmake/BuildStamp.cmake)
 
 # Libraries in dependency order; one target per concern (docs/architecture.md).
 foreach(unit core solvers scene sim costs planner control methods experiment bench)

@@ -24,3 +24,4 @@ foreach(unit core scene sim solvers costs planner control methods experiment ben
     add_subdirectory(${unit})
   endif()
 endforeach()
+add_subdirectory(install)  # install, package, build stamp, completion, tutorial

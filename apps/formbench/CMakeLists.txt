@@ -15,5 +15,3 @@ foreach(lib sim costs planner control methods experiment bench)
     target_link_libraries(formbench PRIVATE formbench::${lib})
   endif()
 endforeach()
-target_compile_definitions(formbench PRIVATE
-  FORMBENCH_VERSION="${PROJECT_VERSION}" FORMBENCH_GIT_COMMIT="${FORMBENCH_GIT_COMMIT}")

@@ -3,10 +3,7 @@
 
 #include "commands.hpp"
 #include "formbench/core/input_error.hpp"
-
-#ifndef FORMBENCH_VERSION
-#define FORMBENCH_VERSION "0.0.0"
-#endif
+#include "formbench/experiment/output_folder.hpp"  // formbench_version(), formbench_git_commit()
 
 namespace formbench::cli {
 __attribute__((weak)) void register_trial_command(CLI::App&, Action&) {}
@@ -17,7 +14,7 @@ __attribute__((weak)) void register_bench_command(CLI::App&, Action&) {}
 int main(int argc, char** argv) {
   using namespace formbench::cli;
   CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
-  app.set_version_flag("--version", std::string(FORMBENCH_VERSION) + " (" FORMBENCH_GIT_COMMIT ")");
+  app.set_version_flag("--version", formbench::formbench_version() + " (" + formbench::formbench_git_commit() + ")");
   app.require_subcommand(1);
   Action action;
   register_env_commands(app, action);

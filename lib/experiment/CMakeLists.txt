@@ -9,5 +9,4 @@ add_library(formbench_experiment
 add_library(formbench::experiment ALIAS formbench_experiment)
 target_include_directories(formbench_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(formbench_experiment PUBLIC formbench::methods formbench::core Threads::Threads)
-set_source_files_properties(src/output_folder.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FORMBENCH_VERSION=\"${PROJECT_VERSION}\";FORMBENCH_GIT_COMMIT=\"${FORMBENCH_GIT_COMMIT}\"")
+formbench_add_build_stamp(formbench_experiment)  # formbench_version(), formbench_git_commit()

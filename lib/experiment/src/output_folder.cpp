@@ -10,18 +10,11 @@
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 
-#ifndef FORMBENCH_VERSION
-#define FORMBENCH_VERSION "0.0.0"
-#endif
-#ifndef FORMBENCH_GIT_COMMIT
-#define FORMBENCH_GIT_COMMIT "unknown"
-#endif
-
 namespace formbench {
 namespace fs = std::filesystem;
 
-std::string formbench_version() { return FORMBENCH_VERSION; }
-std::string formbench_git_commit() { return FORMBENCH_GIT_COMMIT; }
+// formbench_version() and formbench_git_commit() live in the source cmake/write_build_stamp.cmake
+// writes on every build, so that a new commit reaches manifests without reconfiguring.
 
 ShardSelection parse_shard(const std::string& text) {
   const auto slash = text.find('/');

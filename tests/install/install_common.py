@@ -1,0 +1,61 @@
+"""Helpers shared by the tests in tests/install: checks that collect failures, commands that log
+their time and exit code, an install of the build into a scratch prefix, and a PNG check."""
+
+import os
+import subprocess
+import sys
+import time
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print(f"FAIL: {message}", flush=True)
+    return condition
+
+
+def run(cmd, check_rc=True, **kwargs):
+    """Runs cmd, prints its time and exit code; with check_rc a non-zero exit is a failure
+    (stdout and stderr are printed then)."""
+    started = time.monotonic()
+    proc = subprocess.run(cmd, capture_output=True, text=True, **kwargs)
+    shown = " ".join(str(c) for c in cmd)
+    print(f"[{time.monotonic() - started:6.2f} s, rc {proc.returncode}] {shown}", flush=True)
+    if check_rc and not check(proc.returncode == 0, f"exit {proc.returncode}: {shown}"):
+        print(f"--- stdout\n{proc.stdout}--- stderr\n{proc.stderr}---", flush=True)
+    return proc
+
+
+def install_into(build_dir, prefix):
+    """`cmake --install build --prefix prefix`, the rule a user runs; returns the process."""
+    return run(["cmake", "--install", build_dir, "--prefix", prefix])
+
+
+def env_without_formbench(extra_path=()):
+    """The environment with no formbench on PATH and no FORMBENCH_* variables, so that a script
+    under test can only find the binary the way it documents; extra_path goes in front."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FORMBENCH_")}
+    dirs = [d for d in env.get("PATH", "/usr/bin:/bin").split(os.pathsep)
+            if d and not os.path.exists(os.path.join(d, "formbench"))]
+    env["PATH"] = os.pathsep.join(list(extra_path) + dirs)
+    return env
+
+
+def check_png(path, what):
+    if not check(os.path.isfile(path), f"{what}: no output file {path}"):
+        return
+    with open(path, "rb") as f:
+        head = f.read(8)
+    size = os.path.getsize(path)
+    check(head == PNG_SIGNATURE and size > 10 * 1024, f"{what}: {path} is not a real PNG ({size} bytes)")
+
+
+def finish():
+    if failures:
+        print(f"{len(failures)} check(s) failed", flush=True)
+        sys.exit(1)
+    print("all checks passed", flush=True)
