@@ -36,6 +36,9 @@ endforeach()
 
 add_subdirectory(apps/formbench)
 
+include(cmake/Install.cmake)
+include(cmake/Packaging.cmake)
+
 if(FORMBENCH_TESTS)
   enable_testing()
   add_subdirectory(tests)

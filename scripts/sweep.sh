@@ -7,7 +7,8 @@
 #
 #   -c CONFIG  experiment YAML                      (default configs/smoke.yaml)
 #   -k KEY     config key path given to --set       (default methods.FP-AW.planner.adam.iterations)
-#   -o ROOT    parent of the per-value folders ROOT/KEY=VALUE (default results/sweep)
+#   -o ROOT    parent of the per-value folders ROOT/KEY=VALUE (default results/sweep of the
+#              checkout; of the working directory for an installed copy)
 #   -j JOBS    worker threads of each run           (default: formbench's, all cores)
 #   VALUE...   values of KEY                        (default 25 50 100 200)
 #   after --   more `formbench run` arguments, e.g. -- --set steps=100 --force
@@ -15,10 +16,18 @@
 #   scripts/sweep.sh 10 50 100 -- --set steps=100
 #   scripts/sweep.sh -k trials 2 4 8
 # Environment: FORMBENCH_BIN, the formbench binary (default: `formbench` on PATH, else
-# build/apps/formbench/formbench). A rerun reuses finished runs of the same config.
+# build/apps/formbench/formbench of the checkout, or PREFIX/bin/formbench for a copy installed in
+# PREFIX/share/formbench/scripts). A rerun reuses finished runs of the same config.
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+if [[ -f $repo_root/CMakeLists.txt ]]; then
+  default_bin=$repo_root/build/apps/formbench/formbench
+  default_root=$repo_root/results/sweep
+else  # installed: repo_root is PREFIX/share/formbench, read-only for most users
+  default_bin=$(cd "$repo_root/../.." && pwd)/bin/formbench
+  default_root=results/sweep
+fi
 
 usage() {
   echo "usage: scripts/sweep.sh [-c CONFIG] [-k KEY] [-o ROOT] [-j JOBS] [VALUE...] [-- formbench run args...]" >&2
@@ -28,7 +37,7 @@ usage() {
 
 config=$repo_root/configs/smoke.yaml
 key=methods.FP-AW.planner.adam.iterations
-root=$repo_root/results/sweep
+root=$default_root
 jobs=
 values=()
 run_args=()
@@ -52,7 +61,7 @@ done
 
 bin=${FORMBENCH_BIN:-}
 if [[ -z $bin ]]; then
-  bin=$(command -v formbench || echo "$repo_root/build/apps/formbench/formbench")
+  bin=$(command -v formbench || echo "$default_bin")
 fi
 command -v "$bin" >/dev/null || usage "no formbench binary at '$bin': build it or set FORMBENCH_BIN"
 

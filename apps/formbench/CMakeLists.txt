@@ -15,3 +15,4 @@ foreach(lib sim costs planner control methods experiment bench)
     target_link_libraries(formbench PRIVATE formbench::${lib})
   endif()
 endforeach()
+install(TARGETS formbench)  # into P/bin; cmake/Install.cmake has the rest of the layout

@@ -15,7 +15,8 @@
 #   N       number of shards (array tasks); at most the number of runs is useful
 #   extra arguments go to every `formbench run` (--set k=v, --force)
 # Environment (all optional)
-#   FORMBENCH_BIN          formbench binary (default: `formbench` on PATH, else build/apps/formbench/formbench)
+#   FORMBENCH_BIN          formbench binary (default: `formbench` on PATH, else build/apps/formbench/formbench
+#                          of the checkout, or PREFIX/bin/formbench when installed in PREFIX/share/formbench)
 #   FORMBENCH_CPUS         --cpus-per-task of each array task = its `formbench run --jobs` (default 4)
 #   FORMBENCH_PARTITION    --partition of both jobs
 #   FORMBENCH_TIME         --time limit of each array task (e.g. 02:00:00)
@@ -51,6 +52,8 @@ if [[ -z $bin ]]; then
     bin=$(command -v formbench)
   else
     bin=$repo_root/build/apps/formbench/formbench
+    # An installed copy (PREFIX/share/formbench/scripts/slurm) has no build/: use PREFIX/bin.
+    [[ -f $repo_root/CMakeLists.txt ]] || bin=$(cd "$repo_root/../.." && pwd)/bin/formbench
   fi
 fi
 [[ -x $bin ]] || bin=$(command -v "$bin" 2>/dev/null) || true

@@ -5,12 +5,25 @@ set(FORMBENCH_INSTALL_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 that
 get_filename_component(formbench_install_source "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(common --build ${CMAKE_BINARY_DIR} --source ${formbench_install_source})
 
+add_test(NAME install_prefix
+         COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/install_test.py ${common}
+                 --version ${PROJECT_VERSION})
+add_test(NAME deb_package
+         COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.py ${common}
+                 --version ${PROJECT_VERSION})
+add_test(NAME bash_completion
+         COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
+                 --formbench $<TARGET_FILE:formbench>
+                 --completion ${formbench_install_source}/apps/formbench/formbench-completion.bash)
+add_test(NAME tutorial
+         COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_test.py ${common})
 # The stamping mechanism of cmake/BuildStamp.cmake on a scratch git repository and a small
 # project built with it, plus the real build's wiring (--version and manifests read the stamp).
 add_test(NAME build_stamp
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/build_stamp_test.py ${common}
                  --formbench $<TARGET_FILE:formbench> --generator ${CMAKE_GENERATOR})
-set_tests_properties(build_stamp PROPERTIES LABELS install TIMEOUT 300)
+set_tests_properties(install_prefix deb_package bash_completion tutorial build_stamp
+                     PROPERTIES LABELS install TIMEOUT 300)
 
 # The same on formbench itself: a clone of this checkout, built (target formbench only), committed
 # in and rebuilt incrementally. A full build of the libraries (minutes with a warm ccache, ~10 min

@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Bash completion test (CTest 'bash_completion'): the completion script must offer exactly the
+subcommands and flags that `formbench ... --help` shows, at every command path, so it cannot
+fall behind the CLI; and it must complete files and folders for arguments.
+
+The help of each command path is parsed (CLI11's "Options:" and "Subcommands:" sections); the
+completion is asked as bash asks it (COMP_WORDS, COMP_CWORD, then the function `complete -p`
+names), in a bash without the bash-completion package.
+Usage: completion_test.py --formbench BIN --completion SCRIPT
+"""
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from install_common import check, finish, run  # noqa: E402
+
+
+def parse_help(text):
+    """(flags, subcommands) of one CLI11 help page."""
+    flags, subcommands, section = set(), [], None
+    for line in text.splitlines():
+        if re.match(r"^\S.*:$", line):
+            section = line[:-1]
+            continue
+        m = re.match(r"^  (\S+)", line)
+        if not m:
+            continue
+        if section == "Options":
+            flags.update(f for f in m.group(1).split(",") if f.startswith("-"))
+        elif section == "Subcommands":
+            subcommands.append(m.group(1))
+    return flags, subcommands
+
+
+def command_paths(formbench):
+    """Every command path with its help's flags and subcommands, walking the tree from the top."""
+    found, todo = {}, [[]]
+    while todo:
+        path = todo.pop(0)
+        proc = run([formbench] + path + ["--help"])
+        flags, subcommands = parse_help(proc.stdout)
+        check(flags, f"no flags parsed from `formbench {' '.join(path)} --help`")
+        found[" ".join(path)] = (flags, subcommands)
+        todo.extend(path + [s] for s in subcommands)
+    return found
+
+
+def complete(script, words, cwd):
+    """What the completion offers for the command line `words` (the last word is being typed)."""
+    driver = (
+        f'source "{script}"\n'
+        'COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1))\n'
+        'COMP_LINE="$*"; COMP_POINT=${#COMP_LINE}\n'
+        'function_name=$(complete -p formbench | sed -E "s/.*-F ([^ ]+).*/\\1/")\n'
+        '"$function_name" formbench "${COMP_WORDS[COMP_CWORD]}" "${COMP_WORDS[COMP_CWORD-1]}"\n'
+        'printf "%s\\n" "${COMPREPLY[@]}"\n')
+    proc = subprocess.run(["bash", "--norc", "--noprofile", "-c", driver, "bash"] + words,
+                          capture_output=True, text=True, cwd=cwd)
+    check(proc.returncode == 0 and not proc.stderr, f"completion of {words} failed: {proc.stderr}")
+    return [line for line in proc.stdout.splitlines() if line]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--formbench", required=True)
+    ap.add_argument("--completion", required=True)
+    args = ap.parse_args()
+
+    paths = command_paths(args.formbench)
+    check(len(paths) >= 10, f"only {len(paths)} command paths found: {sorted(paths)}")
+    tmp = tempfile.mkdtemp(prefix="formbench-completion-")
+    try:
+        for path, (flags, subcommands) in sorted(paths.items()):
+            words = ["formbench"] + path.split()
+            offered = set(complete(args.completion, words + ["-"], tmp))
+            check(offered == flags, f"`formbench {path} -<TAB>` offers {sorted(offered)}, help shows {sorted(flags)}")
+            if subcommands:
+                offered = complete(args.completion, words + [""], tmp)
+                check(sorted(offered) == sorted(subcommands),
+                      f"`formbench {path} <TAB>` offers {offered}, help shows {subcommands}")
+        print(f"{len(paths)} command paths checked against their --help")
+
+        # Arguments: files and folders where the CLI takes them.
+        os.makedirs(os.path.join(tmp, "out-a"))
+        for name in ("exp.yaml", "trace.csv"):
+            open(os.path.join(tmp, name), "w").close()
+        expectations = [
+            (["run", ""], {"exp.yaml", "out-a"}),                  # YAML files and folders to descend into
+            (["env", "validate", "e"], {"exp.yaml"}),
+            (["trial", "--env", ""], {"exp.yaml", "out-a"}),
+            (["trial", "--trace", "t"], {"trace.csv"}),
+            (["tables", ""], {"out-a"}),
+            (["merge", "o"], {"out-a"}),
+            (["run", "exp.yaml", "--out", ""], {"out-a"}),
+            (["compare", ""], {"exp.yaml", "out-a", "trace.csv"}),
+            (["trial", "--true-cost", ""], {"protection", "obstacle", "violation"}),
+            (["run", "exp.yaml", "--jobs", ""], set()),            # a number: nothing to offer
+            (["run", "exp.yaml", "--q"], {"--quiet"}),
+            # bash splits `--out=` and `--out=o` at '=' (COMP_WORDBREAKS) into --out, =, o
+            (["run", "--out", "="], {"out-a"}),
+            (["run", "--out", "=", "o"], {"out-a"}),
+        ]
+        for words, expected in expectations:
+            offered = set(complete(args.completion, ["formbench"] + words, tmp))
+            check(offered == expected, f"`formbench {' '.join(words)}<TAB>` offers {sorted(offered)}, want {sorted(expected)}")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
+    finish()
