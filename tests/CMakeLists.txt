@@ -23,3 +23,4 @@ foreach(unit core scene sim solvers costs planner control experiment bench cli s
   add_subdirectory(${unit})
 endforeach()
 add_subdirectory(docs)
+add_subdirectory(install)  # install, package, build stamp, completion, tutorial

@@ -6,8 +6,7 @@ target_include_directories(formbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formbench_cli PUBLIC formbench::scene formbench::sim formbench::costs
                       formbench::planner formbench::control formbench::methods formbench::experiment
                       formbench::bench CLI11::CLI11)
-target_compile_definitions(formbench_cli PRIVATE
-  FORMBENCH_VERSION="${PROJECT_VERSION}" FORMBENCH_GIT_COMMIT="${FORMBENCH_GIT_COMMIT}")
 
 add_executable(formbench main.cpp)
 target_link_libraries(formbench PRIVATE formbench_cli)
+install(TARGETS formbench)  # into P/bin; cmake/Install.cmake has the rest of the layout

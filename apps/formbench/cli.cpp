@@ -3,16 +3,14 @@
 
 #include "commands.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/experiment/output_folder.hpp"  // formbench_version(), formbench_git_commit()
 
-#ifndef FORMBENCH_VERSION
-#define FORMBENCH_VERSION "0.0.0"
-#endif
 
 namespace formbench::cli {
 
 int run_cli(int argc, char** argv) {
   CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
-  app.set_version_flag("--version", std::string(FORMBENCH_VERSION) + " (" FORMBENCH_GIT_COMMIT ")");
+  app.set_version_flag("--version", formbench::formbench_version() + " (" + formbench::formbench_git_commit() + ")");
   app.require_subcommand(1);
   Action action;
   register_env_commands(app, action);
