@@ -4,6 +4,8 @@ add_library(formbench_costs
   src/cost_context.cpp
   src/line_of_sight.cpp
   src/neighbour_weight.cpp
+  src/min_cost_assignment.cpp
+  src/neighbour_selection.cpp
   src/true_costs.cpp
   src/basis_functions.cpp
   src/basis_set.cpp)

@@ -1,7 +1,8 @@
-// Basis functions, eqs. (surr_proximity_cost) .. (surr_collision_avoidance_cost): every
-// registered function's analytic gradient against (fourth-order) central finite differences on
-// hundreds of random and near-degenerate configurations, hand-computed values, the neighbour
-// cutoff, the registry, and no allocation per call.
+// Basis functions, eqs. (surr_proximity_cost) .. (surr_collision_avoidance_cost), and the
+// protection_softmin extension: every registered function's analytic gradient, with every
+// neighbour reading, against (fourth-order) central finite differences on hundreds of random and
+// near-degenerate configurations, hand-computed values, the neighbour cutoff, the softmin's
+// limit, the registry, and no allocation per call.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_function.hpp"
+#include "formbench/costs/true_costs.hpp"
 
 using namespace formbench;
 
@@ -158,17 +160,57 @@ BasisSpec spec_named(const std::string& name, NeighbourKind kind) {
   return spec;
 }
 
+// One basis function under one reading, for the gradient check.
+struct GradientCase {
+  std::string name;
+  NeighbourKind kind;
+  int nearest_count = 1;
+  double temperature = kDefaultSoftminTemperature;
+  std::string label() const {
+    std::string text = to_string(kind);
+    if (kind == NeighbourKind::nearest) text += " k=" + std::to_string(nearest_count);
+    if (name == "protection_softmin") {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "T=%g", temperature);
+      text = buffer;
+    }
+    return text;
+  }
+};
+
+std::vector<GradientCase> gradient_cases() {
+  std::vector<GradientCase> cases;
+  for (const std::string& name : paper_basis_function_names()) {
+    cases.push_back({name, NeighbourKind::all});
+    // Proximity and payload avoidance have no neighbour set.
+    if (name == "proximity" || name == "payload_avoidance") continue;
+    for (NeighbourKind kind :
+         {NeighbourKind::within_radius, NeighbourKind::assigned, NeighbourKind::nearest}) {
+      cases.push_back({name, kind});
+    }
+    cases.push_back({name, NeighbourKind::nearest, 2});
+  }
+  for (double temperature : {0.01, kDefaultSoftminTemperature, 1.0})
+    cases.push_back({"protection_softmin", NeighbourKind::all, 1, temperature});
+  return cases;
+}
+
 }  // namespace
 
 TEST_CASE("basis gradients match central finite differences", "[basis][gradient]") {
-  const std::string name = GENERATE(from_range(basis_function_names()));
-  const NeighbourKind kind = GENERATE(NeighbourKind::all, NeighbourKind::within_radius);
-  const auto f = make_basis_function(spec_named(name, kind));
-  REQUIRE(f->name() == name);
+  const GradientCase gc = GENERATE(from_range(gradient_cases()));
+  BasisSpec spec = spec_named(gc.name, gc.kind);
+  spec.neighbours.nearest_count = gc.nearest_count;
+  spec.temperature = gc.temperature;
+  const auto f = make_basis_function(spec);
+  REQUIRE(f->name() == gc.name);
   static const std::vector<Configuration> configurations = gradient_configurations();
   double max_error = 0.0;
   std::string worst = "none";
   for (const Configuration& c : configurations) {
+    // Sets chosen per plan are fixed here, at the configuration, and held while the finite
+    // differences move the agents: the gradient is that of f with N_i fixed.
+    f->prepare(c.agents, c.context());
     std::string kind_of_case;
     const double error = gradient_error(*f, c, &kind_of_case);
     if (error > max_error) {
@@ -177,9 +219,9 @@ TEST_CASE("basis gradients match central finite differences", "[basis][gradient]
     }
   }
   std::printf(
-      "[gradient check] %-18s neighbours=%-13s configurations=%zu max_rel_error=%.2e (%s)\n",
-      name.c_str(), to_string(kind).c_str(), configurations.size(), max_error, worst.c_str());
-  INFO(name << " / " << to_string(kind) << ": worst case '" << worst << "'");
+      "[gradient check] %-18s neighbours=%-17s configurations=%zu max_rel_error=%.2e (%s)\n",
+      gc.name.c_str(), gc.label().c_str(), configurations.size(), max_error, worst.c_str());
+  INFO(gc.name << " / " << gc.label() << ": worst case '" << worst << "'");
   CHECK(max_error < 1e-6);
 }
 
@@ -274,9 +316,12 @@ TEST_CASE("within_radius neighbours: full weight inside, none outside, smooth be
 }
 
 TEST_CASE("basis registry and spec validation", "[basis]") {
-  const std::vector<std::string> expected{"proximity", "protection", "obstacle", "agent_avoidance",
-                                          "payload_avoidance"};
+  const std::vector<std::string> paper{"proximity", "protection", "obstacle", "agent_avoidance",
+                                       "payload_avoidance"};
+  std::vector<std::string> expected = paper;
+  expected.push_back("protection_softmin");
   REQUIRE(basis_function_names() == expected);
+  REQUIRE(paper_basis_function_names() == paper);
   try {
     make_basis_function(spec_named("proximty", NeighbourKind::all));
     FAIL("an unknown name must throw");
@@ -298,7 +343,34 @@ TEST_CASE("basis registry and spec validation", "[basis]") {
   spec.neighbours.cutoff_width_m = spec.neighbours.radius_m;
   CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("cutoff_width_m"));
   CHECK(neighbour_kind_from_string("within_radius") == NeighbourKind::within_radius);
-  CHECK_THROWS_WITH(neighbour_kind_from_string("nearest"), Catch::Contains("all, within_radius"));
+  CHECK(neighbour_kind_from_string("assigned") == NeighbourKind::assigned);
+  CHECK(neighbour_kind_from_string("nearest") == NeighbourKind::nearest);
+  CHECK_THROWS_WITH(neighbour_kind_from_string("nearst"),
+                    Catch::Contains("all, within_radius, assigned, nearest"));
+  for (const std::string& kind : neighbour_kind_names())
+    CHECK(to_string(neighbour_kind_from_string(kind)) == kind);
+  spec = spec_named("protection", NeighbourKind::nearest);
+  spec.neighbours.nearest_count = 0;
+  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.k"));
+  for (NeighbourKind kind : {NeighbourKind::assigned, NeighbourKind::nearest}) {
+    spec = spec_named("obstacle", kind);
+    spec.neighbours.hysteresis = -0.1;
+    CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.hysteresis"));
+    spec.neighbours.hysteresis = NAN;
+    CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.hysteresis"));
+  }
+  // Fields of other kinds are not checked: the default kind ignores k and the hysteresis.
+  spec = spec_named("obstacle", NeighbourKind::all);
+  spec.neighbours.nearest_count = 0;
+  spec.neighbours.hysteresis = -1.0;
+  CHECK_NOTHROW(make_basis_function(spec));
+  spec = spec_named("protection_softmin", NeighbourKind::all);
+  spec.temperature = 0.0;
+  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("temperature"));
+  spec.temperature = INFINITY;
+  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("temperature"));
+  spec = spec_named("protection_softmin", NeighbourKind::assigned);
+  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.kind must be all"));
 }
 
 TEST_CASE("the allocation counter sees heap allocations", "[basis][allocation]") {
@@ -315,15 +387,22 @@ TEST_CASE("the allocation counter sees heap allocations", "[basis][allocation]")
 
 TEST_CASE("basis evaluation does not allocate", "[basis][allocation]") {
   const std::string name = GENERATE(from_range(basis_function_names()));
+  const NeighbourKind kind = GENERATE(NeighbourKind::within_radius, NeighbourKind::assigned,
+                                      NeighbourKind::nearest);
   Rng rng(9);
   const Configuration c = random_configuration(rng);
   const CostContext context = c.context();
-  BasisSpec spec = spec_named(name, NeighbourKind::within_radius);
+  BasisSpec spec = spec_named(name, name == "protection_softmin" ? NeighbourKind::all : kind);
   const auto f = make_basis_function(spec);
+  // The first prepare sizes the per-plan sets; later ones, and every evaluation, do not allocate.
+  f->prepare(c.agents, context);
+  Eigen::Matrix2Xd moved = c.agents;
+  moved.array() += 0.01;
   Eigen::Matrix2Xd grad(2, c.agents.cols());
   Eigen::Matrix2Xd robots(2, c.agents.cols() + 1);
   robots.setZero();
   const formbench_test::AllocationCounter counter;
+  f->prepare(moved, context);
   double sum = f->value(c.agents, context);
   sum += f->value_and_gradient(c.agents, context, grad);
   // A block of a larger matrix binds to the Ref arguments without a copy.
@@ -331,4 +410,130 @@ TEST_CASE("basis evaluation does not allocate", "[basis][allocation]") {
   const std::size_t allocations = counter.allocations();
   CHECK(allocations == 0);
   CHECK(std::isfinite(sum));
+}
+
+TEST_CASE("protection_softmin: hand values and the limit T -> 0 of c1", "[basis][softmin]") {
+  // Two agents: one exactly between threat and payload (los -1 up to eps), one behind the
+  // payload (los +1): softmin = -T log(e^{1/T} + e^{-1/T}) = -1 - T log(1 + e^{-2/T}).
+  const std::vector<Vec2> threats{Vec2(1.0, 0.0)};
+  const CostContext context{Vec2(0.0, 0.0), &threats, nullptr};
+  Eigen::Matrix2Xd agents(2, 2);
+  agents << 0.5, -0.5,
+            0.0, 0.0;
+  for (double t : {0.05, 0.5, 2.0}) {
+    BasisSpec spec = spec_named("protection_softmin", NeighbourKind::all);
+    spec.temperature = t;
+    const auto f = make_basis_function(spec);
+    CHECK(f->value(agents, context) == Approx(-1.0 - t * std::log1p(std::exp(-2.0 / t))).margin(1e-5));
+  }
+  // No agents: +1 per threat, as c1 counts an uncovered threat.
+  const auto f = make_basis_function(spec_named("protection_softmin", NeighbourKind::all));
+  CHECK(f->value(Eigen::Matrix2Xd(2, 0), context) == 1.0);
+
+  // min_j l_j - T log M <= softmin_T(l) <= min_j l_j per threat, so with the same smoothed
+  // cosine c1 - T log(M) T_count <= f <= c1, and f -> c1 as T -> 0.
+  TrueCostConfig smoothed;
+  smoothed.los_epsilon_m = kDefaultLosEpsilonM;
+  Rng rng(derive_seed(4242, {"costs", "softmin-limit"}));
+  double largest_gap_small_t = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Configuration c = random_configuration(rng);
+    const CostContext ctx = c.context();
+    const double c1 = evaluate_true_costs(c.agents, ctx, smoothed).protection_raw;
+    const double m = static_cast<double>(c.agents.cols());
+    const double count = static_cast<double>(c.threats.size());
+    for (double t : {1.0, 0.1, 0.01, 1e-4}) {
+      BasisSpec spec = spec_named("protection_softmin", NeighbourKind::all);
+      spec.temperature = t;
+      const double value = make_basis_function(spec)->value(c.agents, ctx);
+      INFO("trial " << trial << " T " << t);
+      CHECK(value <= c1 + 1e-12);
+      CHECK(value >= c1 - t * std::log(m) * count - 1e-12);
+      if (t == 1e-4) largest_gap_small_t = std::max(largest_gap_small_t, c1 - value);
+    }
+  }
+  CHECK(largest_gap_small_t <= 1e-4 * std::log(5.0) * 4 + 1e-12);
+}
+
+TEST_CASE("per-plan neighbour sets: assigned protection on a hand-made case", "[basis][neighbours]") {
+  // Threats at 0, 120 and 240 degrees, 1 m from the payload; four agents 0.3 m from it at 10,
+  // 100, 200 and 300 degrees. The agent nearest in angle covers each threat best: 0 -> 10,
+  // 120 -> 100, 240 -> 200 (40 degrees off, against 60 for the agent at 300), which is left
+  // without a threat.
+  const auto at = [](double degrees, double radius) {
+    const double a = degrees * std::numbers::pi / 180.0;
+    return Vec2(radius * std::cos(a), radius * std::sin(a));
+  };
+  const std::vector<Vec2> threats{at(0, 1), at(120, 1), at(240, 1)};
+  const CostContext context{Vec2(0.0, 0.0), &threats, nullptr};
+  Eigen::Matrix2Xd agents(2, 4);
+  agents.col(0) = at(10, 0.3);
+  agents.col(1) = at(100, 0.3);
+  agents.col(2) = at(200, 0.3);
+  agents.col(3) = at(300, 0.3);
+  const auto los = [&](int agent, int threat) {
+    const Vec2 x = agents.col(agent);
+    return line_of_sight(threats[static_cast<size_t>(threat)] - x, context.payload - x,
+                         kDefaultLosEpsilonM);
+  };
+  const auto f = make_basis_function(spec_named("protection", NeighbourKind::assigned));
+  CHECK_THROWS_AS(f->value(agents, context), std::logic_error);  // not prepared yet
+  f->prepare(agents, context);
+  CHECK(f->value(agents, context) == Approx(los(0, 0) + los(1, 1) + los(2, 2)).epsilon(1e-14));
+  // The sets stay fixed until the next prepare: moving agent 3 onto threat 0's line changes
+  // nothing. Preparing again would hand threat 0 to it, but that lowers the assignment's cost
+  // sum_j (1 + los) by only 0.031 (agent 0 is 10 degrees off the line): the default hysteresis
+  // of 0.05 keeps the sets, a hysteresis of 0 takes the new ones.
+  Eigen::Matrix2Xd moved = agents;
+  moved.col(3) = at(0, 0.3);
+  const double kept = los(0, 0) + los(1, 1) + los(2, 2);
+  CHECK(f->value(moved, context) == Approx(kept).epsilon(1e-14));
+  f->prepare(moved, context);
+  CHECK(f->value(moved, context) == Approx(kept).epsilon(1e-14));
+  BasisSpec eager = spec_named("protection", NeighbourKind::assigned);
+  eager.neighbours.hysteresis = 0.0;
+  const auto f0 = make_basis_function(eager);
+  f0->prepare(agents, context);
+  f0->prepare(moved, context);
+  agents = moved;  // los() now reads the moved positions
+  CHECK(f0->value(moved, context) == Approx(los(3, 0) + los(1, 1) + los(2, 2)).epsilon(1e-14));
+  // The evaluation must match the prepared sizes.
+  CHECK_THROWS_WITH(f->value(moved.leftCols(3), context), Catch::Contains("prepared for 4 agents"));
+
+  // nearest with k = 1: each agent's closest threat by distance, so threats may repeat.
+  const auto g = make_basis_function(spec_named("protection", NeighbourKind::nearest));
+  g->prepare(moved, context);
+  CHECK(g->value(moved, context) ==
+        Approx(los(0, 0) + los(1, 1) + los(2, 2) + los(3, 0)).epsilon(1e-14));
+}
+
+TEST_CASE("per-plan neighbour sets of obstacles and other agents", "[basis][neighbours]") {
+  const double zeta = kDefaultZetaPerM2;
+  const std::vector<Vec2> obstacles{Vec2(1.0, 0.0), Vec2(-1.0, 0.0), Vec2(0.0, 2.0)};
+  const CostContext context{Vec2(0.0, 0.0), nullptr, &obstacles};
+  Eigen::Matrix2Xd agents(2, 2);
+  agents << 0.8, -0.5,
+            0.0, 0.0;
+  const auto gauss = [&](const Vec2& a, const Vec2& b) { return std::exp(-zeta * (a - b).squaredNorm()); };
+  // assigned, 3 obstacles to 2 agents (capacity ceil(3/2) = 2): minimal total distance is
+  // agent 0 -> obstacle 0 (0.2), agent 1 -> obstacle 1 (0.5), and obstacle 2 to agent 1
+  // (|(-0.5, -2)| = 2.06 against 2.15 for agent 0).
+  const auto f = make_basis_function(spec_named("obstacle", NeighbourKind::assigned));
+  f->prepare(agents, context);
+  CHECK(f->value(agents, context) ==
+        Approx(gauss(agents.col(0), obstacles[0]) + gauss(agents.col(1), obstacles[1]) +
+               gauss(agents.col(1), obstacles[2])));
+  // Agent avoidance: with one agent there is no pair; with two, each has the other.
+  const auto a = make_basis_function(spec_named("agent_avoidance", NeighbourKind::assigned));
+  a->prepare(agents.leftCols(1), context);
+  CHECK(a->value(agents.leftCols(1), context) == 0.0);
+  a->prepare(agents, context);
+  const auto all = make_basis_function(spec_named("agent_avoidance", NeighbourKind::all));
+  CHECK(a->value(agents, context) == Approx(all->value(agents, context)));
+  // nearest k = 5 with one other agent: the one there is.
+  BasisSpec k5 = spec_named("agent_avoidance", NeighbourKind::nearest);
+  k5.neighbours.nearest_count = 5;
+  const auto n = make_basis_function(k5);
+  n->prepare(agents, context);
+  CHECK(n->value(agents, context) == Approx(all->value(agents, context)));
 }

@@ -19,7 +19,7 @@ namespace {
 
 std::vector<BasisSpec> paper_basis() {
   std::vector<BasisSpec> specs;
-  for (const std::string& name : basis_function_names()) {
+  for (const std::string& name : paper_basis_function_names()) {
     BasisSpec spec;
     spec.name = name;
     specs.push_back(spec);
@@ -46,7 +46,7 @@ TEST_CASE("basis set fills f(x) and A column by column", "[basis_set]") {
   const CostContext context = fixture.context();
   const BasisSet set(paper_basis());
   REQUIRE(set.size() == 5);
-  REQUIRE(set.names() == basis_function_names());
+  REQUIRE(set.names() == paper_basis_function_names());
   const Eigen::Index m = fixture.agents.cols();
   Eigen::VectorXd f(set.size()), f_only(set.size());
   Eigen::MatrixXd a(2 * m, set.size());

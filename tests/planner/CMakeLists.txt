@@ -1,4 +1,4 @@
-set(planner_tests weight_fit_test.cpp adam_test.cpp adaptive_weights_test.cpp)
+set(planner_tests weight_fit_test.cpp adam_test.cpp adaptive_weights_test.cpp planned_neighbours_test.cpp)
 set(present)
 foreach(s ${planner_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${s})

@@ -27,7 +27,7 @@ BasisSpec basis_named(const std::string& name) {
 
 std::vector<BasisSpec> paper_basis() {
   std::vector<BasisSpec> specs;
-  for (const std::string& name : basis_function_names()) specs.push_back(basis_named(name));
+  for (const std::string& name : paper_basis_function_names()) specs.push_back(basis_named(name));
   return specs;
 }
 

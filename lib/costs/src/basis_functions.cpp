@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "formbench/costs/basis_function.hpp"
+#include "formbench/costs/neighbour_selection.hpp"
 
 namespace formbench {
 namespace {
@@ -36,6 +39,51 @@ double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta, const Neighb
   return w.weight * e;
 }
 
+// The neighbour sets of a basis whose kind is chosen per plan (assigned, nearest): the selection
+// and the buffer its cost matrix is built in. Empty for the other kinds.
+class PlannedNeighbours {
+ public:
+  explicit PlannedNeighbours(const NeighbourSpec& spec) : kind_(spec.kind) {
+    if (chosen_per_plan(spec.kind)) selection_.emplace(spec);
+  }
+  bool active() const { return selection_.has_value(); }
+  // The cost matrix to fill (M x E), sized here.
+  Eigen::MatrixXd& cost(Eigen::Index agents, Eigen::Index entities) {
+    cost_.resize(agents, entities);
+    return cost_;
+  }
+  void choose() { selection_->update(cost_); }
+  // The pairs, after checking they were chosen for this many agents and entities.
+  std::span<const NeighbourPair> pairs(const std::string& basis, Eigen::Index agents,
+                                       Eigen::Index entities) const {
+    if (!selection_->ready()) {
+      throw std::logic_error("basis '" + basis + "' with neighbours '" +
+                             to_string(kind_) + "' was evaluated before prepare()");
+    }
+    if (selection_->agents() != agents || selection_->entities() != entities) {
+      throw std::logic_error("basis '" + basis + "' was prepared for " +
+                             std::to_string(selection_->agents()) + " agents and " +
+                             std::to_string(selection_->entities()) +
+                             " entities but evaluated with " + std::to_string(agents) + " and " +
+                             std::to_string(entities));
+    }
+    return selection_->pairs();
+  }
+
+ private:
+  NeighbourKind kind_;
+  std::optional<NeighbourSelection> selection_;
+  Eigen::MatrixXd cost_;
+};
+
+// Distances |q_j - x_i| into cost (M x E) of agent i and entity j.
+template <typename Entity>
+void fill_distances(const AgentsRef& x, Entity entity, Eigen::Index entities,
+                    Eigen::MatrixXd& cost) {
+  for (Eigen::Index j = 0; j < entities; ++j)
+    for (Eigen::Index i = 0; i < x.cols(); ++i) cost(i, j) = (entity(j) - x.col(i)).norm();
+}
+
 class ProximityBasis final : public BasisFunction {
  public:
   std::string name() const override { return "proximity"; }
@@ -62,8 +110,31 @@ class ProximityBasis final : public BasisFunction {
 
 class ProtectionBasis final : public BasisFunction {
  public:
-  explicit ProtectionBasis(const BasisSpec& spec) : spec_(spec) {}
+  explicit ProtectionBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
   std::string name() const override { return "protection"; }
+  void prepare(const AgentsRef& x, const CostContext& context) override {
+    if (!planned_.active()) return;
+    const auto threats = context.threat_positions();
+    const auto entities = static_cast<Eigen::Index>(threats.size());
+    Eigen::MatrixXd& cost = planned_.cost(x.cols(), entities);
+    if (spec_.neighbours.kind == NeighbourKind::nearest) {
+      fill_distances(x, [&](Eigen::Index j) { return threats[static_cast<size_t>(j)]; }, entities,
+                     cost);
+    } else {
+      // assigned: 1 + los in [0, 2], the agent's own term of f2 shifted to be >= 0, so the
+      // assignment picks, threat by threat, the agent that covers it best (as c1's min does).
+      for (Eigen::Index j = 0; j < entities; ++j) {
+        const Vec2& threat = threats[static_cast<size_t>(j)];
+        for (Eigen::Index i = 0; i < x.cols(); ++i) {
+          const Vec2 agent = x.col(i);
+          const double los =
+              line_of_sight(threat - agent, context.payload - agent, spec_.los_epsilon_m);
+          cost(i, j) = std::max(0.0, 1.0 + los);
+        }
+      }
+    }
+    planned_.choose();
+  }
   double value(const AgentsRef& x, const CostContext& context) const override {
     return evaluate<false>(x, context, nullptr);
   }
@@ -73,8 +144,26 @@ class ProtectionBasis final : public BasisFunction {
   }
 
  private:
+  // los_eps(s - x, p - x) and, when asked, its gradient with respect to x added to *g.
+  template <bool with_gradient>
+  double term(const Vec2& agent, const Vec2& threat, const Vec2& payload, Vec2* g) const {
+    const Vec2 to_threat = threat - agent;
+    const Vec2 to_payload = payload - agent;
+    if constexpr (with_gradient) {
+      Vec2 d_a, d_b;
+      const double los =
+          line_of_sight_with_gradient(to_threat, to_payload, spec_.los_epsilon_m, d_a, d_b);
+      // Both arguments are (entity - agent), so d/dx = -(d/da + d/db).
+      *g -= d_a + d_b;
+      return los;
+    } else {
+      return line_of_sight(to_threat, to_payload, spec_.los_epsilon_m);
+    }
+  }
+
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
+    if (planned_.active()) return evaluate_planned<with_gradient>(x, context, grad);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
@@ -102,13 +191,32 @@ class ProtectionBasis final : public BasisFunction {
     return sum;
   }
 
+  template <bool with_gradient>
+  double evaluate_planned(const AgentsRef& x, const CostContext& context,
+                          GradientRef* grad) const {
+    const auto threats = context.threat_positions();
+    const auto pairs =
+        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(threats.size()));
+    if constexpr (with_gradient) grad->setZero();
+    double sum = 0.0;
+    for (const NeighbourPair& pair : pairs) {
+      Vec2 g = Vec2::Zero();
+      sum += term<with_gradient>(x.col(pair.agent), threats[static_cast<size_t>(pair.entity)],
+                                 context.payload, &g);
+      if constexpr (with_gradient) grad->col(pair.agent) += g;
+    }
+    return sum;
+  }
+
   BasisSpec spec_;
+  PlannedNeighbours planned_;
 };
 
-class ObstacleBasis final : public BasisFunction {
+// Extension beyond the paper (docs/notes/readings.md): per threat, a smooth min over the agents.
+class ProtectionSoftminBasis final : public BasisFunction {
  public:
-  explicit ObstacleBasis(const BasisSpec& spec) : spec_(spec) {}
-  std::string name() const override { return "obstacle"; }
+  explicit ProtectionSoftminBasis(const BasisSpec& spec) : spec_(spec) {}
+  std::string name() const override { return "protection_softmin"; }
   double value(const AgentsRef& x, const CostContext& context) const override {
     return evaluate<false>(x, context, nullptr);
   }
@@ -120,6 +228,71 @@ class ObstacleBasis final : public BasisFunction {
  private:
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
+    if constexpr (with_gradient) grad->setZero();
+    const double t = spec_.temperature;
+    double sum = 0.0;
+    for (const Vec2& threat : context.threat_positions()) {
+      if (x.cols() == 0) {
+        sum += 1.0;  // as c1: a threat no agent can cover
+        continue;
+      }
+      // softmin = l_min - T log S, S = sum_i e^{-(l_i - l_min)/T} in [1, M]: shifting by the
+      // min keeps every exponent <= 0. d softmin / d l_i = e^{-(l_i - l_min)/T} / S.
+      double lowest = std::numeric_limits<double>::infinity();
+      for (Eigen::Index i = 0; i < x.cols(); ++i) lowest = std::min(lowest, los_at(x, i, threat, context));
+      double total = 0.0;
+      for (Eigen::Index i = 0; i < x.cols(); ++i)
+        total += std::exp(-(los_at(x, i, threat, context) - lowest) / t);
+      sum += lowest - t * std::log(total);
+      if constexpr (with_gradient) {
+        for (Eigen::Index i = 0; i < x.cols(); ++i) {
+          const Vec2 agent = x.col(i);
+          Vec2 d_a, d_b;
+          const double los = line_of_sight_with_gradient(threat - agent, context.payload - agent,
+                                                         spec_.los_epsilon_m, d_a, d_b);
+          const double share = std::exp(-(los - lowest) / t) / total;
+          grad->col(i) -= share * (d_a + d_b);
+        }
+      }
+    }
+    return sum;
+  }
+
+  double los_at(const AgentsRef& x, Eigen::Index i, const Vec2& threat,
+                const CostContext& context) const {
+    const Vec2 agent = x.col(i);
+    return line_of_sight(threat - agent, context.payload - agent, spec_.los_epsilon_m);
+  }
+
+  BasisSpec spec_;
+};
+
+class ObstacleBasis final : public BasisFunction {
+ public:
+  explicit ObstacleBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
+  std::string name() const override { return "obstacle"; }
+  void prepare(const AgentsRef& x, const CostContext& context) override {
+    if (!planned_.active()) return;
+    // assigned and nearest both choose by distance: each obstacle is watched by the agents
+    // closest to it.
+    const auto obstacles = context.obstacle_positions();
+    const auto entities = static_cast<Eigen::Index>(obstacles.size());
+    fill_distances(x, [&](Eigen::Index k) { return obstacles[static_cast<size_t>(k)]; }, entities,
+                   planned_.cost(x.cols(), entities));
+    planned_.choose();
+  }
+  double value(const AgentsRef& x, const CostContext& context) const override {
+    return evaluate<false>(x, context, nullptr);
+  }
+  double value_and_gradient(const AgentsRef& x, const CostContext& context,
+                            GradientRef grad) const override {
+    return evaluate<true>(x, context, &grad);
+  }
+
+ private:
+  template <bool with_gradient>
+  double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
+    if (planned_.active()) return evaluate_planned<with_gradient>(x, context, grad);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
@@ -135,13 +308,41 @@ class ObstacleBasis final : public BasisFunction {
     return sum;
   }
 
+  template <bool with_gradient>
+  double evaluate_planned(const AgentsRef& x, const CostContext& context,
+                          GradientRef* grad) const {
+    const auto obstacles = context.obstacle_positions();
+    const auto pairs =
+        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(obstacles.size()));
+    if constexpr (with_gradient) grad->setZero();
+    double sum = 0.0;
+    for (const NeighbourPair& pair : pairs) {
+      Vec2 d_x;
+      sum += weighted_gaussian<with_gradient>(x.col(pair.agent),
+                                              obstacles[static_cast<size_t>(pair.entity)],
+                                              spec_.zeta_per_m2, kEveryone, &d_x);
+      if constexpr (with_gradient) grad->col(pair.agent) += d_x;
+    }
+    return sum;
+  }
+
   BasisSpec spec_;
+  PlannedNeighbours planned_;
 };
 
 class AgentAvoidanceBasis final : public BasisFunction {
  public:
-  explicit AgentAvoidanceBasis(const BasisSpec& spec) : spec_(spec) {}
+  explicit AgentAvoidanceBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
   std::string name() const override { return "agent_avoidance"; }
+  void prepare(const AgentsRef& x, const CostContext&) override {
+    if (!planned_.active()) return;
+    // The entities are the agents themselves, chosen by distance; an agent is never its own
+    // neighbour.
+    Eigen::MatrixXd& cost = planned_.cost(x.cols(), x.cols());
+    fill_distances(x, [&](Eigen::Index k) { return Vec2(x.col(k)); }, x.cols(), cost);
+    cost.diagonal().setConstant(std::numeric_limits<double>::infinity());
+    planned_.choose();
+  }
   double value(const AgentsRef& x, const CostContext& context) const override {
     return evaluate<false>(x, context, nullptr);
   }
@@ -155,6 +356,19 @@ class AgentAvoidanceBasis final : public BasisFunction {
   double evaluate(const AgentsRef& x, const CostContext&, GradientRef* grad) const {
     if constexpr (with_gradient) grad->setZero();
     double sum = 0.0;
+    if (planned_.active()) {
+      // The chosen ordered pairs (i, i'), each once; a term depends on both agents.
+      for (const NeighbourPair& pair : planned_.pairs(name(), x.cols(), x.cols())) {
+        Vec2 d_x;
+        sum += weighted_gaussian<with_gradient>(x.col(pair.agent), x.col(pair.entity),
+                                                spec_.zeta_per_m2, kEveryone, &d_x);
+        if constexpr (with_gradient) {
+          grad->col(pair.agent) += d_x;
+          grad->col(pair.entity) -= d_x;
+        }
+      }
+      return sum;
+    }
     // The ordered double sum of eq. (surr_agent_avoidance_cost) visits each pair twice; the
     // weight is symmetric, so we visit i < i' once with factor 2.
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
@@ -173,6 +387,7 @@ class AgentAvoidanceBasis final : public BasisFunction {
   }
 
   BasisSpec spec_;
+  PlannedNeighbours planned_;
 };
 
 class PayloadAvoidanceBasis final : public BasisFunction {
@@ -227,11 +442,27 @@ void BasisSpec::validate() const {
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument("basis '" + name + "': " + error.what());
   }
+  if (!std::isfinite(temperature) || temperature <= 0.0) {
+    throw std::invalid_argument("basis '" + name + "': temperature must be a finite value > 0, got " +
+                                std::to_string(temperature));
+  }
+  if (name == "protection_softmin" && neighbours.kind != NeighbourKind::all) {
+    throw std::invalid_argument(
+        "basis 'protection_softmin': neighbours.kind must be all (it takes a smooth min over "
+        "every agent for every threat), got " + to_string(neighbours.kind));
+  }
 }
 
 const std::vector<std::string>& basis_function_names() {
-  static const std::vector<std::string> names{"proximity", "protection", "obstacle",
-                                              "agent_avoidance", "payload_avoidance"};
+  static const std::vector<std::string> names{"proximity",       "protection",
+                                              "obstacle",        "agent_avoidance",
+                                              "payload_avoidance", "protection_softmin"};
+  return names;
+}
+
+const std::vector<std::string>& paper_basis_function_names() {
+  static const std::vector<std::string> names(basis_function_names().begin(),
+                                               basis_function_names().begin() + 5);
   return names;
 }
 
@@ -247,6 +478,7 @@ std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec) {
   if (spec.name == "obstacle") return std::make_unique<ObstacleBasis>(spec);
   if (spec.name == "agent_avoidance") return std::make_unique<AgentAvoidanceBasis>(spec);
   if (spec.name == "payload_avoidance") return std::make_unique<PayloadAvoidanceBasis>(spec);
+  if (spec.name == "protection_softmin") return std::make_unique<ProtectionSoftminBasis>(spec);
   throw std::logic_error("basis function '" + spec.name + "' is registered but has no factory");
 }
 

@@ -23,6 +23,10 @@ std::vector<std::string> BasisSet::names() const {
   return result;
 }
 
+void BasisSet::prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context) {
+  for (const auto& function : functions_) function->prepare(x, context);
+}
+
 void BasisSet::values(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context,
                       Eigen::Ref<Eigen::VectorXd> values) const {
   assert(values.size() == size());

@@ -9,17 +9,39 @@ std::string to_string(NeighbourKind kind) {
   switch (kind) {
     case NeighbourKind::all: return "all";
     case NeighbourKind::within_radius: return "within_radius";
+    case NeighbourKind::assigned: return "assigned";
+    case NeighbourKind::nearest: return "nearest";
   }
   return "unknown";
 }
 
+const std::vector<std::string>& neighbour_kind_names() {
+  static const std::vector<std::string> names{"all", "within_radius", "assigned", "nearest"};
+  return names;
+}
+
 NeighbourKind neighbour_kind_from_string(const std::string& text) {
-  if (text == "all") return NeighbourKind::all;
-  if (text == "within_radius") return NeighbourKind::within_radius;
-  throw std::invalid_argument("unknown neighbour set '" + text + "'; known: all, within_radius");
+  for (NeighbourKind kind : {NeighbourKind::all, NeighbourKind::within_radius,
+                             NeighbourKind::assigned, NeighbourKind::nearest}) {
+    if (text == to_string(kind)) return kind;
+  }
+  throw std::invalid_argument("unknown neighbour set '" + text +
+                              "'; known: all, within_radius, assigned, nearest");
+}
+
+bool chosen_per_plan(NeighbourKind kind) {
+  return kind == NeighbourKind::assigned || kind == NeighbourKind::nearest;
 }
 
 void NeighbourSpec::validate() const {
+  if (kind == NeighbourKind::nearest && nearest_count < 1) {
+    throw std::invalid_argument("neighbours.k must be >= 1 for nearest, got " +
+                                std::to_string(nearest_count));
+  }
+  if (chosen_per_plan(kind) && (!std::isfinite(hysteresis) || hysteresis < 0.0)) {
+    throw std::invalid_argument("neighbours.hysteresis must be a finite value >= 0, got " +
+                                std::to_string(hysteresis));
+  }
   if (kind != NeighbourKind::within_radius) return;
   if (!std::isfinite(radius_m) || radius_m <= 0.0) {
     throw std::invalid_argument("neighbours.radius_m must be a finite value > 0, got " +
@@ -34,7 +56,7 @@ void NeighbourSpec::validate() const {
 }
 
 NeighbourWeight neighbour_weight(const NeighbourSpec& spec, double distance_m) {
-  if (spec.kind == NeighbourKind::all) return {1.0, 0.0};
+  if (spec.kind != NeighbourKind::within_radius) return {1.0, 0.0};
   const double inner = spec.radius_m - spec.cutoff_width_m;
   if (distance_m <= inner) return {1.0, 0.0};
   if (distance_m >= spec.radius_m) return {0.0, 0.0};

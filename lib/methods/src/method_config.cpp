@@ -87,9 +87,16 @@ std::vector<BasisSpec> read_basis(YamlReader& planner) {
     spec.los_epsilon_m = b.number("los_epsilon_m", spec.los_epsilon_m);
     YamlReader nb = b.child("neighbours", true);
     spec.neighbours.kind = neighbour_kind_from_string(
-        nb.choice("kind", {"all", "within_radius"}, to_string(spec.neighbours.kind)));
+        nb.choice("kind", neighbour_kind_names(), to_string(spec.neighbours.kind)));
     spec.neighbours.radius_m = nb.number("radius_m", spec.neighbours.radius_m);
     spec.neighbours.cutoff_width_m = nb.number("cutoff_width_m", spec.neighbours.cutoff_width_m);
+    // Keys of the newer readings are read only where they apply, so configs without them
+    // resolve (and digest) exactly as before.
+    if (spec.neighbours.kind == NeighbourKind::nearest)
+      spec.neighbours.nearest_count = static_cast<int>(nb.integer("k", 1, 1000000, spec.neighbours.nearest_count));
+    if (chosen_per_plan(spec.neighbours.kind))
+      spec.neighbours.hysteresis = nb.number("hysteresis", spec.neighbours.hysteresis);
+    if (spec.name == "protection_softmin") spec.temperature = b.number("temperature", spec.temperature);
     nb.finish();
     validate_at(spec, b);
     b.finish();
@@ -222,6 +229,8 @@ MethodConfig parse_method_config(const YAML::Node& root, const std::string& file
       a.forgetting_range = range(aw, "forgetting_range", a.forgetting_range);
       a.tau_x_range_m = range(aw, "tau_x_range_m", a.tau_x_range_m);
       a.fail_on_solver_failure = aw.boolean("fail_on_solver_failure", a.fail_on_solver_failure);
+      if (aw.has("validation"))  // read only when given: older configs resolve as before
+        a.validation = *validation_point_from_string(aw.choice("validation", {"plan", "next_state"}));
       p->initial_weights = read_weights(aw, "initial_weights", n, "uniform");
       validate_at(a, aw);
       try {

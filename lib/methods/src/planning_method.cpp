@@ -50,6 +50,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
   const Vec2 leader = in.poses->col(0).head<2>();
 
   if (in.step % params_.replan_every_steps == 0) {
+    planner_.prepare(agents_, ctx);  // per-plan neighbour sets, so f(x_t) and the plan share them
     planner_.basis().values(agents_, ctx, basis_now_);
     if (in.step == params_.faults.nan_basis_at_step) basis_now_[0] = NAN;
     for (int k = 0; k < basis_now_.size(); ++k)
@@ -67,7 +68,9 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     plan_ = plan.positions;
     if (adaptive_) {  // lines 10-19
       const double observed_next =
-          true_cost_value(evaluate_true_costs(plan_, ctx, settings_.true_costs), observed_);
+          adaptive_->validates_at_plan()
+              ? true_cost_value(evaluate_true_costs(plan_, ctx, settings_.true_costs), observed_)
+              : NAN;  // next_state: c*_{t+1} is the next observe()'s
       adaptive_->validate(surrogate_now, observed_next, plan.surrogate, rng_);
     }
     // Theorem 1 diagnostic at the plan.

@@ -5,6 +5,16 @@
 
 namespace formbench {
 
+const char* to_string(ValidationPoint point) {
+  return point == ValidationPoint::kPlan ? "plan" : "next_state";
+}
+
+std::optional<ValidationPoint> validation_point_from_string(std::string_view name) {
+  if (name == "plan") return ValidationPoint::kPlan;
+  if (name == "next_state") return ValidationPoint::kNextState;
+  return std::nullopt;
+}
+
 void AdaptiveWeightsConfig::validate() const {
   fit.validate();
   auto need = [](bool ok, const char* what) {
@@ -38,6 +48,11 @@ AdaptiveWeights::AdaptiveWeights(Eigen::VectorXd initial_weights, AdaptiveWeight
 void AdaptiveWeights::observe(double true_cost, const Eigen::Ref<const Eigen::VectorXd>& basis_values,
                               const Eigen::Ref<const Eigen::Matrix2Xd>& positions) {
   ++stats_.steps;
+  if (pending_) {  // next_state: this true cost is the pending validation's c*_{t+1}
+    const PendingValidation p = *pending_;
+    pending_.reset();
+    decide(true_cost >= p.true_cost_now, p.surrogate_next <= p.surrogate_now, *p.rng);
+  }
   current_true_cost_ = true_cost;
   const bool unique = has_previous_ && std::fabs(true_cost - previous_true_cost_) > config_.tau_c &&
                       (positions - previous_positions_).norm() > tau_x_;
@@ -71,7 +86,15 @@ void AdaptiveWeights::observe(double true_cost, const Eigen::Ref<const Eigen::Ve
 
 void AdaptiveWeights::validate(double surrogate_now, double true_cost_next, double surrogate_next,
                                Rng& rng) {
-  if (true_cost_next >= current_true_cost_ && surrogate_next <= surrogate_now) {  // line 12
+  if (config_.validation == ValidationPoint::kNextState) {
+    pending_ = PendingValidation{current_true_cost_, surrogate_now, surrogate_next, &rng};
+    return;
+  }
+  decide(true_cost_next >= current_true_cost_, surrogate_next <= surrogate_now, rng);
+}
+
+void AdaptiveWeights::decide(bool true_cost_did_not_fall, bool surrogate_did_not_rise, Rng& rng) {
+  if (true_cost_did_not_fall && surrogate_did_not_rise) {  // line 12
     forgetting_ = rng.uniform(config_.forgetting_range[0], config_.forgetting_range[1]);
     tau_x_ = rng.uniform(config_.tau_x_range_m[0], config_.tau_x_range_m[1]);
     active_ = true;

@@ -74,6 +74,7 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
     }
   }
 
+  prepare(agents, context);
   const Eigen::Index n = x_.size();
   const bool warm = config_.adam.warm_start_from_previous_plan && has_previous_plan_;
   if (warm) {

@@ -11,8 +11,17 @@
 //       f4 = sum_i sum_{i' != i, i' in N_i} w(|x_i' - x_i|) exp(-zeta |x_i' - x_i|^2)
 //   payload_avoidance, eq. (surr_collision_avoidance_cost):
 //       f5 = sum_i exp(-zeta |p - x_i|^2)
+// and one extension beyond the paper (docs/notes/readings.md), not among its five:
+//   protection_softmin:
+//       f2s = sum_j softmin_T_i los_eps(s_j - x_i, p - x_i),  softmin_T(l) = -T log sum_i e^(-l_i/T)
+//       with min_i l_i - T log M <= softmin_T(l) <= min_i l_i, so f2s -> c1 of eq.
+//       (protection_cost) as T -> 0 (with los_eps for los); +1 per threat when there are no agents.
 // w is the neighbour weight (neighbour_weight.hpp; w = 1 for "all"); los_eps is the smoothed
-// cosine (line_of_sight.hpp). f4 sums over ordered pairs as printed, so each pair counts twice.
+// cosine (line_of_sight.hpp). f4 sums over ordered pairs as printed, so each pair counts twice
+// under "all"; under "assigned" and "nearest" it sums over the chosen ordered pairs.
+// With neighbours "assigned" or "nearest", N_i is chosen by prepare() from the positions before a
+// plan and held fixed until the next prepare() (neighbour_selection.hpp); f is then a smooth
+// function of x for fixed N_i, and its gradient is that function's.
 // Every function is C2 in the agents' positions and its gradient is analytic.
 #include <memory>
 #include <string>
@@ -29,15 +38,23 @@ namespace formbench {
 /// slope peaks at d = 1/sqrt(2 zeta) = 0.14 m, just outside contact.
 inline constexpr double kDefaultZetaPerM2 = 25.0;
 
+/// Default temperature of protection_softmin (cosine units): the smooth min is at most
+/// T log M = 0.07 below the exact min for M = 4 agents, and it weighs an agent whose cosine is
+/// 0.1 worse than the best one by e^-2 = 0.14.
+inline constexpr double kDefaultSoftminTemperature = 0.05;
+
 /// How to build one basis function. Fields a function does not use are ignored:
-/// zeta_per_m2 by obstacle, agent_avoidance and payload_avoidance; los_epsilon_m by protection;
-/// neighbours by protection (threats), obstacle (obstacles) and agent_avoidance (other agents).
+/// zeta_per_m2 by obstacle, agent_avoidance and payload_avoidance; los_epsilon_m by protection
+/// and protection_softmin; neighbours by protection (threats), obstacle (obstacles) and
+/// agent_avoidance (other agents); temperature by protection_softmin.
 struct BasisSpec {
   std::string name;
   double zeta_per_m2 = kDefaultZetaPerM2;
   double los_epsilon_m = kDefaultLosEpsilonM;
   NeighbourSpec neighbours;
+  double temperature = kDefaultSoftminTemperature;  ///< T of protection_softmin
   /// Throws std::invalid_argument naming the bad field (the name is checked by the factory).
+  /// protection_softmin takes no neighbour set: its kind must stay "all".
   void validate() const;
 };
 
@@ -45,6 +62,13 @@ class BasisFunction {
  public:
   virtual ~BasisFunction() = default;
   virtual std::string name() const = 0;
+  /// Before a plan: fix the neighbour sets from the agents' current positions x (2 x M) for the
+  /// evaluations that follow. A no-op unless the neighbours are "assigned" or "nearest"; those
+  /// throw std::logic_error when evaluated before the first prepare() or on a different number of
+  /// agents or entities. Calling it twice with the same x changes nothing. Allocates only when
+  /// the number of agents or entities grows.
+  virtual void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& /*x*/,
+                       const CostContext& /*context*/) {}
   /// f(x) for the 2 x M agents' positions x [m]. Does not allocate.
   virtual double value(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
                        const CostContext& context) const = 0;
@@ -56,8 +80,10 @@ class BasisFunction {
 };
 
 /// Registered names in a fixed order: proximity, protection, obstacle, agent_avoidance,
-/// payload_avoidance.
+/// payload_avoidance, protection_softmin.
 const std::vector<std::string>& basis_function_names();
+/// The paper's five, in its order: the first five of basis_function_names().
+const std::vector<std::string>& paper_basis_function_names();
 /// Throws std::invalid_argument for an unknown name (listing the known ones) or a bad spec.
 std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec);
 

@@ -23,6 +23,10 @@ class BasisSet {
   const std::vector<BasisSpec>& specs() const { return specs_; }
   std::vector<std::string> names() const;
 
+  /// Before a plan: each function fixes its neighbour sets from the agents' current positions x
+  /// (BasisFunction::prepare; a no-op for the neighbour kinds all and within_radius).
+  void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context);
+
   /// f(x) into values (length N, sized by the caller). Does not allocate.
   void values(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context,
               Eigen::Ref<Eigen::VectorXd> values) const;

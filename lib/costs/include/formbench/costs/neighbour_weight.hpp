@@ -1,32 +1,48 @@
 #pragma once
 // Neighbour sets N_i of the basis functions, eqs. (surr_protection_cost), (surr_obstacle_cost),
-// (surr_agent_avoidance_cost). The paper leaves N_i open. Two choices:
+// (surr_agent_avoidance_cost). The paper leaves N_i open; the readings (docs/notes/readings.md):
 //   all:           every entity of the kind is a neighbour (w = 1);
 //   within_radius: entity k counts with the weight w(d_ik) of its distance d_ik, where
 //                  w(d) = 1 for d <= r - h, 0 for d >= r, and in between the C2 "smootherstep"
-//                  w = s^3 (10 - 15 s + 6 s^2), s = (r - d) / h.
+//                  w = s^3 (10 - 15 s + 6 s^2), s = (r - d) / h;
+//   assigned:      each entity belongs to one agent by a min-cost assignment, and
+//   nearest:       each agent's k nearest entities, both chosen once per plan from the agents'
+//                  positions and fixed during Adam's iterations (neighbour_selection.hpp), w = 1.
 // A hard cut (h = 0) would make the basis function jump when an entity crosses the radius, which
 // breaks Adam's gradient steps and Theorem 1's C1 assumption, so h > 0 is required; h < r keeps
 // w flat near d = 0, where the direction of d is undefined.
 #include <string>
+#include <vector>
 
 namespace formbench {
 
-enum class NeighbourKind { all, within_radius };
+enum class NeighbourKind { all, within_radius, assigned, nearest };
 
 std::string to_string(NeighbourKind kind);
 /// Throws std::invalid_argument listing the known kinds.
 NeighbourKind neighbour_kind_from_string(const std::string& text);
+/// The kinds' names in declaration order: all, within_radius, assigned, nearest.
+const std::vector<std::string>& neighbour_kind_names();
+/// True for the kinds whose sets are chosen from the positions before each plan (assigned,
+/// nearest): their basis functions must be prepared (BasisFunction::prepare).
+bool chosen_per_plan(NeighbourKind kind);
 
 struct NeighbourSpec {
   NeighbourKind kind = NeighbourKind::all;
   double radius_m = 0.6;          ///< r: entities farther than this do not count (within_radius)
   double cutoff_width_m = 0.2;    ///< h: the weight falls from 1 at r - h to 0 at r
-  /// Throws std::invalid_argument when, for within_radius, not 0 < h < r (finite).
+  int nearest_count = 1;          ///< k: entities per agent (nearest)
+  /// Margin a new choice must win by to replace the current one (assigned, nearest), in the
+  /// units of the selection cost: metres for distances, cosine units for protection's
+  /// line-of-sight cost (docs/notes/readings.md).
+  double hysteresis = 0.05;
+  /// Throws std::invalid_argument when, for within_radius, not 0 < h < r (finite); for nearest,
+  /// k < 1; for assigned and nearest, a hysteresis that is not finite and >= 0.
   void validate() const;
 };
 
-/// The weight w(d) of a neighbour at distance d >= 0 [m] and dw/dd (0 for kind all).
+/// The weight w(d) of a neighbour at distance d >= 0 [m] and dw/dd (w = 1, w' = 0 for every
+/// kind but within_radius: for assigned and nearest, membership is the selection's).
 struct NeighbourWeight {
   double weight = 1.0;
   double derivative_per_m = 0.0;

@@ -12,19 +12,34 @@
 //   line 12  if c*_{t+1} >= c*_t and c_{t+1} <= c_t:  w <- U(l_w, u_w), tau_x <- U(l, u), a <- true
 //            else a <- false
 //
+// Line 11 does not say where c*_{t+1} is observed (docs/notes/readings.md); `validation` picks:
+//   plan:       c* at the planned formation x_plan, decided in validate() (the default);
+//   next_state: c* at the agents' state at the next planning step. validate() then only stores
+//               (c*_t, c_t, c_{t+1}); the next observe(), whose true cost is that c*_{t+1},
+//               first completes lines 12-17 (a_{t+1}, and the redraw from the rng given to
+//               validate()) and then runs lines 1-7 with the new a.
+//
 // Choices where the paper is loose (docs/deviations.md): d_c and d_x are absolute differences
 // with the previous step; the residual gate compares the weighted *mean* squared residual
 // (residual / sum of sample weights) so tau_e does not depend on the forgetting horizon; the
 // scaled and affine fits are offered besides the printed simplex fit; a_0 = true.
 #include <Eigen/Dense>
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "formbench/core/random.hpp"
 #include "formbench/planner/rank_one_statistics.hpp"
 #include "formbench/planner/weight_fit.hpp"
 
 namespace formbench {
+
+/// Where Algorithm 1's line 11 observes c*_{t+1} (see above).
+enum class ValidationPoint { kPlan, kNextState };
+const char* to_string(ValidationPoint point);
+/// "plan", "next_state"; nullopt for anything else.
+std::optional<ValidationPoint> validation_point_from_string(std::string_view name);
 
 struct AdaptiveWeightsConfig {
   WeightFitConfig fit;
@@ -35,6 +50,7 @@ struct AdaptiveWeightsConfig {
   std::array<double, 2> forgetting_range{0.95, 1.0};  ///< (l_w, u_w) of the redraw
   std::array<double, 2> tau_x_range_m{0.001, 0.01};   ///< (l_tau_x, u_tau_x) of the redraw
   bool fail_on_solver_failure = true;  ///< a failed fit fails the run (else: keep the weights)
+  ValidationPoint validation = ValidationPoint::kPlan;  ///< where line 11 observes c*_{t+1}
   void validate() const;               ///< throws std::invalid_argument naming the field
 };
 
@@ -56,13 +72,21 @@ class AdaptiveWeights {
   AdaptiveWeights(Eigen::VectorXd initial_weights, AdaptiveWeightsConfig config);
 
   /// Lines 1-7, with the true cost c*_t and basis values f(x_t) observed at positions x_t
-  /// (2 x M, stacked). Throws std::runtime_error on a solver failure when so configured.
+  /// (2 x M, stacked). In next_state mode, a validation left pending by validate() is completed
+  /// first, with this true cost as its c*_{t+1}. Throws std::runtime_error on a solver failure
+  /// when so configured.
   void observe(double true_cost, const Eigen::Ref<const Eigen::VectorXd>& basis_values,
                const Eigen::Ref<const Eigen::Matrix2Xd>& positions);
 
   /// Lines 12-19: `surrogate_now` = alpha^T f(x_t), `surrogate_next` = alpha^T f(x_plan),
-  /// `true_cost_next` = c* at the plan. Redraws use `rng`.
+  /// `true_cost_next` = c* at the plan (read in plan mode only). Redraws use `rng`; in
+  /// next_state mode the decision waits for the next observe(), so `rng` must outlive it.
   void validate(double surrogate_now, double true_cost_next, double surrogate_next, Rng& rng);
+
+  /// Whether validate() reads its true_cost_next (plan mode): a caller may skip evaluating it.
+  bool validates_at_plan() const { return config_.validation == ValidationPoint::kPlan; }
+  /// A next_state validation waits for the next observe().
+  bool validation_pending() const { return pending_.has_value(); }
 
   const Eigen::VectorXd& weights() const { return weights_; }
   const AdaptiveWeightsStats& stats() const { return stats_; }
@@ -77,6 +101,16 @@ class AdaptiveWeights {
   WeightFitter fitter_;
   WeightFitResult fit_;
   AdaptiveWeightsStats stats_;
+  // Lines 12-17 of a next_state validation, waiting for c*_{t+1}.
+  struct PendingValidation {
+    double true_cost_now;   // c*_t
+    double surrogate_now;   // c_t
+    double surrogate_next;  // c_{t+1}
+    Rng* rng;
+  };
+  void decide(bool true_cost_did_not_fall, bool surrogate_did_not_rise, Rng& rng);  // lines 12-17
+
+  std::optional<PendingValidation> pending_;
   Eigen::Matrix2Xd previous_positions_;
   double previous_true_cost_ = 0.0;
   double current_true_cost_ = 0.0;

@@ -6,7 +6,9 @@
 // each coordinate). The gradient of the surrogate is A alpha with A the basis set's 2M x N
 // gradient matrix (basis_set.hpp). Adam is not monotone, so the plan returned is the iterate
 // with the lowest surrogate among all visited (the start point included): a call never returns
-// a formation worse, by its own surrogate, than where it started.
+// a formation worse, by its own surrogate, than where it started. Neighbour sets chosen per plan
+// (neighbours "assigned", "nearest") are fixed from the agents' current positions before
+// Adam's first iteration and held during all of them, so the surrogate Adam descends is smooth.
 #include "formbench/costs/basis_set.hpp"
 #include "formbench/planner/adam.hpp"
 #include "formbench/scene/scene.hpp"
@@ -37,8 +39,17 @@ class FormationPlanner {
   FormationPlanner(const FormationPlannerConfig& config, BasisSet basis, const Arena& arena,
                    int num_agents);
 
-  /// Plans from the agents' positions (2 x M) with weights alpha (N values, >= 0, finite).
-  /// Does not allocate; the result lives until the next call. Throws std::invalid_argument
+  /// Fix the basis set's per-plan neighbour sets from the agents' positions (BasisSet::prepare).
+  /// plan() does this itself; a caller who evaluates f(agents) before planning (Algorithm 1's
+  /// c_t) calls it first so both use the same sets. Repeating it with the same positions
+  /// changes nothing.
+  void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& agents, const CostContext& context) {
+    basis_.prepare(agents, context);
+  }
+
+  /// Plans from the agents' positions (2 x M) with weights alpha (N values, >= 0, finite):
+  /// prepare(agents, context), then Adam. Does not allocate (with per-plan neighbour sets, after
+  /// the first call); the result lives until the next call. Throws std::invalid_argument
   /// when the sizes do not match or a weight is negative or not finite.
   const FormationPlan& plan(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
                             const CostContext& context,
