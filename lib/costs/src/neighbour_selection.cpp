@@ -25,7 +25,7 @@ bool NeighbourSelection::update(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
   for (Eigen::Index j = 0; j < cost.cols(); ++j) {
     for (Eigen::Index i = 0; i < cost.rows(); ++i) {
       const double c = cost(i, j);
-      if (std::isnan(c) || c < 0.0 || c == -std::numeric_limits<double>::infinity()) {
+      if (std::isnan(c) || c < 0.0) {
         throw std::invalid_argument("neighbour selection costs must be >= 0 or +inf, got " +
                                     std::to_string(c) + " for agent " + std::to_string(i) +
                                     " and entity " + std::to_string(j));
@@ -39,8 +39,10 @@ bool NeighbourSelection::update(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
     agents_ = static_cast<int>(cost.rows());
     entities_ = static_cast<int>(cost.cols());
     owner_.assign(sz(entities_), -1);
-    chosen_.assign(sz(agents_) * sz(spec_.nearest_count), -1);
-    candidate_.assign(sz(spec_.nearest_count), -1);
+    // An agent can take no more than the E entities there are, whatever k is.
+    width_ = std::min(spec_.nearest_count, entities_);
+    chosen_.assign(sz(agents_) * sz(width_), -1);
+    candidate_.assign(sz(width_), -1);
     order_.reserve(sz(entities_));
     pairs_.clear();
     pairs_.reserve(spec_.kind == NeighbourKind::assigned ? sz(entities_) : chosen_.size());
@@ -103,7 +105,7 @@ void NeighbourSelection::choose_nearest(const Eigen::Ref<const Eigen::MatrixXd>&
                                         bool fresh) {
   const Eigen::Index m = cost.rows();
   const Eigen::Index e = cost.cols();
-  const size_t k = sz(spec_.nearest_count);
+  const size_t k = sz(width_);
   for (Eigen::Index i = 0; i < m; ++i) {
     order_.clear();
     for (Eigen::Index j = 0; j < e; ++j)
@@ -142,7 +144,7 @@ void NeighbourSelection::rebuild_pairs() {
         if (owner_[sz(j)] == i) pairs_.push_back({i, j});
     return;
   }
-  const size_t k = sz(spec_.nearest_count);
+  const size_t k = sz(width_);
   for (int i = 0; i < agents_; ++i)
     for (size_t r = 0; r < k; ++r)
       if (const int j = chosen_[sz(i) * k + r]; j >= 0) pairs_.push_back({i, j});

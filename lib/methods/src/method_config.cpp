@@ -93,7 +93,7 @@ std::vector<BasisSpec> read_basis(YamlReader& planner) {
     // Keys of the newer readings are read only where they apply, so configs without them
     // resolve (and digest) exactly as before.
     if (spec.neighbours.kind == NeighbourKind::nearest)
-      spec.neighbours.nearest_count = static_cast<int>(nb.integer("k", 1, 1000000, spec.neighbours.nearest_count));
+      spec.neighbours.nearest_count = static_cast<int>(nb.integer("k", 1, 1000, spec.neighbours.nearest_count));
     if (chosen_per_plan(spec.neighbours.kind))
       spec.neighbours.hysteresis = nb.number("hysteresis", spec.neighbours.hysteresis);
     if (spec.name == "protection_softmin") spec.temperature = b.number("temperature", spec.temperature);

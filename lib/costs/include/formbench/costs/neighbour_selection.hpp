@@ -62,7 +62,9 @@ class NeighbourSelection {
   int entities_ = 0;
   long changes_ = 0;
   bool changed_ = false;
-  // assigned: owner_[j] = agent of entity j (-1: none); nearest: chosen_[i * k + r] = entity.
+  // assigned: owner_[j] = agent of entity j (-1: none); nearest: chosen_[i * width_ + r] =
+  // entity (-1: none), width_ = min(k, E).
+  int width_ = 0;
   std::vector<int> owner_, candidate_owner_;
   std::vector<int> chosen_, candidate_;
   std::vector<int> order_;
