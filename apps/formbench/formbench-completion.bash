@@ -20,7 +20,7 @@ _formbench_flags() {
     env | "env validate" | "env show" | tables) echo "--help -h" ;;
     merge) echo "--help -h --out" ;;
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --name --description --out" ;;
-    trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set" ;;
+    trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q" ;;
     compare) echo "--help -h --tolerance" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
@@ -42,7 +42,7 @@ _formbench_flag_value() {
   local path=$1 flag=$2 cur=$3
   case "$path:$flag" in
     "trial:--env" | "trial:--method") _formbench_complete yaml "$cur" ;;
-    "env generate:--out" | "trial:--trace" | "bench:--json") _formbench_complete file "$cur" ;;
+    "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json") _formbench_complete file "$cur" ;;
     "run:--out" | "merge:--out" | "bench:--root") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
     "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner experiment" -- "$cur") ;;

@@ -18,7 +18,9 @@ Not checked, by rule rather than by a list of exceptions:
   - the word after --out, --trace or --json (a file the example writes);
   - placeholders: a word holding <...>, $VAR, or an upper-case word that is no file's name
     (DIR, FILE, OUT, K/N);
-  - absolute paths (/tmp/..., /usr/bin/python3): they are outside the repository.
+  - absolute paths (/tmp/..., /usr/bin/python3): they are outside the repository;
+  - the fenced blocks of a document a test runs (RUN_BY_TEST): they work in a scratch folder
+    on files they create, and the test that runs them is the stronger check.
 
 Source files (lib, apps, tests, scripts, configs, cmake, CMakeLists.txt) are checked for rule 3
 with the .md suffix only: a comment that cites a note must cite one that exists.
@@ -163,9 +165,19 @@ def check_path(doc, line, ref, repo, from_doc, problems, also_root=False):
         problems.append(f"{doc}:{line}: '{ref}' does not exist")
 
 
+# Documents whose shell blocks a test runs: docs/tutorial.md by tests/install (tutorial).
+RUN_BY_TEST = {"docs/tutorial.md"}
+
+
 def check_document(doc, repo, problems):
     text = open(os.path.join(repo.root, doc), encoding="utf-8").read()
+    in_fence = False
     for line_no, line in enumerate(text.splitlines(), start=1):
+        if line.lstrip().startswith("```"):
+            in_fence = not in_fence
+            continue
+        if in_fence and doc in RUN_BY_TEST:
+            continue
         for m in LINK.finditer(line):
             target = m.group(2).split("#")[0]
             if target and not re.match(r"^[a-z]+:", target):

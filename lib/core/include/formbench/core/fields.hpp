@@ -133,6 +133,7 @@ class FieldReader {
     v.serialize(*this);
   }
   YamlReader& reader() { return r_; }
+  bool has(const char* key) const { return r_.has(key); }
 
   /// Read `v`'s fields from `reader`, validate, and reject keys that were never read.
   template <Serializable<FieldReader> T>
@@ -177,6 +178,8 @@ class FieldWriter {
   void inline_fields(T& v) {
     v.serialize(*this);
   }
+  /// Writing shows every field, optional ones included.
+  bool has(const char*) const { return true; }
 
   template <class T>
   static nlohmann::json to_json_fields(T v) {
