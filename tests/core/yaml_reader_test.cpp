@@ -133,3 +133,85 @@ TEST_CASE("a section check points at the --set override of the field it names, a
   CHECK_THROWS_WITH(aw.fail_section("forgetting_range must satisfy low <= high"),
                     Catch::StartsWith("m.yaml:2:3: field 'aw'"));
 }
+
+TEST_CASE("overrides select list elements by index and by name and return the index form",
+          "[core][yaml]") {
+  YAML::Node root = YAML::Load(
+      "planner:\n  basis:\n    - {name: proximity}\n    - {name: protection}\n"
+      "    - {name: obstacle, zeta_per_m2: 10}\nfiles: [a.yaml, b.yaml]\n");
+  CHECK(apply_yaml_override(root, "planner.basis[2].zeta_per_m2", "25") == "planner.basis[2].zeta_per_m2");
+  CHECK(root["planner"]["basis"][2]["zeta_per_m2"].as<int>() == 25);
+  CHECK(apply_yaml_override(root, "planner.basis[protection].neighbours.kind", "within_radius") ==
+        "planner.basis[1].neighbours.kind");
+  CHECK(root["planner"]["basis"][1]["neighbours"]["kind"].as<std::string>() == "within_radius");
+  CHECK(root["planner"]["basis"][1]["name"].as<std::string>() == "protection");  // the rest stays
+  CHECK(apply_yaml_override(root, "planner.basis[0]", "{name: agent_avoidance}") == "planner.basis[0]");
+  CHECK(root["planner"]["basis"][0]["name"].as<std::string>() == "agent_avoidance");
+  CHECK(apply_yaml_override(root, "files[1]", "c.yaml") == "files[1]");
+  CHECK(root["files"][1].as<std::string>() == "c.yaml");
+  CHECK(root["planner"]["basis"].size() == 3);
+  CHECK(root["files"].size() == 2);
+  // Plain paths come back unchanged.
+  CHECK(apply_yaml_override(root, "planner.adam.iterations", "5") == "planner.adam.iterations");
+}
+
+TEST_CASE("a bad list selector is an input error listing what exists and changes nothing",
+          "[core][yaml]") {
+  const std::string text = "planner:\n  basis:\n    - {name: proximity}\n    - {name: protection}\n"
+                           "  adam: {iterations: 3}\nfiles: [a.yaml]\ntwins: [{name: x}, {name: x}]\n";
+  YAML::Node root = YAML::Load(text);
+  const std::string before = YAML::Dump(root);
+  auto error = [&](const std::string& path) {
+    try {
+      apply_yaml_override(root, path, "1");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    FAIL("expected an InputError for " << path);
+    return std::string();
+  };
+  CHECK(error("planner.basis[2].zeta_per_m2") ==
+        "<command line>: field 'planner.basis[2].zeta_per_m2': index 2 is out of range: "
+        "'planner.basis' has 2 element(s) (indices 0 to 1)");
+  CHECK(error("planner.basis[obstacle].zeta_per_m2") ==
+        "<command line>: field 'planner.basis[obstacle].zeta_per_m2': no element of 'planner.basis' is "
+        "named 'obstacle' (elements: proximity, protection)");
+  CHECK_THAT(error("files[a.yaml]"), Catch::Contains("(elements: [0] has no name)"));
+  CHECK_THAT(error("twins[x].y"), Catch::Contains("2 elements of 'twins' are named 'x' (indices 0 and 1)"));
+  CHECK_THAT(error("planner.adam[0]"), Catch::Contains("'planner.adam' is a map, not a list"));
+  CHECK_THAT(error("planner.missing[0].x"), Catch::Contains("'planner.missing' is not set"));
+  CHECK_THAT(error("planner.basis.1.zeta_per_m2"),
+             Catch::Contains("'planner.basis' is a list, not a map: select an element with [index] or [name]"));
+  CHECK_THAT(error("planner.basis[1].name.x"), Catch::Contains("'planner.basis[1].name' is a value ('protection'), not a map"));
+  for (const char* malformed : {"planner.basis[1", "planner.basis[]", "planner.basis]", "planner.basis[1]x",
+                                "[1]", "planner..basis", "planner.basis[1].", "planner.basis[9999999999]"})
+    CHECK_THAT(error(malformed), Catch::Contains("bad key path"));
+  CHECK(YAML::Dump(root) == before);
+}
+
+TEST_CASE("an error inside a list element or map set by --set points at the override", "[core][yaml]") {
+  YAML::Node root = YAML::Load("planner:\n  basis:\n    - {name: proximity}\n    - {name: protection}\n");
+  auto overridden = std::make_shared<std::set<std::string>>();
+  overridden->insert(apply_yaml_override(root, "planner.basis[protection].zeta_per_m2", "-1"));
+  overridden->insert(apply_yaml_override(root, "planner.basis[0]", "{name: proximity, typo: 1}"));
+  YamlReader r(root, "m.yaml", "", overridden);
+  YamlReader planner = r.child("planner");
+  std::vector<YamlReader> basis = planner.children("basis");
+  REQUIRE(basis.size() == 2);
+  // The value set at one field ...
+  CHECK_THROWS_WITH(basis[1].number_in("zeta_per_m2", 0, 100),
+                    Catch::StartsWith("--set planner.basis[1].zeta_per_m2: field 'planner.basis[1].zeta_per_m2'"));
+  CHECK_THROWS_WITH(basis[1].fail_section("basis 'protection': zeta_per_m2 must be > 0"),
+                    Catch::StartsWith("--set planner.basis[1].zeta_per_m2: "));
+  // ... a field of the file next to it still points at the file ...
+  CHECK_THROWS_WITH(basis[1].fail("name", "x"), Catch::StartsWith("m.yaml:4:"));
+  // ... and anything inside a whole element given by --set points at that override.
+  basis[0].string("name");
+  CHECK_THROWS_WITH(basis[0].finish(), Catch::StartsWith("--set planner.basis[0]: field 'planner.basis[0].typo': unknown key"));
+  CHECK_THROWS_WITH(basis[0].fail_section("something is wrong"), Catch::StartsWith("--set planner.basis[0]: "));
+  // basis[1] is not inside an override of "planner.basis[1" + "0]" and the like: whole components only.
+  auto other = std::make_shared<std::set<std::string>>(std::set<std::string>{"planner.bas", "planner.basis[10]"});
+  YamlReader r2(root, "m.yaml", "", other);
+  YamlReader p2 = r2.child("planner");
+  CHECK_THROWS_WITH(p2.children("basis")[1].fail("name", "x"), Catch::StartsWith("m.yaml:4:"));
+}

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <set>
 
+#include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/experiment_config.hpp"
 #include "formbench/methods/method_parameters.hpp"
@@ -79,6 +80,41 @@ TEST_CASE("overrides given with --set change experiment and method values", "[ex
   CHECK(e.output == scratch() / "out");
 }
 
+TEST_CASE("a method's list element set by index or by name changes the resolved config and digest",
+          "[experiment]") {
+  const auto f = write("ok.yaml", experiment_text());
+  const Experiment base = load_experiment(f);
+  const Experiment by_index = load_experiment(f, {"methods.FP-AW.planner.basis[2].zeta_per_m2=25"});
+  const Experiment by_name = load_experiment(f, {"methods.FP-AW.planner.basis[obstacle].zeta_per_m2=25"});
+  CHECK(by_index.methods[0].parameters->basis[2].zeta_per_m2 == 25);
+  CHECK(by_index.resolved["methods"][0]["config"]["planner"]["basis"][2]["zeta_per_m2"] == 25.0);
+  CHECK(base.resolved["methods"][0]["config"]["planner"]["basis"][2]["zeta_per_m2"] == 10.0);
+  CHECK(by_index.digest != base.digest);
+  CHECK(by_name.digest == by_index.digest);
+  // The same change written into a copy of the method file gives the same config, so the same digest.
+  std::string method = read_file(kSource / "configs/methods/fp-aw.yaml");
+  const std::string from = "{name: obstacle, zeta_per_m2: 10}";
+  REQUIRE(method.find(from) != std::string::npos);
+  method.replace(method.find(from), from.size(), "{name: obstacle, zeta_per_m2: 25}");
+  const fs::path edited = write("fp-aw-edited.yaml", method);
+  std::string text = experiment_text();
+  const std::string original = (kSource / "configs/methods/fp-aw.yaml").string();
+  text.replace(text.find(original), original.size(), edited.string());
+  const Experiment in_file = load_experiment(write("edited.yaml", text));
+  // Only the method file's name differs (listed by the experiment and beside the method).
+  nlohmann::json a = in_file.resolved, b = by_index.resolved;
+  for (nlohmann::json* j : {&a, &b}) {
+    (*j)["methods"][0].erase("file");
+    (*j)["experiment"]["methods"].erase(0);
+  }
+  CHECK(a == b);
+  // A nested key inside an element, and an element of the experiment's own lists.
+  const Experiment nested = load_experiment(f, {"methods.FP.planner.basis[protection].neighbours.kind=within_radius",
+                                                "environments[1]=" + (kSource / "environments/env3.yaml").string()});
+  CHECK(nested.methods[1].parameters->basis[1].neighbours.kind == NeighbourKind::within_radius);
+  CHECK(nested.environments[1].name == "env3");
+}
+
 TEST_CASE("bad experiment input names file, line and field", "[experiment][bad-input]") {
   CHECK_THAT(error_of(write("u.yaml", experiment_text("colour: red\n"))),
              Catch::Contains("u.yaml:9:1: field 'colour': unknown key"));
@@ -94,6 +130,14 @@ TEST_CASE("bad experiment input names file, line and field", "[experiment][bad-i
              Catch::Contains("nowhere.yaml: file does not exist"));
   CHECK_THAT(error_of(write("s.yaml", experiment_text()), {"steps"}),
              Catch::Contains("expected key.path=value"));
+  CHECK_THAT(error_of(write("i.yaml", experiment_text()), {"methods.FP-AW.planner.basis[7].zeta_per_m2=1"}),
+             Catch::Contains("index 7 is out of range: 'planner.basis' has 5 element(s) (indices 0 to 4)"));
+  CHECK_THAT(error_of(write("b.yaml", experiment_text()), {"methods.FP.planner.basis[obstacle].zeta_per_m2=-1"}),
+             Catch::Contains("--set planner.basis[2].zeta_per_m2: field 'planner.basis[2]"));
+  CHECK_THAT(error_of(write("l.yaml", experiment_text()), {"environments[5]=x.yaml"}),
+             Catch::Contains("'environments' has 2 element(s)"));
+  CHECK_THAT(error_of(write("r.yaml", experiment_text()), {"environments[1]=nowhere.yaml"}),
+             Catch::Contains("--set environments[1]: field 'environments[1]': "));
 }
 
 TEST_CASE("bad method configs are rejected at load", "[experiment][bad-input]") {

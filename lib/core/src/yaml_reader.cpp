@@ -161,22 +161,135 @@ YAML::Node load_yaml_file(const fs::path& file) {
   }
 }
 
-void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
-                         const std::string& value_text) {
-  if (dotted_path.empty()) throw InputError({}, "--set", "empty key path (expected key.path=value)");
-  std::vector<std::string> parts;
-  std::size_t start = 0;
+namespace {
+
+/// One step of an override path: a map key, or a list element by index or by its `name` field.
+struct PathStep {
+  enum class Kind { kKey, kIndex, kName } kind = Kind::kKey;
+  std::string key;        ///< the key, or the name inside [..]
+  std::size_t index = 0;  ///< kIndex only
+};
+
+/// "planner.basis[protection].zeta_per_m2" -> key planner, key basis, name protection, key
+/// zeta_per_m2. A selector holding only digits is an index.
+std::vector<PathStep> parse_override_path(const std::string& path) {
+  auto bad = [&](const std::string& why) -> void { throw InputError({}, path, "bad key path: " + why); };
+  std::vector<PathStep> steps;
+  std::size_t i = 0;
   while (true) {
-    const auto dot = dotted_path.find('.', start);
-    parts.push_back(dotted_path.substr(start, dot - start));
-    if (parts.back().empty()) throw InputError({}, dotted_path, "empty component in key path");
-    if (dot == std::string::npos) break;
-    start = dot + 1;
+    const std::size_t begin = i;
+    while (i < path.size() && path[i] != '.' && path[i] != '[' && path[i] != ']') ++i;
+    if (i == begin) bad(i < path.size() && path[i] == '[' ? "'[' must follow a key name" : "empty component");
+    steps.push_back({PathStep::Kind::kKey, path.substr(begin, i - begin)});
+    while (i < path.size() && path[i] == '[') {
+      const std::size_t close = path.find(']', i + 1);
+      if (close == std::string::npos) bad("'[' without a closing ']'");
+      const std::string inside = path.substr(i + 1, close - i - 1);
+      if (inside.empty()) bad("empty [] (expected [index] or [name])");
+      if (inside.find('[') != std::string::npos) bad("'[' inside [..]");
+      PathStep s{PathStep::Kind::kName, inside};
+      if (inside.find_first_not_of("0123456789") == std::string::npos) {
+        if (inside.size() > 9) bad("index " + inside + " is too large");
+        s.kind = PathStep::Kind::kIndex;
+        s.index = std::stoul(inside);
+      }
+      steps.push_back(s);
+      i = close + 1;
+    }
+    if (i == path.size()) return steps;
+    if (path[i] == ']') bad("']' without an opening '['");
+    if (path[i] != '.') bad("expected '.' or '[' after ']'");
+    ++i;  // the '.'
   }
-  if (const std::size_t at = invalid_utf8_offset(value_text); at != std::string_view::npos)
-    throw InputError({}, dotted_path, "value is not valid UTF-8 (at byte offset " + std::to_string(at) + ")");
+}
+
+std::string describe_kind(const YAML::Node& n) {
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  if (n.IsScalar()) return "a value ('" + n.Scalar() + "')";
+  return "empty";
+}
+
+/// `path` with every [name] replaced by the index it names, checked against `root` without
+/// changing it. Throws InputError for a selector on what is not a list, an index out of range or
+/// a name no element (or more than one) has; the message lists what exists.
+std::vector<PathStep> resolve_override_path(const YAML::Node& root, const std::string& path,
+                                            std::vector<PathStep> steps) {
+  YAML::Node cur = root;  // read only through `c`, a const reference: never inserts
+  std::string at;         // the canonical path walked so far, for messages
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    PathStep& s = steps[k];
+    const YAML::Node& c = cur;
+    if (s.kind == PathStep::Kind::kKey) {
+      if (c.IsDefined() && !c.IsNull() && !c.IsMap())
+        throw InputError({}, path, "'" + at + "' is " + describe_kind(c) + ", not a map" +
+                                       (c.IsSequence() ? ": select an element with [index] or [name]" : ""));
+      at += (at.empty() ? "" : ".") + s.key;
+      YAML::Node next;  // null: the key is absent and will be created
+      if (c.IsMap()) {
+        const YAML::Node found = c[s.key];
+        if (found.IsDefined()) next.reset(found);
+      }
+      cur.reset(next);  // rebind the handle: assigning would write through to the document
+      continue;
+    }
+    const std::string list = at;
+    if (!c.IsDefined() || c.IsNull())
+      throw InputError({}, path, "'" + list + "' is not set, so [" + s.key + "] selects nothing");
+    if (!c.IsSequence())
+      throw InputError({}, path, "'" + list + "' is " + describe_kind(c) + ", not a list, so [" + s.key +
+                                     "] selects nothing");
+    const std::size_t n = c.size();
+    if (s.kind == PathStep::Kind::kIndex) {
+      if (s.index >= n)
+        throw InputError({}, path, "index " + std::to_string(s.index) + " is out of range: '" + list +
+                                       "' has " + std::to_string(n) + " element(s)" +
+                                       (n > 0 ? " (indices 0 to " + std::to_string(n - 1) + ")" : ""));
+    } else {
+      std::vector<std::size_t> matches;
+      std::string names;
+      for (std::size_t e = 0; e < n; ++e) {
+        const YAML::Node& element = c[e];
+        const bool named = element.IsMap() && element["name"].IsDefined() && element["name"].IsScalar();
+        names += (names.empty() ? "" : ", ") +
+                 (named ? element["name"].Scalar() : "[" + std::to_string(e) + "] has no name");
+        if (named && element["name"].Scalar() == s.key) matches.push_back(e);
+      }
+      if (matches.empty())
+        throw InputError({}, path, "no element of '" + list + "' is named '" + s.key + "' (elements: " +
+                                       (names.empty() ? "none" : names) + ")");
+      if (matches.size() > 1)
+        throw InputError({}, path, std::to_string(matches.size()) + " elements of '" + list + "' are named '" +
+                                       s.key + "' (indices " + std::to_string(matches[0]) + " and " +
+                                       std::to_string(matches[1]) + "): select one by index");
+      s.kind = PathStep::Kind::kIndex;
+      s.index = matches.front();
+    }
+    at += "[" + std::to_string(s.index) + "]";
+    cur.reset(c[s.index]);
+  }
+  return steps;
+}
+
+std::string format_override_path(const std::vector<PathStep>& steps) {
+  std::string out;
+  for (const PathStep& s : steps) {
+    if (s.kind == PathStep::Kind::kKey) out += (out.empty() ? "" : ".") + s.key;
+    else out += "[" + std::to_string(s.index) + "]";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string apply_yaml_override(YAML::Node root, const std::string& dotted_path,
+                                const std::string& value_text) {
+  if (dotted_path.empty()) throw InputError({}, "--set", "empty key path (expected key.path=value)");
   if (const std::size_t at = invalid_utf8_offset(dotted_path); at != std::string_view::npos)
     throw InputError({}, "--set", "key path is not valid UTF-8 (at byte offset " + std::to_string(at) + ")");
+  std::vector<PathStep> steps = parse_override_path(dotted_path);
+  if (const std::size_t at = invalid_utf8_offset(value_text); at != std::string_view::npos)
+    throw InputError({}, dotted_path, "value is not valid UTF-8 (at byte offset " + std::to_string(at) + ")");
   YAML::Node value;
   try {
     value = YAML::Load(value_text);
@@ -188,20 +301,24 @@ void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
   } catch (const InputError& e) {
     throw InputError({}, e.field(), e.reason());  // no line: the value is on the command line
   }
+  // Every check happens before the first change, so a refused override leaves `root` as it was.
+  steps = resolve_override_path(root, dotted_path, std::move(steps));
   // yaml-cpp nodes are handles: walk with fresh handles so assignment never rebinds a parent.
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
-    YAML::Node cur = chain.back();
-    if (!cur.IsMap() && !cur.IsNull())
-      throw InputError({}, dotted_path, "'" + parts[i - (i > 0 ? 1 : 0)] + "' is not a map");
-    const YAML::Node& ccur = cur;
-    if (!ccur[parts[i]].IsDefined() || ccur[parts[i]].IsNull())
-      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node next = cur[parts[i]];
-    if (!next.IsMap()) throw InputError({}, dotted_path, "'" + parts[i] + "' is not a map");
-    chain.push_back(next);
+  YAML::Node cur = root;
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+    const PathStep& s = steps[k];
+    if (s.kind == PathStep::Kind::kKey) {
+      const YAML::Node& ccur = cur;
+      if (!ccur[s.key].IsDefined() || ccur[s.key].IsNull()) cur[s.key] = YAML::Node(YAML::NodeType::Map);
+      cur.reset(cur[s.key]);  // rebind the handle only, never assign through it
+    } else {
+      cur.reset(cur[s.index]);
+    }
   }
-  chain.back()[parts.back()] = value;
+  const PathStep& last = steps.back();
+  if (last.kind == PathStep::Kind::kIndex) cur[last.index] = value;
+  else cur[last.key] = value;
+  return format_override_path(steps);
 }
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string prefix,
@@ -229,9 +346,19 @@ std::string YamlReader::path(const std::string& key) const {
   return prefix_.empty() ? key : prefix_ + "." + key;
 }
 
+const std::string* YamlReader::override_of(const std::string& full) const {
+  if (!overridden_) return nullptr;
+  const std::string* best = nullptr;
+  for (const std::string& o : *overridden_) {
+    const bool holds = full.size() == o.size() ||
+                       (full.size() > o.size() && (full[o.size()] == '.' || full[o.size()] == '['));
+    if (holds && full.compare(0, o.size(), o) == 0 && (!best || o.size() > best->size())) best = &o;
+  }
+  return best;
+}
+
 SourceLocation YamlReader::location(const std::string& key) const {
-  const std::string full = path(key);
-  if (overridden_ && overridden_->count(full)) return {"--set " + full, 0, 0};
+  if (const std::string* o = override_of(path(key))) return {"--set " + *o, 0, 0};
   // Never reassign a YAML::Node: operator= writes through to the referenced node.
   const YAML::Node& map = node_;
   YAML::Mark mark = node_.Mark();
@@ -475,7 +602,7 @@ void YamlReader::finish() {
     std::string known;
     for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
     SourceLocation loc = source_location(file_, kv.first.Mark());
-    if (overridden_ && overridden_->count(path(key))) loc = {"--set " + path(key), 0, 0};
+    if (const std::string* o = override_of(path(key))) loc = {"--set " + *o, 0, 0};
     throw InputError(loc, path(key), "unknown key (known keys here: " + known + ")");
   }
 }

@@ -58,8 +58,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
       method_overrides[rest.substr(0, dot)].push_back({rest.substr(dot + 1), value});
       continue;
     }
-    apply_yaml_override(root, key, value);
-    experiment_overridden->insert(key);
+    experiment_overridden->insert(apply_yaml_override(root, key, value));
   }
 
   Experiment e;
@@ -89,7 +88,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     const std::string field = key + "[" + std::to_string(index) + "]";
     SourceLocation at{file.string(), 0, 0};
     const YAML::Node& croot = root;
-    if (experiment_overridden->count(key)) {
+    if (experiment_overridden->count(field)) {
+      at = {"--set " + field, 0, 0};
+    } else if (experiment_overridden->count(key)) {
       at = {"--set " + key, 0, 0};
     } else if (croot[key].IsSequence() && index < croot[key].size()) {
       at = source_location(file.string(), croot[key][index].Mark());
@@ -128,8 +129,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     auto overridden = std::make_shared<std::set<std::string>>();
     if (auto it = method_overrides.find(name); it != method_overrides.end()) {
       for (const auto& [key, value] : it->second) {
-        apply_yaml_override(doc, key, value);
-        overridden->insert(key);
+        overridden->insert(apply_yaml_override(doc, key, value));
       }
       used_override_targets.insert(name);
     }

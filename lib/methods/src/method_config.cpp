@@ -276,10 +276,7 @@ MethodConfig load_method_config(const std::string& file,
                                 const std::vector<std::pair<std::string, std::string>>& overrides) {
   YAML::Node root = load_yaml_file(file);
   auto overridden = std::make_shared<std::set<std::string>>();
-  for (const auto& [k, v] : overrides) {
-    apply_yaml_override(root, k, v);
-    overridden->insert(k);
-  }
+  for (const auto& [k, v] : overrides) overridden->insert(apply_yaml_override(root, k, v));
   return parse_method_config(root, file, overridden);
 }
 

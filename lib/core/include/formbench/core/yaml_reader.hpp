@@ -38,14 +38,21 @@ std::string unreadable_file_reason(const std::filesystem::path& file);
 /// forms, surrogates or code points above U+10FFFF), or npos when all of it is.
 std::size_t invalid_utf8_offset(std::string_view text);
 
-/// Set `dotted.path` in `root` to the YAML value parsed from `value_text`. Intermediate maps
-/// are created. Throws InputError on an empty path or a path through a non-map.
-void apply_yaml_override(YAML::Node root, const std::string& dotted_path,
-                         const std::string& value_text);
+/// Set `dotted.path` in `root` to the YAML value parsed from `value_text`. A component may select
+/// list elements: `key[2]` by index, `key[name]` by the element's `name` field
+/// (`planner.basis[protection].zeta_per_m2`). Missing intermediate maps are created; list elements
+/// never are. Returns the path with every selector as an index (`planner.basis[1].zeta_per_m2`),
+/// the form YamlReader::path() gives, for the `overridden` set. Throws InputError, leaving `root`
+/// unchanged, on a malformed path, a path through a non-map, a selector on a non-list, an index
+/// out of range or a name that no element (or several) has; the message lists what exists.
+std::string apply_yaml_override(YAML::Node root, const std::string& dotted_path,
+                                const std::string& value_text);
 
 class YamlReader {
  public:
   /// `file` names the source in errors; `prefix` is the dotted path of `node` in the document.
+  /// `overridden` holds the paths apply_yaml_override returned: an error at one of them, or
+  /// inside one (a whole map or list element given by --set), points at the override.
   YamlReader(YAML::Node node, std::string file, std::string prefix = "",
              std::shared_ptr<const std::set<std::string>> overridden = nullptr);
 
@@ -98,6 +105,8 @@ class YamlReader {
              std::shared_ptr<const std::set<std::string>> overridden,
              std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at);
   YAML::Node get(const std::string& key);
+  /// The override that set `full_path` or a map or list element holding it, or nullptr.
+  const std::string* override_of(const std::string& full_path) const;
   void record(const std::string& key, nlohmann::json value);
 
   YAML::Node node_;

@@ -32,7 +32,8 @@ struct Experiment {
   std::string digest;        ///< hex digest of `resolved`: what makes two folders compatible
 };
 
-/// Load `file` and apply `overrides` ("trials=20", "methods.FP-AW.planner.adam.iterations=50").
+/// Load `file` and apply `overrides` ("trials=20", "methods.FP-AW.planner.adam.iterations=50",
+/// "methods.FP-AW.planner.basis[protection].zeta_per_m2=25": list elements by [index] or [name]).
 Experiment load_experiment(const std::filesystem::path& file,
                            const std::vector<std::string>& overrides = {});
 
