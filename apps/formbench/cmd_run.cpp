@@ -5,12 +5,14 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/compare.hpp"
+#include "formbench/experiment/folder_lock.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 
@@ -25,6 +27,38 @@ int default_jobs() {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
+/// `run --dry-run`: what a run would do, one "key: value" line each (stable for scripts).
+void print_run_plan(const Experiment& e, const RunExperimentOptions& o, const RunPlan& p) {
+  // A method observing the true cost runs once per true cost (enumerate_runs).
+  std::size_t per_trial = 0;
+  std::string methods;
+  for (const MethodConfig& m : e.methods) {
+    const std::size_t n = m.observes_true_cost ? e.true_costs.size() : 1;
+    per_trial += n;
+    methods += (methods.empty() ? "" : ", ") + m.name + (n > 1 ? " x " + std::to_string(n) + " true costs" : "");
+  }
+  std::cout << "experiment: " << e.name << " (" << e.source_file << ", config digest " << e.digest << ")\n"
+            << "runs: " << p.total << " = " << e.environments.size() << " environment(s) x " << e.trials
+            << " trial(s) x " << per_trial << " (" << methods << ")\n"
+            << "output: " << p.output.string();
+  if (!p.folder_exists) std::cout << " (does not exist yet)";
+  else if (!p.folder_digest) std::cout << " (exists, no manifest)";
+  else if (*p.folder_digest == e.digest) std::cout << " (holds this config)";
+  else
+    std::cout << " (holds another config, digest " << *p.folder_digest << ": a run "
+              << (o.force ? "would replace it (--force)" : "would refuse it without --force") << ")";
+  std::cout << "\ndone: " << p.done << " of " << p.total << " (finished records of this config)\n"
+            << "to do: " << p.total - p.done << "\n";
+  if (o.shard.count > 1) {
+    std::cout << "shard " << o.shard.index << "/" << o.shard.count << ": " << p.shard_runs << " run(s), "
+              << p.shard_done << " done, " << p.shard_runs - p.shard_done << " to do\n"
+              << "shard sizes:";
+    for (std::size_t k = 0; k < p.shard_sizes.size(); ++k) std::cout << " " << k << ":" << p.shard_sizes[k];
+    std::cout << "\n";
+  }
+  if (p.busy) std::cout << "in use: by " << describe(*p.busy) << " (a run would exit 5, or wait with --wait)\n";
+}
+
 }  // namespace
 
 void register_run_commands(CLI::App& app, Action& action) {
@@ -34,7 +68,7 @@ void register_run_commands(CLI::App& app, Action& action) {
   static int jobs = 0;
   static std::vector<std::string> sets;
   static std::string out, shard = "0/1";
-  static bool force = false, quiet = false;
+  static bool force = false, quiet = false, wait = false, dry_run = false;
   run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required();
   run->add_option("--jobs,-j", jobs, "worker threads (default: all cores)");
   run->add_option("--set", sets, "override a value: key.path=value (repeatable)");
@@ -42,6 +76,8 @@ void register_run_commands(CLI::App& app, Action& action) {
   run->add_option("--shard", shard, "run only shard K of N (K/N, 0-based): runs K, K+N, ...");
   run->add_flag("--force", force, "replace results of a different config in the output folder");
   run->add_flag("--quiet,-q", quiet, "no progress line and no tables on stdout");
+  run->add_flag("--wait", wait, "when another formbench writes into the output folder, wait for it (checked every second) instead of exiting 5");
+  run->add_flag("--dry-run", dry_run, "print the runs, those already done in the output folder and the shard split; run and write nothing");
   run->callback([&action] {
     action = [] {
       const Experiment e = load_experiment(config, sets);
@@ -52,6 +88,11 @@ void register_run_commands(CLI::App& app, Action& action) {
       o.progress = !quiet && ::isatty(STDERR_FILENO);
       if (!out.empty()) o.output = out;
       o.stop = &g_stop;
+      o.lock.wait = wait;
+      if (dry_run) {
+        print_run_plan(e, o, plan_run(e, o));
+        return kExitOk;
+      }
       std::signal(SIGINT, on_sigint);
       const RunExperimentResult r = run_experiment(e, make_run_function(e), o);
       std::signal(SIGINT, SIG_DFL);
@@ -61,7 +102,7 @@ void register_run_commands(CLI::App& app, Action& action) {
       if (g_stop.load() && r.batch.not_started > 0) {
         std::cerr << "formbench run: interrupted; " << r.batch.not_started
                   << " run(s) not started. Resume with the same command: finished runs are kept.\n";
-        return 130;
+        return kExitInterrupted;
       }
       if (!r.complete) {
         std::cerr << "formbench run: shard " << o.shard.index << "/" << o.shard.count
@@ -83,11 +124,15 @@ void register_run_commands(CLI::App& app, Action& action) {
   static std::vector<std::string> shards;
   static std::string merge_out;
   merge->add_option("shards", shards, "shard output folders")->required();
+  static bool merge_wait = false;
   merge->add_option("--out", merge_out, "merged output folder")->required();
+  merge->add_flag("--wait", merge_wait, "when another formbench writes into --out, wait for it instead of exiting 5");
   merge->callback([&action] {
     action = [] {
       std::vector<std::filesystem::path> dirs(shards.begin(), shards.end());
-      const Tables t = merge_folders(dirs, merge_out);
+      FolderLockOptions lock{"formbench merge"};
+      lock.wait = merge_wait;
+      const Tables t = merge_folders(dirs, merge_out, lock);
       std::cout << tables_to_markdown(t);
       return kExitOk;
     };
@@ -96,9 +141,19 @@ void register_run_commands(CLI::App& app, Action& action) {
   // ---- tables
   auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables of an output folder");
   static std::string tables_dir;
+  static bool tables_wait = false;
   tables->add_option("folder", tables_dir, "output folder")->required();
+  tables->add_flag("--wait", tables_wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
   tables->callback([&action] {
     action = [] {
+      // The folder's writer may still be adding records: take its lock (a missing folder has no
+      // manifest, which tables_from_folder reports).
+      std::optional<FolderLock> lock;
+      if (std::filesystem::is_directory(tables_dir)) {
+        FolderLockOptions options{"formbench tables"};
+        options.wait = tables_wait;
+        lock.emplace(tables_dir, options);
+      }
       const Tables t = tables_from_folder(tables_dir);
       write_tables(tables_dir, t);
       std::cout << tables_to_markdown(t);

@@ -5,11 +5,14 @@
 
 namespace formbench::cli {
 
-/// Exit codes: 0 ok, 1 a check failed (compare drift, failed runs), 2 bad input, 3 internal error.
+/// Exit codes (docs/results.md): whose fault it is, so a script knows what to do next.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitCheckFailed = 1;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitInternal = 3;
+inline constexpr int kExitCheckFailed = 1;   ///< compare drift, failed runs
+inline constexpr int kExitBadInput = 2;      ///< InputError: fix the input
+inline constexpr int kExitInternal = 3;      ///< a bug in formbench
+inline constexpr int kExitOutputError = 4;   ///< OutputError: make room or fix the path, rerun
+inline constexpr int kExitFolderBusy = 5;    ///< FolderBusyError: another formbench writes there
+inline constexpr int kExitInterrupted = 130; ///< SIGINT: rerun the same command to resume
 
 /// Set by a subcommand's callback; main returns it.
 using Action = std::function<int()>;

@@ -3,6 +3,8 @@
 
 #include "commands.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/output_error.hpp"
+#include "formbench/experiment/folder_lock.hpp"
 
 #ifndef FORMBENCH_VERSION
 #define FORMBENCH_VERSION "0.0.0"
@@ -37,6 +39,12 @@ int main(int argc, char** argv) {
   } catch (const formbench::InputError& e) {
     std::cerr << "formbench: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const formbench::OutputError& e) {
+    std::cerr << "formbench: error: cannot write output: " << e.what() << "\n";
+    return kExitOutputError;
+  } catch (const formbench::FolderBusyError& e) {
+    std::cerr << "formbench: error: " << e.what() << "\n";
+    return kExitFolderBusy;
   } catch (const std::exception& e) {
     std::cerr << "formbench: internal error: " << e.what() << "\n";
     return kExitInternal;

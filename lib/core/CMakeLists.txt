@@ -1,5 +1,6 @@
 add_library(formbench_core
   src/input_error.cpp
+  src/output_error.cpp
   src/yaml_reader.cpp
   src/random.cpp
   src/atomic_file.cpp)

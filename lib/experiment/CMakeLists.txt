@@ -5,6 +5,7 @@ add_library(formbench_experiment
   src/batch_runner.cpp
   src/experiment_config.cpp
   src/output_folder.cpp
+  src/folder_lock.cpp
   src/trial_runner.cpp)
 add_library(formbench::experiment ALIAS formbench_experiment)
 target_include_directories(formbench_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

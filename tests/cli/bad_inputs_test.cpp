@@ -114,7 +114,7 @@ void run_manifest(const fs::path& manifest) {
   }
   INFO("cases run: " << n);
   CHECK(n == static_cast<int>(cases.size()));
-  // Nothing in the corpus was created, changed or removed (e.g. not_a_folder.txt stays a file).
+  // Nothing in the corpus was created, changed or removed.
   CHECK(snapshot(kCorpus) == before);
 }
 

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "formbench/core/output_error.hpp"
+
 namespace formbench {
 namespace fs = std::filesystem;
 
@@ -18,8 +20,7 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid()) + "." +
                        std::to_string(counter.fetch_add(1));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw std::runtime_error(path.string() + ": cannot create file: " + std::strerror(errno));
+  if (fd < 0) throw OutputError(path, "cannot create file", errno);
   const char* p = content.data();
   std::size_t left = content.size();
   while (left > 0) {
@@ -29,20 +30,22 @@ void write_file_atomically(const fs::path& path, const std::string& content) {
       const int err = errno;
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw std::runtime_error(path.string() + ": write failed: " + std::strerror(err));
+      throw OutputError(path, "write failed", err);
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const int err = errno;
+  // Close even when fsync fails (no descriptor leaks in a long batch); the first error wins.
+  int err = ::fsync(fd) != 0 ? errno : 0;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) {
     ::unlink(tmp.c_str());
-    throw std::runtime_error(path.string() + ": flush failed: " + std::strerror(err));
+    throw OutputError(path, "flush failed", err);
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(path.string() + ": rename failed: " + std::strerror(err));
+    throw OutputError(path, "rename failed", err);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -45,7 +46,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards summary counters and the progress line
   int done = 0;
-  std::string write_error;
+  std::exception_ptr write_error;  // an OutputError keeps its type: the CLI maps it to exit 4
   std::atomic<bool> local_stop{false};
   auto report = [&] {
     if (!options.progress) return;
@@ -77,10 +78,10 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
         write_file_atomically(output_dir / "timing" / (spec.id + ".json"),
                               nlohmann::json({{"id", spec.id}, {"wall_s", wall}}).dump() + "\n");
         write_file_atomically(output_dir / "runs" / (spec.id + ".json"), record.dump(1) + "\n");
-      } catch (const std::exception& e) {
+      } catch (const std::exception&) {
         // An output that cannot be written stops the batch: later runs would be lost too.
         std::lock_guard<std::mutex> lock(mutex);
-        if (write_error.empty()) write_error = e.what();
+        if (!write_error) write_error = std::current_exception();
         local_stop = true;
         return;
       }
@@ -97,7 +98,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
   worker();
   for (auto& t : pool) t.join();
   if (options.progress && !todo.empty()) std::fprintf(stderr, "\n");
-  if (!write_error.empty()) throw std::runtime_error("cannot write run output: " + write_error);
+  if (write_error) std::rethrow_exception(write_error);
   summary.not_started = static_cast<int>(todo.size()) - summary.ran;
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;

@@ -9,6 +9,7 @@
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/output_error.hpp"
 
 #ifndef FORMBENCH_VERSION
 #define FORMBENCH_VERSION "0.0.0"
@@ -97,13 +98,26 @@ std::vector<std::string> names_of(const nlohmann::json& list) {
   return list.get<std::vector<std::string>>();
 }
 
-void ensure_writable_folder(const fs::path& dir) {
+/// Create `dir` and `subfolders` in it; an output that cannot be written is an OutputError
+/// (exit 4: the environment's fault, not the input's).
+void ensure_writable_folder(const fs::path& dir, std::initializer_list<const char*> subfolders = {}) {
   std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw OutputError(dir, "exists and is not a folder");
   fs::create_directories(dir, ec);
-  if (ec) throw InputError({dir.string()}, "output", "cannot create the output folder: " + ec.message());
-  if (!fs::is_directory(dir)) throw InputError({dir.string()}, "output", "exists and is not a folder");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError({dir.string()}, "output", "the output folder is not writable");
+  if (ec) throw OutputError(dir, "cannot create the output folder", ec.value());
+  if (!fs::is_directory(dir)) throw OutputError(dir, "exists and is not a folder");
+  if (::access(dir.c_str(), W_OK) != 0) throw OutputError(dir, "the output folder is not writable", errno);
+  for (const char* sub : subfolders) {
+    const fs::path p = dir / sub;
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw OutputError(p, "exists and is not a folder");
+    fs::create_directories(p, ec);
+    if (ec) throw OutputError(p, "cannot create folder", ec.value());
+  }
+}
+
+/// Whether run `index` of the experiment's run list belongs to `shard`.
+bool in_shard(std::size_t index, const ShardSelection& shard) {
+  return static_cast<int>(index % static_cast<std::size_t>(shard.count)) == shard.index;
 }
 
 }  // namespace
@@ -193,7 +207,11 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
   const fs::path& out = result.output;
   const std::vector<RunSpec> all_runs = enumerate_runs(e);
 
-  // Refuse to mix configs in one folder (checked before anything is written).
+  // One writer per folder: the lock comes before the config check so that a second run (even with
+  // --force) never replaces the files of a first one still writing.
+  ensure_writable_folder(out);
+  FolderLock lock(out, o.lock);
+  // Refuse to mix configs in one folder (checked before anything else is written).
   if (auto old = read_json(out / "manifest.json")) {
     const bool readable = old->is_object() && old->contains("config_digest") && (*old)["config_digest"].is_string();
     const std::string old_digest = readable ? (*old)["config_digest"].get<std::string>() : "unreadable";
@@ -202,15 +220,18 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
         throw InputError({out.string()}, "output",
                          "holds results of a different config (digest " + old_digest + ", now " +
                              e.digest + "); use --force to replace them, or --out for another folder");
-      for (const char* sub : {"runs", "timing"}) fs::remove_all(out / sub);
-      for (const char* f : {"manifest.json", "tables.csv", "tables.json", "tables.md"}) fs::remove(out / f);
+      std::error_code ec;
+      for (const char* sub : {"runs", "timing"})
+        if (fs::remove_all(out / sub, ec); ec) throw OutputError(out / sub, "cannot remove (--force)", ec.value());
+      for (const char* f : {"manifest.json", "tables.csv", "tables.json", "tables.md"})
+        if (fs::remove(out / f, ec); ec) throw OutputError(out / f, "cannot remove (--force)", ec.value());
     }
   }
-  ensure_writable_folder(out);
+  ensure_writable_folder(out, {"runs", "timing"});
 
   std::vector<RunSpec> mine;
   for (std::size_t i = 0; i < all_runs.size(); ++i)
-    if (static_cast<int>(i % o.shard.count) == o.shard.index) mine.push_back(all_runs[i]);
+    if (in_shard(i, o.shard)) mine.push_back(all_runs[i]);
   const nlohmann::json manifest = make_manifest(e, all_runs, o.shard);
   write_file_atomically(out / "manifest.json", manifest.dump(1) + "\n");
 
@@ -259,7 +280,8 @@ Tables tables_from_folder(const fs::path& folder) {
   return tables_for(manifest, outcomes);
 }
 
-Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output) {
+Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output,
+                     const FolderLockOptions& lock_options) {
   if (shards.empty()) throw InputError({}, "merge", "no shard folders given");
   std::vector<nlohmann::json> manifests;
   for (const auto& s : shards) manifests.push_back(read_manifest(s));
@@ -285,9 +307,8 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
     }
     if (!found) throw InputError({}, "merge", "run " + id + " is in none of the shard folders");
   }
-  ensure_writable_folder(output);
-  fs::create_directories(output / "runs");
-  fs::create_directories(output / "timing");
+  ensure_writable_folder(output, {"runs", "timing"});
+  FolderLock lock(output, lock_options);
   for (const auto& [s, id] : sources) {
     write_file_atomically(output / "runs" / (id + ".json"), read_file(s / "runs" / (id + ".json")));
     if (fs::exists(s / "timing" / (id + ".json")))
@@ -301,6 +322,37 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
   Tables t = tables_from_folder(output);
   write_tables(output, t);
   return t;
+}
+
+}  // namespace formbench
+
+namespace formbench {
+
+RunPlan plan_run(const Experiment& e, const RunExperimentOptions& o) {
+  RunPlan plan;
+  plan.output = o.output ? *o.output : e.output;
+  const std::vector<RunSpec> all_runs = enumerate_runs(e);
+  plan.total = static_cast<int>(all_runs.size());
+  plan.shard_sizes.assign(static_cast<std::size_t>(o.shard.count), 0);
+  std::error_code ec;
+  plan.folder_exists = fs::is_directory(plan.output, ec);
+  if (plan.folder_exists) {
+    if (auto m = read_json(plan.output / "manifest.json"))
+      plan.folder_digest = m->is_object() && m->contains("config_digest") && (*m)["config_digest"].is_string()
+                               ? (*m)["config_digest"].get<std::string>()
+                               : "unreadable";
+    plan.busy = live_lock_holder(plan.output);
+  }
+  for (std::size_t i = 0; i < all_runs.size(); ++i) {
+    const bool done = plan.folder_exists && finished_record(plan.output, all_runs[i].id, e.digest, e.true_costs);
+    plan.done += done ? 1 : 0;
+    ++plan.shard_sizes[i % plan.shard_sizes.size()];
+    if (in_shard(i, o.shard)) {
+      ++plan.shard_runs;
+      plan.shard_done += done ? 1 : 0;
+    }
+  }
+  return plan;
 }
 
 }  // namespace formbench

@@ -6,7 +6,7 @@
 namespace formbench {
 
 /// Write `content` to `path` atomically (temp file in the same folder + fsync + rename).
-/// Throws std::runtime_error naming the path on failure.
+/// Throws OutputError (formbench/core/output_error.hpp) naming the path and the OS error.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 /// Read a whole file; throws std::runtime_error naming the path on failure.

@@ -12,6 +12,7 @@
 
 #include "formbench/experiment/batch_runner.hpp"
 #include "formbench/experiment/experiment_config.hpp"
+#include "formbench/experiment/folder_lock.hpp"
 #include "formbench/experiment/tables.hpp"
 
 namespace formbench {
@@ -30,6 +31,7 @@ struct RunExperimentOptions {
   bool progress = false;
   std::optional<std::filesystem::path> output;  ///< overrides the config's output folder
   const std::atomic<bool>* stop = nullptr;
+  FolderLockOptions lock{"formbench run"};      ///< one writer per folder (folder_lock.hpp)
 };
 
 struct RunExperimentResult {
@@ -40,8 +42,24 @@ struct RunExperimentResult {
   int failed_runs = 0;            ///< failed records among all runs in the folder
 };
 
+/// Run the experiment's runs (of options.shard) that have no finished record in the output folder,
+/// holding the folder's lock. Throws InputError (another config without force), OutputError (the
+/// folder or a file cannot be written) or FolderBusyError (another formbench writes there).
 RunExperimentResult run_experiment(const Experiment& experiment, const RunFunction& run,
                                    const RunExperimentOptions& options);
+
+/// What `run` would do, without running or writing anything (`formbench run --dry-run`).
+struct RunPlan {
+  std::filesystem::path output;
+  bool folder_exists = false;
+  std::optional<std::string> folder_digest;  ///< digest of the folder's manifest, when it has one
+  int total = 0;                   ///< runs of the experiment
+  int done = 0;                    ///< of them, with a finished record of this config in the folder
+  std::vector<int> shard_sizes;    ///< runs of each shard of options.shard.count
+  int shard_runs = 0, shard_done = 0;  ///< the same for shard options.shard.index
+  std::optional<LockHolder> busy;  ///< a live formbench holding the folder's lock
+};
+RunPlan plan_run(const Experiment& experiment, const RunExperimentOptions& options);
 
 /// The manifest written at the start of a run (tool, host, time, resolved config, run list).
 nlohmann::json make_manifest(const Experiment& experiment, const std::vector<RunSpec>& runs,
@@ -55,7 +73,8 @@ void write_tables(const std::filesystem::path& folder, const Tables& tables);
 /// Join shard folders of one config into `output` (copies the run records, writes the manifest
 /// and the tables). Throws InputError when the configs differ or a run is missing.
 Tables merge_folders(const std::vector<std::filesystem::path>& shards,
-                     const std::filesystem::path& output);
+                     const std::filesystem::path& output,
+                     const FolderLockOptions& lock = FolderLockOptions{"formbench merge"});
 
 /// Tool identity recorded in manifests.
 std::string formbench_version();

@@ -1,0 +1,220 @@
+#include "formbench/experiment/folder_lock.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "formbench/core/output_error.hpp"
+
+namespace formbench {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string this_host() {
+  char buf[256] = {0};
+  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
+  return buf;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+/// Field 22 of /proc/<pid>/stat (start time in clock ticks since boot), 0 when unknown.
+long long process_start_ticks(long pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = stat.rfind(')');  // the command name may hold spaces and parentheses
+  if (close == std::string::npos) return 0;
+  std::istringstream fields(stat.substr(close + 1));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i)
+    if (i == 22) return std::atoll(field.c_str());
+  return 0;
+}
+
+/// A holder on this host is alive while its pid exists and, when both are known, started when
+/// the lock says (else the pid was reused after the holder died).
+bool alive_here(const LockHolder& h) {
+  if (h.pid <= 0) return false;
+  if (::kill(static_cast<pid_t>(h.pid), 0) != 0 && errno == ESRCH) return false;
+  if (h.process_start != 0) {
+    const long long now = process_start_ticks(h.pid);
+    if (now != 0 && now != h.process_start) return false;
+  }
+  return true;
+}
+
+enum class LockState { kFree, kStale, kHeld, kUnreadable };
+
+struct LockReading {
+  LockState state = LockState::kFree;
+  std::optional<LockHolder> holder;
+  std::string content;
+};
+
+LockReading read_lock(const fs::path& file) {
+  LockReading r;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return r;  // absent (or released just now)
+  r.content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    const nlohmann::json j = nlohmann::json::parse(r.content);
+    LockHolder h;
+    h.pid = j.at("pid").get<long>();
+    h.host = j.at("host").get<std::string>();
+    h.start_time = j.value("start_time", std::string());
+    h.command = j.value("command", std::string());
+    h.process_start = j.value("process_start", 0LL);
+    r.holder = h;
+    r.state = (h.host == this_host() && !alive_here(h)) ? LockState::kStale : LockState::kHeld;
+  } catch (const std::exception&) {
+    r.state = LockState::kUnreadable;
+  }
+  return r;
+}
+
+std::string busy_message(const fs::path& folder, const fs::path& file, const LockHolder& h) {
+  return folder.string() + ": the folder is in use by another formbench, " + describe(h) +
+         " (lock file " + file.string() + "): wait for it to finish, pass --wait to queue behind it, or "
+         "write elsewhere with --out; if that process is gone (another host), delete the lock file";
+}
+
+/// Remove `file` if it still holds `stale`, serialised by an flock on the folder so two
+/// processes taking over the same stale lock cannot remove each other's new lock. True if removed.
+bool remove_stale(const fs::path& folder, const fs::path& file, const std::string& stale) {
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  // Without the flock (a file system that has none) the window is a few microseconds wide.
+  const bool locked = dir >= 0 && ::flock(dir, LOCK_EX) == 0;
+  bool removed = false;
+  const LockReading now = read_lock(file);
+  if (now.state == LockState::kStale && now.content == stale) removed = ::unlink(file.c_str()) == 0;
+  if (locked) ::flock(dir, LOCK_UN);
+  if (dir >= 0) ::close(dir);
+  return removed;
+}
+
+/// Write `content` to a new file `path` (`flag`: O_TRUNC or O_EXCL); the errno of a failure, or 0.
+int write_whole(const fs::path& path, const std::string& content, int flag) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | flag, 0644);
+  if (fd < 0) return errno;
+  const ssize_t n = ::write(fd, content.data(), content.size());
+  int err = n < 0 ? errno : (static_cast<std::size_t>(n) != content.size() ? ENOSPC : 0);
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0 && flag == O_EXCL) ::unlink(path.c_str());
+  return err;
+}
+
+/// Create `file` holding `content` unless it exists: written whole under a private name, then
+/// linked into place (link fails when the name exists), so the lock is never seen half written.
+/// False when the file exists; throws OutputError when it cannot be written.
+bool try_create_lock(const fs::path& file, const std::string& content) {
+  static std::atomic<unsigned> counter{0};
+  const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  int err = write_whole(tmp, content, O_TRUNC);
+  bool linked = err == 0 && ::link(tmp.c_str(), file.c_str()) == 0;
+  if (err == 0 && !linked && errno != EEXIST) err = errno;
+  ::unlink(tmp.c_str());
+  if (err == EPERM || err == ENOTSUP || err == ENOSYS) {
+    // A file system without hard links: exclusive create, then write (a reader may see it empty
+    // for a moment: read_lock then reports it unreadable and the caller says so).
+    err = write_whole(file, content, O_EXCL);
+    linked = err == 0;
+    if (err == EEXIST) err = 0;
+  }
+  if (err != 0) throw OutputError(file, "cannot create the lock file", err);
+  return linked;
+}
+
+}  // namespace
+
+std::string describe(const LockHolder& h) {
+  if (h.pid <= 0) return "an unknown holder (the lock file cannot be read)";
+  std::string s = "pid " + std::to_string(h.pid) + " on host " + h.host;
+  if (!h.command.empty() || !h.start_time.empty()) {
+    s += " (" + h.command;
+    if (!h.start_time.empty()) s += (h.command.empty() ? "since " : ", since ") + h.start_time;
+    s += ")";
+  }
+  return s;
+}
+
+FolderBusyError::FolderBusyError(fs::path lock_file, std::optional<LockHolder> holder,
+                                 const std::string& message)
+    : std::runtime_error(message), lock_file_(std::move(lock_file)), holder_(std::move(holder)) {}
+
+FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
+    : file_(folder / kFileName) {
+  const long pid = static_cast<long>(::getpid());
+  content_ = nlohmann::json({{"pid", pid},
+                             {"host", this_host()},
+                             {"start_time", utc_now()},
+                             {"command", options.command},
+                             {"process_start", process_start_ticks(pid)}})
+                 .dump() + "\n";
+  bool told_waiting = false;
+  int stale_attempts = 0;
+  while (true) {
+    if (try_create_lock(file_, content_)) return;
+    const LockReading r = read_lock(file_);
+    if (r.state == LockState::kFree) continue;  // released between our attempt and the read
+    if (r.state == LockState::kStale) {
+      if (remove_stale(folder, file_, r.content)) {
+        std::cerr << "formbench: note: took over the stale lock " << file_.string() << " of "
+                  << describe(*r.holder) << ": that process is no longer running\n";
+      } else if (++stale_attempts > 100) {
+        throw OutputError(file_, "cannot remove the stale lock file", errno);
+      }
+      continue;
+    }
+    if (r.state == LockState::kUnreadable)
+      throw FolderBusyError(file_, std::nullopt,
+                            file_.string() + ": the lock file cannot be read; if no formbench writes into " +
+                                folder.string() + ", delete it");
+    if (!options.wait) throw FolderBusyError(file_, r.holder, busy_message(folder, file_, *r.holder));
+    if (!told_waiting) {
+      std::cerr << "formbench: waiting for " << describe(*r.holder) << " to release " << file_.string()
+                << " (--wait)\n";
+      told_waiting = true;
+    }
+    std::this_thread::sleep_for(options.poll);
+  }
+}
+
+FolderLock::FolderLock(FolderLock&& other) noexcept
+    : file_(std::move(other.file_)), content_(std::move(other.content_)) {
+  other.content_.clear();
+}
+
+FolderLock::~FolderLock() {
+  if (content_.empty()) return;
+  // Only our own lock: never remove one another process took over (wrongly) in the meantime.
+  std::ifstream in(file_, std::ios::binary);
+  const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (now == content_) ::unlink(file_.c_str());
+}
+
+std::optional<LockHolder> live_lock_holder(const fs::path& folder) {
+  const LockReading r = read_lock(folder / FolderLock::kFileName);
+  if (r.state == LockState::kHeld) return r.holder;
+  if (r.state == LockState::kUnreadable) return LockHolder{};
+  return std::nullopt;
+}
+
+}  // namespace formbench
