@@ -6,7 +6,9 @@
 #   scripts/sweep.sh [-c CONFIG] [-k KEY] [-o ROOT] [-j JOBS] [VALUE...] [-- formbench run args...]
 #
 #   -c CONFIG  experiment YAML                      (default configs/smoke.yaml)
-#   -k KEY     config key path given to --set       (default methods.FP-AW.planner.adam.iterations)
+#   -k KEY     config key path given to --set       (default methods.FP-AW.planner.adam.iterations);
+#              list elements by index or name: 'methods.FP-AW.planner.basis[obstacle].zeta_per_m2'
+#              (quote it: [...] is a shell pattern)
 #   -o ROOT    parent of the per-value folders ROOT/KEY=VALUE (default results/sweep)
 #   -j JOBS    worker threads of each run           (default: formbench's, all cores)
 #   VALUE...   values of KEY                        (default 25 50 100 200)
@@ -14,6 +16,7 @@
 # Examples
 #   scripts/sweep.sh 10 50 100 -- --set steps=100
 #   scripts/sweep.sh -k trials 2 4 8
+#   scripts/sweep.sh -k 'methods.FP-AW.planner.basis[obstacle].zeta_per_m2' 5 10 25
 # Environment: FORMBENCH_BIN, the formbench binary (default: `formbench` on PATH, else
 # build/apps/formbench/formbench). A rerun reuses finished runs of the same config.
 set -euo pipefail

@@ -41,7 +41,8 @@ void print_run_plan(const Experiment& e, const RunExperimentOptions& o, const Ru
             << "runs: " << p.total << " = " << e.environments.size() << " environment(s) x " << e.trials
             << " trial(s) x " << per_trial << " (" << methods << ")\n"
             << "output: " << p.output.string();
-  if (!p.folder_exists) std::cout << " (does not exist yet)";
+  if (p.not_a_folder) std::cout << " (exists and is not a folder: a run would exit 4)";
+  else if (!p.folder_exists) std::cout << " (does not exist yet)";
   else if (!p.folder_digest) std::cout << " (exists, no manifest)";
   else if (*p.folder_digest == e.digest) std::cout << " (holds this config)";
   else

@@ -83,6 +83,11 @@ TEST_CASE("run --dry-run counts runs and finished records and splits shards with
   CHECK(has_line(other, "done: 0 of 12 (finished records of this config)"));
   CHECK(snapshot(out) == before);
 
+  // An output path that is a file: the dry run says what a run would do (exit 4).
+  std::ofstream(root / "file.txt") << "x\n";
+  CHECK(has_line(dry(root / "file.txt"),
+                 "output: " + (root / "file.txt").string() + " (exists and is not a folder: a run would exit 4)"));
+
   // Bad input is still refused first.
   const CliResult bad = run_cli(smoke(out, {"--dry-run", "--set", "trials=0"}));
   CHECK(bad.exit_code == 2);

@@ -76,7 +76,7 @@ TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder; 
                           holder + " (formbench run, since " + lock.at("start_time").get<std::string>() +
                           ") (lock file " + (out / "formbench.lock").string() +
                           "): wait for it to finish, pass --wait to queue behind it, or write elsewhere with "
-                          "--out; if that process is gone (another host), delete the lock file\n");
+                          "--out\n");
   INFO(describe(tables));
   CHECK(tables.exit_code == 5);
   CHECK(tables.err.find("in use by another formbench, " + holder) != std::string::npos);
@@ -147,7 +147,7 @@ TEST_CASE("the lock of a run killed with SIGKILL is taken over by the next run, 
   CHECK_FALSE(fs::exists(out / "formbench.lock"));
 }
 
-TEST_CASE("hand-made locks: a reused pid is stale, another host's lock and an unreadable one are not",
+TEST_CASE("hand-made locks: a reused pid and an unrefreshed lock of another host are stale, a fresh one and an unreadable one are not",
           "[cli][lock]") {
   const fs::path root = scratch_dir("lock-forged");
   const fs::path out = root / "out";
@@ -170,13 +170,23 @@ TEST_CASE("hand-made locks: a reused pid is stale, another host's lock and an un
   INFO(describe(r));
   CHECK(r.exit_code == 5);
 
-  // Another host: its pid cannot be checked from here, so the lock holds whatever the pid.
+  // Another host: its pid cannot be checked from here; the lock holds while it is refreshed ...
   forge({{"pid", 999999}, {"host", "elsewhere"}, {"start_time", "2020-01-01T00:00:00Z"}, {"command", "formbench run"}});
   r = run_cli(quick);
   INFO(describe(r));
   CHECK(r.exit_code == 5);
   CHECK(r.err.find("pid 999999 on host elsewhere (formbench run, since 2020-01-01T00:00:00Z)") != std::string::npos);
-  CHECK(r.err.find("if that process is gone (another host), delete the lock file") != std::string::npos);
+  CHECK(r.err.find("a lock from another host is taken over once it has not been refreshed for 120 s") !=
+        std::string::npos);
+  // ... and is stale once its holder has not refreshed it for two minutes (the node died).
+  fs::last_write_time(out / "formbench.lock", fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  r = run_cli(quick);
+  INFO(describe(r));
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("took over the stale lock " + (out / "formbench.lock").string() +
+                   " of pid 999999 on host elsewhere (formbench run, since 2020-01-01T00:00:00Z): it was last "
+                   "refreshed ") != std::string::npos);
+  CHECK(r.err.find(" s ago (its holder refreshes it every 10 s)\n") != std::string::npos);
 
   std::ofstream(out / "formbench.lock", std::ios::trunc) << "{\"pid\": 12";
   r = run_cli(quick);
@@ -189,4 +199,5 @@ TEST_CASE("hand-made locks: a reused pid is stale, another host's lock and an un
   r = run_cli(quick);
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("0 run(s) done, 12 already finished") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "formbench.lock"));
 }

@@ -105,3 +105,10 @@ TEST_CASE("a real run's output matches docs/results.md", "[experiment][schema]")
              {"true_costs", "environments", "methods"});
   CHECK(read_file(dir / "tables.csv").rfind("true_cost,environment,method,mean,std,relative,trials,failed\n", 0) == 0);
 }
+
+TEST_CASE("a folder lock matches docs/results.md", "[experiment][schema]") {
+  const auto dir = fs::temp_directory_path() / ("formbench-schema-lock-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const FolderLock lock(dir, {"formbench run"});
+  check_file("One writer per folder: `formbench.lock`", nlohmann::json::parse(read_file(lock.file())));
+}

@@ -3,13 +3,16 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <condition_variable>
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -36,10 +39,17 @@ std::string utc_now() {
   return buf;
 }
 
+std::string read_text(const fs::path& file, bool* exists = nullptr) {
+  std::ifstream in(file, std::ios::binary);
+  if (exists) *exists = static_cast<bool>(in);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+double seconds(const timespec& t) { return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec); }
+
 /// Field 22 of /proc/<pid>/stat (start time in clock ticks since boot), 0 when unknown.
 long long process_start_ticks(long pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
   const auto close = stat.rfind(')');  // the command name may hold spaces and parentheses
   if (close == std::string::npos) return 0;
   std::istringstream fields(stat.substr(close + 1));
@@ -67,13 +77,27 @@ struct LockReading {
   LockState state = LockState::kFree;
   std::optional<LockHolder> holder;
   std::string content;
+  timespec mtime{};   ///< last refresh by the holder
+  double idle_s = 0;  ///< seconds since then
 };
 
-LockReading read_lock(const fs::path& file) {
+/// The lock in `file`. `fs_now` is the file system's clock (the mtime of a file just written next
+/// to it, so that another host's clock skew does not count), or nullopt for this host's clock.
+/// A lock from this host is stale when its holder is gone; one from another host when it has not
+/// been refreshed for `stale_after`.
+LockReading read_lock(const fs::path& file, std::optional<timespec> fs_now, std::chrono::seconds stale_after) {
   LockReading r;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return r;  // absent (or released just now)
-  r.content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  bool exists = false;
+  r.content = read_text(file, &exists);
+  if (!exists) return r;  // absent (or released just now)
+  struct stat st {};
+  if (::stat(file.c_str(), &st) == 0) {
+    r.mtime = st.st_mtim;
+    timespec now{};
+    if (fs_now) now = *fs_now;
+    else ::clock_gettime(CLOCK_REALTIME, &now);
+    r.idle_s = seconds(now) - seconds(r.mtime);
+  }
   try {
     const nlohmann::json j = nlohmann::json::parse(r.content);
     LockHolder h;
@@ -83,28 +107,44 @@ LockReading read_lock(const fs::path& file) {
     h.command = j.value("command", std::string());
     h.process_start = j.value("process_start", 0LL);
     r.holder = h;
-    r.state = (h.host == this_host() && !alive_here(h)) ? LockState::kStale : LockState::kHeld;
+    const bool stale = h.host == this_host() ? !alive_here(h) : r.idle_s > static_cast<double>(stale_after.count());
+    r.state = stale ? LockState::kStale : LockState::kHeld;
   } catch (const std::exception&) {
     r.state = LockState::kUnreadable;
   }
   return r;
 }
 
-std::string busy_message(const fs::path& folder, const fs::path& file, const LockHolder& h) {
-  return folder.string() + ": the folder is in use by another formbench, " + describe(h) +
-         " (lock file " + file.string() + "): wait for it to finish, pass --wait to queue behind it, or "
-         "write elsewhere with --out; if that process is gone (another host), delete the lock file";
+std::string busy_message(const fs::path& folder, const fs::path& file, const LockHolder& h,
+                         const FolderLockOptions& o) {
+  std::string m = folder.string() + ": the folder is in use by another formbench, " + describe(h) +
+                  " (lock file " + file.string() + "): wait for it to finish, pass --wait to queue behind it, "
+                  "or write elsewhere with --out";
+  if (h.host != this_host())
+    m += "; a lock from another host is taken over once it has not been refreshed for " +
+         std::to_string(o.stale_after.count()) + " s";
+  return m;
 }
 
-/// Remove `file` if it still holds `stale`, serialised by an flock on the folder so two
-/// processes taking over the same stale lock cannot remove each other's new lock. True if removed.
-bool remove_stale(const fs::path& folder, const fs::path& file, const std::string& stale) {
+std::string why_stale(const LockReading& r, const FolderLockOptions& o) {
+  if (r.holder->host == this_host()) return "that process is no longer running";
+  return "it was last refreshed " + std::to_string(static_cast<long long>(r.idle_s)) +
+         " s ago (its holder refreshes it every " + std::to_string(o.heartbeat.count() / 1000) + " s)";
+}
+
+/// Remove `file` if it is still the lock judged stale (same content, not refreshed since),
+/// serialised by an flock on the folder so that two processes taking over the same stale lock
+/// cannot remove each other's new one. True if removed.
+bool remove_stale(const fs::path& folder, const fs::path& file, const LockReading& stale) {
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   // Without the flock (a file system that has none) the window is a few microseconds wide.
   const bool locked = dir >= 0 && ::flock(dir, LOCK_EX) == 0;
-  bool removed = false;
-  const LockReading now = read_lock(file);
-  if (now.state == LockState::kStale && now.content == stale) removed = ::unlink(file.c_str()) == 0;
+  bool exists = false;
+  const std::string now = read_text(file, &exists);
+  struct stat st {};
+  const bool same = exists && now == stale.content && ::stat(file.c_str(), &st) == 0 &&
+                    st.st_mtim.tv_sec == stale.mtime.tv_sec && st.st_mtim.tv_nsec == stale.mtime.tv_nsec;
+  const bool removed = same && ::unlink(file.c_str()) == 0;
   if (locked) ::flock(dir, LOCK_UN);
   if (dir >= 0) ::close(dir);
   return removed;
@@ -123,11 +163,15 @@ int write_whole(const fs::path& path, const std::string& content, int flag) {
 
 /// Create `file` holding `content` unless it exists: written whole under a private name, then
 /// linked into place (link fails when the name exists), so the lock is never seen half written.
-/// False when the file exists; throws OutputError when it cannot be written.
-bool try_create_lock(const fs::path& file, const std::string& content) {
+/// False when the file exists; `fs_now` gets the file system's time of the attempt. Throws
+/// OutputError when the lock cannot be written.
+bool try_create_lock(const fs::path& file, const std::string& content, timespec& fs_now) {
   static std::atomic<unsigned> counter{0};
   const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   int err = write_whole(tmp, content, O_TRUNC);
+  struct stat st {};
+  if (err == 0 && ::stat(tmp.c_str(), &st) == 0) fs_now = st.st_mtim;
+  else ::clock_gettime(CLOCK_REALTIME, &fs_now);
   bool linked = err == 0 && ::link(tmp.c_str(), file.c_str()) == 0;
   if (err == 0 && !linked && errno != EEXIST) err = errno;
   ::unlink(tmp.c_str());
@@ -143,6 +187,32 @@ bool try_create_lock(const fs::path& file, const std::string& content) {
 }
 
 }  // namespace
+
+/// Refreshes the lock's mtime every `interval` until stopped: how another host tells a live
+/// holder from a dead one.
+class FolderLock::Heartbeat {
+ public:
+  Heartbeat(fs::path file, std::chrono::milliseconds interval)
+      : thread_([this, file = std::move(file), interval] {
+          std::unique_lock<std::mutex> lock(mutex_);
+          while (!cv_.wait_for(lock, interval, [this] { return stop_; }))
+            ::utimensat(AT_FDCWD, file.c_str(), nullptr, 0);  // both times to now (the server's on NFS)
+        }) {}
+  ~Heartbeat() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;  ///< last: starts once the members it uses exist
+};
 
 std::string describe(const LockHolder& h) {
   if (h.pid <= 0) return "an unknown holder (the lock file cannot be read)";
@@ -171,13 +241,14 @@ FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
   bool told_waiting = false;
   int stale_attempts = 0;
   while (true) {
-    if (try_create_lock(file_, content_)) return;
-    const LockReading r = read_lock(file_);
+    timespec fs_now{};
+    if (try_create_lock(file_, content_, fs_now)) break;
+    const LockReading r = read_lock(file_, fs_now, options.stale_after);
     if (r.state == LockState::kFree) continue;  // released between our attempt and the read
     if (r.state == LockState::kStale) {
-      if (remove_stale(folder, file_, r.content)) {
+      if (remove_stale(folder, file_, r)) {
         std::cerr << "formbench: note: took over the stale lock " << file_.string() << " of "
-                  << describe(*r.holder) << ": that process is no longer running\n";
+                  << describe(*r.holder) << ": " << why_stale(r, options) << "\n";
       } else if (++stale_attempts > 100) {
         throw OutputError(file_, "cannot remove the stale lock file", errno);
       }
@@ -187,7 +258,7 @@ FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
       throw FolderBusyError(file_, std::nullopt,
                             file_.string() + ": the lock file cannot be read; if no formbench writes into " +
                                 folder.string() + ", delete it");
-    if (!options.wait) throw FolderBusyError(file_, r.holder, busy_message(folder, file_, *r.holder));
+    if (!options.wait) throw FolderBusyError(file_, r.holder, busy_message(folder, file_, *r.holder, options));
     if (!told_waiting) {
       std::cerr << "formbench: waiting for " << describe(*r.holder) << " to release " << file_.string()
                 << " (--wait)\n";
@@ -195,23 +266,17 @@ FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
     }
     std::this_thread::sleep_for(options.poll);
   }
-}
-
-FolderLock::FolderLock(FolderLock&& other) noexcept
-    : file_(std::move(other.file_)), content_(std::move(other.content_)) {
-  other.content_.clear();
+  heartbeat_ = std::make_unique<Heartbeat>(file_, options.heartbeat);
 }
 
 FolderLock::~FolderLock() {
-  if (content_.empty()) return;
+  heartbeat_.reset();
   // Only our own lock: never remove one another process took over (wrongly) in the meantime.
-  std::ifstream in(file_, std::ios::binary);
-  const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (now == content_) ::unlink(file_.c_str());
+  if (read_text(file_) == content_) ::unlink(file_.c_str());
 }
 
 std::optional<LockHolder> live_lock_holder(const fs::path& folder) {
-  const LockReading r = read_lock(folder / FolderLock::kFileName);
+  const LockReading r = read_lock(folder / FolderLock::kFileName, std::nullopt, FolderLockOptions{}.stale_after);
   if (r.state == LockState::kHeld) return r.holder;
   if (r.state == LockState::kUnreadable) return LockHolder{};
   return std::nullopt;

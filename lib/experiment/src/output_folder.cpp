@@ -324,10 +324,6 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
   return t;
 }
 
-}  // namespace formbench
-
-namespace formbench {
-
 RunPlan plan_run(const Experiment& e, const RunExperimentOptions& o) {
   RunPlan plan;
   plan.output = o.output ? *o.output : e.output;
@@ -336,6 +332,7 @@ RunPlan plan_run(const Experiment& e, const RunExperimentOptions& o) {
   plan.shard_sizes.assign(static_cast<std::size_t>(o.shard.count), 0);
   std::error_code ec;
   plan.folder_exists = fs::is_directory(plan.output, ec);
+  plan.not_a_folder = !plan.folder_exists && fs::exists(plan.output, ec);
   if (plan.folder_exists) {
     if (auto m = read_json(plan.output / "manifest.json"))
       plan.folder_digest = m->is_object() && m->contains("config_digest") && (*m)["config_digest"].is_string()

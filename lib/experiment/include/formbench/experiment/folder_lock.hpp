@@ -2,12 +2,14 @@
 // One folder, one writer: `formbench run`, `merge` and `tables` hold FOLDER/formbench.lock while
 // they write into FOLDER, so two of them never redo each other's work or replace each other's
 // files. The lock file is created whole (written aside, then hard-linked into place: link fails
-// when the name exists) and names its holder: pid, host, start time, command. A lock whose holder
-// ran on this host and is gone (killed with SIGKILL, a crash) is stale and taken over with a note;
-// a lock from another host is never broken automatically (its pid means nothing here).
+// when the name exists) and names its holder: pid, host, start time, command. The holder
+// refreshes its mtime every `heartbeat`. A stale lock is taken over with a note on stderr: one from
+// this host whose process is gone (killed with SIGKILL, a crash), or one from another host (whose
+// pid means nothing here) not refreshed for `stale_after` (the node died or the job was killed).
 // The layout and exit codes are in docs/results.md.
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -45,6 +47,8 @@ struct FolderLockOptions {
   std::string command = "formbench";  ///< recorded in the lock
   bool wait = false;                  ///< poll until the holder is done instead of failing
   std::chrono::milliseconds poll{1000};
+  std::chrono::milliseconds heartbeat{10'000};  ///< how often the holder refreshes the lock's mtime
+  std::chrono::seconds stale_after{120};        ///< another host's lock unrefreshed this long is stale
 };
 
 class FolderLock {
@@ -55,8 +59,6 @@ class FolderLock {
   /// holds it (unless options.wait: then waits, with a note on stderr), OutputError when the lock
   /// file cannot be written. A stale lock is taken over with a note on stderr.
   FolderLock(const std::filesystem::path& folder, const FolderLockOptions& options);
-  FolderLock(FolderLock&& other) noexcept;
-  FolderLock& operator=(FolderLock&&) = delete;
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
   /// Removes the lock file if it is still ours.
@@ -65,8 +67,10 @@ class FolderLock {
   const std::filesystem::path& file() const { return file_; }
 
  private:
+  class Heartbeat;
   std::filesystem::path file_;
   std::string content_;  ///< what we wrote: the lock is removed only while it holds this
+  std::unique_ptr<Heartbeat> heartbeat_;
 };
 
 /// The live holder of `folder`'s lock, or nullopt when the folder is free (no lock, or a stale

@@ -52,6 +52,7 @@ RunExperimentResult run_experiment(const Experiment& experiment, const RunFuncti
 struct RunPlan {
   std::filesystem::path output;
   bool folder_exists = false;
+  bool not_a_folder = false;                 ///< the output path exists and is a file: a run exits 4
   std::optional<std::string> folder_digest;  ///< digest of the folder's manifest, when it has one
   int total = 0;                   ///< runs of the experiment
   int done = 0;                    ///< of them, with a finished record of this config in the folder
