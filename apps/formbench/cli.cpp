@@ -3,6 +3,8 @@
 
 #include "commands.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/output_error.hpp"
+#include "formbench/experiment/folder_lock.hpp"
 #include "formbench/experiment/output_folder.hpp"  // formbench_version(), formbench_git_commit()
 
 
@@ -30,6 +32,12 @@ int run_cli(int argc, char** argv) {
   } catch (const formbench::InputError& e) {
     std::cerr << "formbench: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const formbench::OutputError& e) {
+    std::cerr << "formbench: error: cannot write output: " << e.what() << "\n";
+    return kExitOutputError;
+  } catch (const formbench::FolderBusyError& e) {
+    std::cerr << "formbench: error: " << e.what() << "\n";
+    return kExitFolderBusy;
   } catch (const std::exception& e) {
     std::cerr << "formbench: internal error: " << e.what() << "\n";
     return kExitInternal;

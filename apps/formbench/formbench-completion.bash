@@ -17,11 +17,12 @@ _formbench_subcommands() {
 _formbench_flags() {
   case $1 in
     "") echo "--help -h --version" ;;
-    env | "env validate" | "env show" | tables) echo "--help -h" ;;
-    merge) echo "--help -h --out" ;;
+    env | "env validate" | "env show") echo "--help -h" ;;
+    tables) echo "--help -h --wait" ;;
+    merge) echo "--help -h --out --wait" ;;
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
-    run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q" ;;
+    run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait" ;;
     compare) echo "--help -h --tolerance" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
   esac
