@@ -1,8 +1,8 @@
 # `cpack -G DEB` in the build folder: formbench_<version>_<arch>.deb installing into /usr
 # (the layout of cmake/Install.cmake). The library dependencies (libc6, libstdc++6, Ipopt's
 # coinor-libipopt1v5, libyaml-cpp0.7, ...) are read off the binary by dpkg-shlibdeps, so they
-# follow what is really linked; the figure scripts add python3-matplotlib and python3-numpy
-# (they read YAML with plot_common.py's own reader, so python3-yaml is not needed).
+# follow what is really linked; the figure scripts add python3-matplotlib, python3-numpy and
+# python3-yaml (plot_common.py reads YAML with it).
 set(CPACK_PACKAGE_NAME formbench)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "batch experiment runner for multi-robot formation planning")
@@ -21,6 +21,6 @@ set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy, python3-yaml")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "bash-completion, slurm-client")
 include(CPack)

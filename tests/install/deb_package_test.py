@@ -21,7 +21,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from install_common import check, check_png, env_without_formbench, finish, run  # noqa: E402
 
-SCRIPT_DEPENDS = ["python3", "python3-matplotlib", "python3-numpy"]
+SCRIPT_DEPENDS = ["python3", "python3-matplotlib", "python3-numpy", "python3-yaml"]
 MUST_CONTAIN = ["./usr/bin/formbench", "./usr/share/formbench/configs/paper.yaml",
                 "./usr/share/formbench/configs/methods/fp-aw.yaml", "./usr/share/formbench/environments/env1.yaml",
                 "./usr/share/formbench/scripts/plot_tables.py", "./usr/share/formbench/scripts/sweep.sh",
