@@ -19,10 +19,9 @@ import os
 import re
 import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, finish, run  # noqa: E402
+from install_common import scratch_folder, check, finish, run  # noqa: E402
 
 PROBE_CMAKE = """cmake_minimum_required(VERSION 3.20)
 project(stamp_probe VERSION 9.8.7 LANGUAGES CXX)
@@ -156,15 +155,9 @@ def main():
     ap.add_argument("--generator", required=True)
     ap.add_argument("--keep", action="store_true")
     args = ap.parse_args()
-    tmp = tempfile.mkdtemp(prefix="formbench-stamp-")
-    try:
+    with scratch_folder("formbench-stamp-", args.keep) as tmp:
         check_mechanism(args.source, args.generator, tmp)
         check_real_build(args.build, args.source, args.formbench, tmp)
-    finally:
-        if args.keep:
-            print(f"kept {tmp}")
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

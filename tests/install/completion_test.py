@@ -12,13 +12,11 @@ Usage: completion_test.py --formbench BIN --completion SCRIPT
 import argparse
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, finish, run  # noqa: E402
+from install_common import scratch_folder, check, finish, run  # noqa: E402
 
 
 def parse_help(text):
@@ -74,8 +72,7 @@ def main():
 
     paths = command_paths(args.formbench)
     check(len(paths) >= 10, f"only {len(paths)} command paths found: {sorted(paths)}")
-    tmp = tempfile.mkdtemp(prefix="formbench-completion-")
-    try:
+    with scratch_folder("formbench-completion-", keep=False) as tmp:
         for path, (flags, subcommands) in sorted(paths.items()):
             words = ["formbench"] + path.split()
             offered = set(complete(args.completion, words + ["-"], tmp))
@@ -109,8 +106,6 @@ def main():
         for words, expected in expectations:
             offered = set(complete(args.completion, ["formbench"] + words, tmp))
             check(offered == expected, f"`formbench {' '.join(words)}<TAB>` offers {sorted(offered)}, want {sorted(expected)}")
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

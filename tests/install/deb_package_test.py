@@ -14,12 +14,10 @@ import argparse
 import glob
 import os
 import re
-import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, check_png, env_without_formbench, finish, run  # noqa: E402
+from install_common import scratch_folder, check, check_png, env_without_formbench, finish, run  # noqa: E402
 
 SCRIPT_DEPENDS = ["python3", "python3-matplotlib", "python3-numpy", "python3-yaml"]
 MUST_CONTAIN = ["./usr/bin/formbench", "./usr/share/formbench/configs/paper.yaml",
@@ -56,8 +54,7 @@ def main():
     ap.add_argument("--keep", action="store_true")
     args = ap.parse_args()
 
-    tmp = tempfile.mkdtemp(prefix="formbench-deb-")
-    try:
+    with scratch_folder("formbench-deb-", args.keep) as tmp:
         cpack = run(["cpack", "-G", "DEB", "--config", os.path.join(args.build, "CPackConfig.cmake"),
                      "-B", os.path.join(tmp, "pkg")], cwd=args.build)
         print(cpack.stdout, end="")
@@ -101,11 +98,6 @@ def main():
         run([os.path.join(share, "scripts", "plot_tables.py"), "smoke/tables.csv", "--out", "smoke.png"],
             cwd=elsewhere, env=env)
         check_png(os.path.join(elsewhere, "smoke.png"), "packaged plot_tables.py")
-    finally:
-        if args.keep:
-            print(f"kept {tmp}")
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,12 @@
 """Helpers shared by the tests in tests/install: checks that collect failures, commands that log
 their time and exit code, an install of the build into a scratch prefix, and a PNG check."""
 
+import contextlib
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -52,6 +55,19 @@ def check_png(path, what):
         head = f.read(8)
     size = os.path.getsize(path)
     check(head == PNG_SIGNATURE and size > 10 * 1024, f"{what}: {path} is not a real PNG ({size} bytes)")
+
+
+@contextlib.contextmanager
+def scratch_folder(prefix, keep):
+    """A temporary folder for one test, removed afterwards unless `keep` (then its path is printed)."""
+    tmp = tempfile.mkdtemp(prefix=prefix)
+    try:
+        yield tmp
+    finally:
+        if keep:
+            print(f"kept {tmp}")
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def finish():

@@ -12,13 +12,11 @@ Usage: install_test.py --build BUILD --source REPO --version X.Y.Z [--keep]
 import argparse
 import csv
 import os
-import shutil
 import stat
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, check_png, env_without_formbench, finish, install_into, run  # noqa: E402
+from install_common import scratch_folder, check, check_png, env_without_formbench, finish, install_into, run  # noqa: E402
 
 SCRIPTS = ["plot_common.py", "plot_costs.py", "plot_tables.py", "plot_trajectories.py", "sweep.sh",
            "slurm/submit.sh", "slurm/formbench-array.sbatch", "slurm/formbench-merge.sbatch"]
@@ -64,8 +62,7 @@ def main():
     ap.add_argument("--keep", action="store_true", help="keep the scratch folder")
     args = ap.parse_args()
 
-    tmp = tempfile.mkdtemp(prefix="formbench-install-")
-    try:
+    with scratch_folder("formbench-install-", args.keep) as tmp:
         prefix = os.path.join(tmp, "prefix")
         elsewhere = os.path.join(tmp, "elsewhere")  # the user's folder: not the checkout, not P
         os.makedirs(elsewhere)
@@ -104,11 +101,6 @@ def main():
         check_png(os.path.join(elsewhere, "tables.png"), "installed plot_tables.py")
 
         check_slurm(share, binary, elsewhere, env)
-    finally:
-        if args.keep:
-            print(f"kept {tmp}")
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def check_slurm(share, binary, elsewhere, env):

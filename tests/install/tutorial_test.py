@@ -11,12 +11,10 @@ Usage: tutorial_test.py --build BUILD --source REPO [--keep]
 import argparse
 import os
 import re
-import shutil
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, env_without_formbench, finish, install_into, run  # noqa: E402
+from install_common import scratch_folder, check, env_without_formbench, finish, install_into, run  # noqa: E402
 
 MIN_BLOCKS = 10  # the tutorial has more; fewer means the fences were broken
 
@@ -47,8 +45,7 @@ def main():
         blocks = bash_blocks(f.read())
     check(len(blocks) >= MIN_BLOCKS, f"only {len(blocks)} bash blocks in docs/tutorial.md")
 
-    tmp = tempfile.mkdtemp(prefix="formbench-tutorial-")
-    try:
+    with scratch_folder("formbench-tutorial-", args.keep) as tmp:
         prefix = os.path.join(tmp, "prefix")
         work = os.path.join(tmp, "work")
         os.makedirs(work)
@@ -74,11 +71,6 @@ def main():
         for out in sorted(outputs):
             check(os.path.exists(os.path.join(work, out)), f"the tutorial's {out} was not written")
         print(f"{len(blocks)} blocks ran; outputs present: {', '.join(sorted(outputs))}")
-    finally:
-        if args.keep:
-            print(f"kept {tmp}")
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":
