@@ -84,16 +84,24 @@ void fill_distances(const AgentsRef& x, Entity entity, Eigen::Index entities,
     for (Eigen::Index i = 0; i < x.cols(); ++i) cost(i, j) = (entity(j) - x.col(i)).norm();
 }
 
-class ProximityBasis final : public BasisFunction {
+/// value() and value_and_gradient() of a basis whose Derived::evaluate<with_gradient>(x, context,
+/// grad) computes f (and, when asked, its gradient) in one pass: one body for both.
+template <class Derived>
+class EvaluatedBasis : public BasisFunction {
+ public:
+  double value(const AgentsRef& x, const CostContext& context) const final {
+    return static_cast<const Derived*>(this)->template evaluate<false>(x, context, nullptr);
+  }
+  double value_and_gradient(const AgentsRef& x, const CostContext& context, GradientRef grad) const final {
+    return static_cast<const Derived*>(this)->template evaluate<true>(x, context, &grad);
+  }
+};
+
+class ProximityBasis final : public EvaluatedBasis<ProximityBasis> {
+  friend EvaluatedBasis<ProximityBasis>;
+
  public:
   std::string name() const override { return "proximity"; }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
-  }
 
  private:
   template <bool with_gradient>
@@ -108,7 +116,9 @@ class ProximityBasis final : public BasisFunction {
   }
 };
 
-class ProtectionBasis final : public BasisFunction {
+class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
+  friend EvaluatedBasis<ProtectionBasis>;
+
  public:
   explicit ProtectionBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
   std::string name() const override { return "protection"; }
@@ -134,13 +144,6 @@ class ProtectionBasis final : public BasisFunction {
       }
     }
     planned_.choose();
-  }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
   }
 
  private:
@@ -213,17 +216,12 @@ class ProtectionBasis final : public BasisFunction {
 };
 
 // Extension beyond the paper (docs/notes/readings.md): per threat, a smooth min over the agents.
-class ProtectionSoftminBasis final : public BasisFunction {
+class ProtectionSoftminBasis final : public EvaluatedBasis<ProtectionSoftminBasis> {
+  friend EvaluatedBasis<ProtectionSoftminBasis>;
+
  public:
   explicit ProtectionSoftminBasis(const BasisSpec& spec) : spec_(spec) {}
   std::string name() const override { return "protection_softmin"; }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
-  }
 
  private:
   template <bool with_gradient>
@@ -267,7 +265,9 @@ class ProtectionSoftminBasis final : public BasisFunction {
   BasisSpec spec_;
 };
 
-class ObstacleBasis final : public BasisFunction {
+class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
+  friend EvaluatedBasis<ObstacleBasis>;
+
  public:
   explicit ObstacleBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
   std::string name() const override { return "obstacle"; }
@@ -280,13 +280,6 @@ class ObstacleBasis final : public BasisFunction {
     fill_distances(x, [&](Eigen::Index k) { return obstacles[static_cast<size_t>(k)]; }, entities,
                    planned_.cost(x.cols(), entities));
     planned_.choose();
-  }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
   }
 
  private:
@@ -330,7 +323,9 @@ class ObstacleBasis final : public BasisFunction {
   PlannedNeighbours planned_;
 };
 
-class AgentAvoidanceBasis final : public BasisFunction {
+class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
+  friend EvaluatedBasis<AgentAvoidanceBasis>;
+
  public:
   explicit AgentAvoidanceBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
   std::string name() const override { return "agent_avoidance"; }
@@ -342,13 +337,6 @@ class AgentAvoidanceBasis final : public BasisFunction {
     fill_distances(x, [&](Eigen::Index k) { return Vec2(x.col(k)); }, x.cols(), cost);
     cost.diagonal().setConstant(std::numeric_limits<double>::infinity());
     planned_.choose();
-  }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
   }
 
  private:
@@ -390,17 +378,12 @@ class AgentAvoidanceBasis final : public BasisFunction {
   PlannedNeighbours planned_;
 };
 
-class PayloadAvoidanceBasis final : public BasisFunction {
+class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis> {
+  friend EvaluatedBasis<PayloadAvoidanceBasis>;
+
  public:
   explicit PayloadAvoidanceBasis(const BasisSpec& spec) : spec_(spec) {}
   std::string name() const override { return "payload_avoidance"; }
-  double value(const AgentsRef& x, const CostContext& context) const override {
-    return evaluate<false>(x, context, nullptr);
-  }
-  double value_and_gradient(const AgentsRef& x, const CostContext& context,
-                            GradientRef grad) const override {
-    return evaluate<true>(x, context, &grad);
-  }
 
  private:
   template <bool with_gradient>
