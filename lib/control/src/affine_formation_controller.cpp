@@ -12,18 +12,15 @@
 namespace formbench {
 
 const char* to_string(AffineLeaderFrame frame) {
-  switch (frame) {
-    case AffineLeaderFrame::kWorldFixed: return "world_fixed";
-    case AffineLeaderFrame::kLeaderHeading: return "leader_heading";
-  }
-  return "unknown";
+  return enum_name(frame);
 }
 
 AffineLeaderFrame affine_leader_frame_from_string(std::string_view name) {
-  if (name == "world_fixed") return AffineLeaderFrame::kWorldFixed;
-  if (name == "leader_heading") return AffineLeaderFrame::kLeaderHeading;
-  throw std::invalid_argument("affine leader frame: unknown name '" + std::string(name) +
-                              "' (known: world_fixed, leader_heading)");
+  AffineLeaderFrame frame{};
+  if (enum_from_name(name, frame)) return frame;
+  std::string known;
+  for (const std::string& n : enum_names<AffineLeaderFrame>()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("affine leader frame: unknown name '" + std::string(name) + "' (known: " + known + ")");
 }
 
 void AffineFormationConfig::validate() const {

@@ -13,18 +13,15 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 
 const char* to_string(BoxOrientation orientation) {
-  switch (orientation) {
-    case BoxOrientation::kWorldFixed: return "world_fixed";
-    case BoxOrientation::kLeaderHeading: return "leader_heading";
-  }
-  return "unknown";
+  return enum_name(orientation);
 }
 
 BoxOrientation box_orientation_from_string(std::string_view name) {
-  if (name == "world_fixed") return BoxOrientation::kWorldFixed;
-  if (name == "leader_heading") return BoxOrientation::kLeaderHeading;
-  throw std::invalid_argument("box orientation: unknown name '" + std::string(name) +
-                              "' (known: world_fixed, leader_heading)");
+  BoxOrientation orientation{};
+  if (enum_from_name(name, orientation)) return orientation;
+  std::string known;
+  for (const std::string& n : enum_names<BoxOrientation>()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("box orientation: unknown name '" + std::string(name) + "' (known: " + known + ")");
 }
 
 void BoxShapeConfig::validate() const {

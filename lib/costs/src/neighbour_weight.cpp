@@ -6,27 +6,20 @@
 namespace formbench {
 
 std::string to_string(NeighbourKind kind) {
-  switch (kind) {
-    case NeighbourKind::all: return "all";
-    case NeighbourKind::within_radius: return "within_radius";
-    case NeighbourKind::assigned: return "assigned";
-    case NeighbourKind::nearest: return "nearest";
-  }
-  return "unknown";
+  return enum_name(kind);
 }
 
 const std::vector<std::string>& neighbour_kind_names() {
-  static const std::vector<std::string> names{"all", "within_radius", "assigned", "nearest"};
+  static const std::vector<std::string> names = enum_names<NeighbourKind>();
   return names;
 }
 
 NeighbourKind neighbour_kind_from_string(const std::string& text) {
-  for (NeighbourKind kind : {NeighbourKind::all, NeighbourKind::within_radius,
-                             NeighbourKind::assigned, NeighbourKind::nearest}) {
-    if (text == to_string(kind)) return kind;
-  }
-  throw std::invalid_argument("unknown neighbour set '" + text +
-                              "'; known: all, within_radius, assigned, nearest");
+  NeighbourKind kind{};
+  if (enum_from_name(text, kind)) return kind;
+  std::string known;
+  for (const std::string& n : enum_names<NeighbourKind>()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown neighbour set '" + text + "'; known: " + known);
 }
 
 bool chosen_per_plan(NeighbourKind kind) {

@@ -6,12 +6,12 @@
 namespace formbench {
 
 const char* to_string(ValidationPoint point) {
-  return point == ValidationPoint::kPlan ? "plan" : "next_state";
+  return enum_name(point);
 }
 
 std::optional<ValidationPoint> validation_point_from_string(std::string_view name) {
-  if (name == "plan") return ValidationPoint::kPlan;
-  if (name == "next_state") return ValidationPoint::kNextState;
+  ValidationPoint point{};
+  if (enum_from_name(name, point)) return point;
   return std::nullopt;
 }
 

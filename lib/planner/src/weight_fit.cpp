@@ -229,31 +229,22 @@ struct WeightFitter::ExactSolver {
 };
 
 const char* to_string(FitMode mode) {
-  switch (mode) {
-    case FitMode::kSimplex: return "simplex";
-    case FitMode::kScaled: return "scaled";
-    case FitMode::kAffine: return "affine";
-  }
-  return "unknown";
+  return enum_name(mode);
 }
 
 std::optional<FitMode> fit_mode_from_string(std::string_view name) {
-  for (FitMode m : {FitMode::kSimplex, FitMode::kScaled, FitMode::kAffine})
-    if (name == to_string(m)) return m;
+  FitMode mode{};
+  if (enum_from_name(name, mode)) return mode;
   return std::nullopt;
 }
 
 const char* to_string(WeightsSolverKind kind) {
-  switch (kind) {
-    case WeightsSolverKind::kIpopt: return "ipopt";
-    case WeightsSolverKind::kExact: return "exact";
-  }
-  return "unknown";
+  return enum_name(kind);
 }
 
 std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name) {
-  for (WeightsSolverKind k : {WeightsSolverKind::kIpopt, WeightsSolverKind::kExact})
-    if (name == to_string(k)) return k;
+  WeightsSolverKind kind{};
+  if (enum_from_name(name, kind)) return kind;
   return std::nullopt;
 }
 

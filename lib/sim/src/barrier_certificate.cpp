@@ -7,19 +7,15 @@
 namespace formbench {
 
 const char* to_string(InfeasibleCertificatePolicy policy) {
-  switch (policy) {
-    case InfeasibleCertificatePolicy::kStop: return "stop";
-    case InfeasibleCertificatePolicy::kPassNominal: return "pass_nominal";
-  }
-  return "unknown";
+  return enum_name(policy);
 }
 
 InfeasibleCertificatePolicy infeasible_certificate_policy_from_string(std::string_view name) {
-  for (InfeasibleCertificatePolicy p :
-       {InfeasibleCertificatePolicy::kStop, InfeasibleCertificatePolicy::kPassNominal})
-    if (name == to_string(p)) return p;
-  throw std::invalid_argument("unknown infeasible-certificate policy '" + std::string(name) +
-                              "' (known: stop, pass_nominal)");
+  InfeasibleCertificatePolicy policy{};
+  if (enum_from_name(name, policy)) return policy;
+  std::string known;
+  for (const std::string& n : enum_names<InfeasibleCertificatePolicy>()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown infeasible-certificate policy '" + std::string(name) + "' (known: " + known + ")");
 }
 
 const char* to_string(CertificateStatus status) {
