@@ -125,6 +125,51 @@ TEST_CASE("obstacle cost sums inverse distances with a floor and counts crossing
   CHECK(finer.terms.obstacle_crossings == 0);
 }
 
+TEST_CASE("obstacle readings: within_radius drops far pairs continuously, nearest keeps one per agent",
+          "[true_costs]") {
+  const std::vector<Vec2> obstacles{Vec2(0, 0), Vec2(1, 0)};
+  const CostContext context{Vec2(5, 5), nullptr, &obstacles};
+  // Agent A at (0.2, 0): distances 0.2 and 0.8. Agent B at (1.0, 0.02): distances ~1.0002, 0.02.
+  const Eigen::Matrix2Xd agents = agents_at({Vec2(0.2, 0), Vec2(1.0, 0.02)});
+  const double b_far = std::hypot(1.0, 0.02);
+  TrueCostConfig config;
+  const double all_pairs = evaluate_true_costs(agents, context, config).at("obstacle");
+  CHECK(all_pairs == Approx(1 / 0.2 + 1 / 0.8 + 1 / b_far + 1 / 0.055));
+
+  config.obstacle_reading = ObstacleReading::kWithinRadius;
+  config.obstacle_radius_m = 0.5;  // only (A, o1) and (B, o2) are closer than r
+  const TrueCostValues within = evaluate_true_costs(agents, context, config);
+  CHECK(within.at("obstacle") == Approx((1 / 0.2 - 2.0) + (1 / 0.055 - 2.0)));
+  // The reading changes c2 only: crossings and c3 count as before.
+  CHECK(within.terms.obstacle_crossings == 1);
+  CHECK(within.at("violation") == evaluate_true_costs(agents, context, {}).at("violation"));
+  // Continuous at r: a pair at r - 1e-9 adds almost nothing, beyond r exactly nothing.
+  const Eigen::Matrix2Xd near_r = agents_at({Vec2(0.5 - 1e-9, 0)});
+  CHECK(evaluate_true_costs(near_r, context, config).at("obstacle") == Approx(0.0).margin(1e-7));
+  CHECK(evaluate_true_costs(agents_at({Vec2(0.5, 3)}), context, config).at("obstacle") == 0.0);
+
+  config.obstacle_reading = ObstacleReading::kNearest;
+  CHECK(evaluate_true_costs(agents, context, config).at("obstacle") ==
+        Approx(1 / 0.2 + 1 / 0.055));
+  // No obstacles: every reading gives 0.
+  const CostContext empty{Vec2(5, 5), nullptr, nullptr};
+  for (ObstacleReading r : {ObstacleReading::kAllPairs, ObstacleReading::kWithinRadius,
+                            ObstacleReading::kNearest}) {
+    config.obstacle_reading = r;
+    CHECK(evaluate_true_costs(agents, empty, config).at("obstacle") == 0.0);
+  }
+}
+
+TEST_CASE("obstacle_radius_m must exceed the distance floor", "[true_costs]") {
+  TrueCostConfig config;
+  config.obstacle_radius_m = 0.05;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_radius_m"));
+  config.obstacle_radius_m = std::nan("");
+  CHECK_THROWS(config.validate());
+  config.obstacle_radius_m = 0.3;
+  CHECK_NOTHROW(config.validate());
+}
+
 TEST_CASE("violation uses strict inequalities and configurable thresholds", "[true_costs]") {
   // Agent at (0, -1), threat (1, 0), payload origin: min los = 1/sqrt(2) ~ 0.707.
   const std::vector<Vec2> threats{Vec2(1, 0)};

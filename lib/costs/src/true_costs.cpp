@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "formbench/costs/line_of_sight.hpp"
@@ -26,8 +27,8 @@ std::vector<TrueCostDefinition>& registry() {
        {"tau_p", "los_epsilon_m"}, true, &protection_value},
       {"protection_raw", "cosine sum", "c1 of eq. (protection_cost) in [-T, T] (diagnostic)",
        {"los_epsilon_m"}, false, &protection_raw_value},
-      {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m",
-       {"obstacle_distance_floor_m"}, true, &obstacle_value},
+      {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m, read as obstacle_reading",
+       {"obstacle_distance_floor_m", "obstacle_reading", "obstacle_radius_m"}, true, &obstacle_value},
       {"violation", "count", "c3 of eq. (violation_cost)", {"tau_p", "tau_o_m", "los_epsilon_m"}, true,
        &violation_value},
   };
@@ -58,6 +59,11 @@ void TrueCostConfig::validate() const {
         "obstacle_distance_floor_m must be a finite distance > 0 (1/d needs a floor), got " +
         std::to_string(obstacle_distance_floor_m));
   }
+  if (!std::isfinite(obstacle_radius_m) || obstacle_radius_m <= obstacle_distance_floor_m) {
+    throw std::invalid_argument(
+        "obstacle_radius_m must be a finite distance above obstacle_distance_floor_m, got " +
+        std::to_string(obstacle_radius_m));
+  }
   if (!std::isfinite(los_epsilon_m) || los_epsilon_m < 0.0) {
     throw std::invalid_argument("los_epsilon_m must be a finite length >= 0, got " +
                                 std::to_string(los_epsilon_m));
@@ -78,12 +84,26 @@ TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
     if (best > config.protection_threshold_tau_p) ++terms.uncovered_threats;
     ++terms.threats;
   }
+  const double floor = config.obstacle_distance_floor_m;
+  const double inverse_radius = 1.0 / config.obstacle_radius_m;
   for (const Vec2& obstacle : context.obstacle_positions()) {
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       const double distance = (obstacle - agents.col(j)).norm();
-      if (distance < config.obstacle_distance_floor_m) ++terms.obstacle_crossings;
+      if (distance < floor) ++terms.obstacle_crossings;
       if (distance < config.obstacle_threshold_tau_o_m) ++terms.pairs_within_tau_o;
-      terms.inverse_distance_sum += 1.0 / std::max(distance, config.obstacle_distance_floor_m);
+      const double inverse = 1.0 / std::max(distance, floor);
+      if (config.obstacle_reading == ObstacleReading::kAllPairs)
+        terms.inverse_distance_sum += inverse;
+      else if (config.obstacle_reading == ObstacleReading::kWithinRadius)
+        terms.inverse_distance_sum += std::max(0.0, inverse - inverse_radius);
+    }
+  }
+  if (config.obstacle_reading == ObstacleReading::kNearest && !context.obstacle_positions().empty()) {
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec2& obstacle : context.obstacle_positions())
+        nearest = std::min(nearest, (obstacle - agents.col(j)).norm());
+      terms.inverse_distance_sum += 1.0 / std::max(nearest, floor);
     }
   }
   return terms;
