@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/folder_lock.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -68,7 +69,7 @@ void register_run_commands(CLI::App& app, Action& action) {
   static std::string config;
   static int jobs = 0;
   static std::vector<std::string> sets;
-  static std::string out, shard = "0/1";
+  static std::string out, shard = "0/1", cache;
   static bool force = false, quiet = false, wait = false, dry_run = false;
   run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required();
   run->add_option("--jobs,-j", jobs, "worker threads (default: all cores)");
@@ -78,6 +79,7 @@ void register_run_commands(CLI::App& app, Action& action) {
   run->add_flag("--force", force, "replace results of a different config in the output folder");
   run->add_flag("--quiet,-q", quiet, "no progress line and no tables on stdout");
   run->add_flag("--wait", wait, "when another formbench writes into the output folder, wait for it (checked every second) instead of exiting 5");
+  run->add_option("--cache", cache, "reuse finished runs from (and store new ones in) this folder, keyed by each run's inputs and the build (docs/results.md)");
   run->add_flag("--dry-run", dry_run, "print the runs, those already done in the output folder and the shard split; run and write nothing");
   run->callback([&action] {
     action = [] {
@@ -95,7 +97,9 @@ void register_run_commands(CLI::App& app, Action& action) {
         return kExitOk;
       }
       std::signal(SIGINT, on_sigint);
-      const RunExperimentResult r = run_experiment(e, make_run_function(e), o);
+      const RunFunction function =
+          cache.empty() ? make_run_function(e) : cached_run_function(e, make_run_function(e), cache);
+      const RunExperimentResult r = run_experiment(e, function, o);
       std::signal(SIGINT, SIG_DFL);
       std::cerr << "formbench run: " << r.batch.ran << " run(s) done, " << r.batch.skipped
                 << " already finished, " << r.failed_runs << " failed in " << r.output.string()

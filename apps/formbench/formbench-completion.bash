@@ -22,7 +22,7 @@ _formbench_flags() {
     merge) echo "--help -h --out --wait" ;;
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
-    run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait" ;;
+    run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait --cache" ;;
     compare) echo "--help -h --tolerance" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
   esac

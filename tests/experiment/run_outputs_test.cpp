@@ -1,11 +1,13 @@
 // End-to-end behaviour of the experiment runner on a small config: determinism across --jobs,
 // resume, sharding + merge, and the refusal to mix configs in one folder.
 #include <catch2/catch.hpp>
+#include <atomic>
 #include <filesystem>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
+#include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 
 using namespace formbench;
@@ -124,4 +126,51 @@ TEST_CASE("merging the shards equals the unsharded run byte for byte", "[experim
   const auto foreign = fresh_dir("foreign");
   run_into(small_experiment({"seed=9"}), foreign, 1, {0, 3});
   CHECK_THROWS_AS(merge_folders({shards[0], foreign}, fresh_dir("bad-merge")), InputError);
+}
+
+TEST_CASE("the run cache gives byte-identical records and reruns only the runs whose inputs changed",
+          "[experiment][cache]") {
+  const fs::path cache = fresh_dir("cache");
+  const Experiment e = small_experiment();
+  std::atomic<int> simulated{0};
+  auto counting = [&](const Experiment& exp) {
+    return cached_run_function(exp, [&exp, &simulated](const RunSpec& s) {
+      ++simulated;
+      return run_one(exp, s);
+    }, cache);
+  };
+  auto run_cached = [&](const Experiment& exp, const fs::path& out) {
+    RunExperimentOptions o;
+    o.jobs = 2;
+    o.output = out;
+    return run_experiment(exp, counting(exp), o);
+  };
+  const fs::path plain = fresh_dir("cache-plain"), first = fresh_dir("cache-first"),
+                 second = fresh_dir("cache-second");
+  run_into(e, plain, 1);
+  const int runs = static_cast<int>(enumerate_runs(e).size());
+  run_cached(e, first);
+  CHECK(simulated == runs);
+  require_same_results(plain, first);  // storing changes nothing
+  run_cached(e, second);
+  CHECK(simulated == runs);  // all read back
+  require_same_results(plain, second);
+
+  // A changed FS box: only FS's runs are simulated again; the others are read back with this
+  // experiment's digest.
+  const Experiment changed = small_experiment({"methods.FS.box.half_length_m=0.3"});
+  const fs::path third = fresh_dir("cache-third");
+  simulated = 0;
+  run_cached(changed, third);
+  int fs_runs = 0;
+  for (const RunSpec& s : enumerate_runs(changed)) fs_runs += s.method_name == "FS";
+  CHECK(fs_runs > 0);
+  CHECK(simulated == fs_runs);
+  const fs::path fresh = fresh_dir("cache-fresh");
+  run_into(changed, fresh, 1);
+  require_same_results(fresh, third);
+  // The digest covers the seed, the steps and the observed cost.
+  const std::vector<RunSpec> specs = enumerate_runs(e);
+  CHECK(run_input_digest(e, specs[0]) != run_input_digest(e, specs[1]));
+  CHECK(run_input_digest(e, specs[0]) != run_input_digest(small_experiment({"steps=61"}), specs[0]));
 }

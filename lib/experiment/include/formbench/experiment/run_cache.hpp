@@ -1,0 +1,25 @@
+#pragma once
+// RunCache: finished run records stored by the digest of everything that decides them, so a
+// study or sweep that repeats a run (same scene, method config, trial settings, seed, steps,
+// observed true cost, and formbench build) reads it instead of simulating it again. A record read
+// from the cache is byte-identical to the one the run would write (docs/results.md, "Run cache").
+#include <filesystem>
+#include <string>
+
+#include "formbench/experiment/batch_runner.hpp"
+#include "formbench/experiment/experiment_config.hpp"
+
+namespace formbench {
+
+/// 16-hex-digit digest of one run's inputs: its scene, method config, the experiment's trial and
+/// scoring settings, steps, seed, observed true cost and the formbench build (commit; for a build
+/// of a dirty tree also the executable's size and modification time, so a rebuild never reuses).
+std::string run_input_digest(const Experiment& experiment, const RunSpec& spec);
+
+/// Wraps `run`: a run whose digest has an ok record in `cache_dir` returns that record (with this
+/// spec's id fields); any other runs and, when ok, is stored there (atomically). Failed runs are
+/// never stored, so a transient failure is retried. `cache_dir` is created when missing.
+RunFunction cached_run_function(const Experiment& experiment, RunFunction run,
+                                const std::filesystem::path& cache_dir);
+
+}  // namespace formbench
