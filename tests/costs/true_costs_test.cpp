@@ -133,31 +133,24 @@ TEST_CASE("obstacle readings: within_radius drops far pairs continuously, neares
   const Eigen::Matrix2Xd agents = agents_at({Vec2(0.2, 0), Vec2(1.0, 0.02)});
   const double b_far = std::hypot(1.0, 0.02);
   TrueCostConfig config;
-  const double all_pairs = evaluate_true_costs(agents, context, config).at("obstacle");
-  CHECK(all_pairs == Approx(1 / 0.2 + 1 / 0.8 + 1 / b_far + 1 / 0.055));
-
-  config.obstacle_reading = ObstacleReading::kWithinRadius;
   config.obstacle_radius_m = 0.5;  // only (A, o1) and (B, o2) are closer than r
-  const TrueCostValues within = evaluate_true_costs(agents, context, config);
-  CHECK(within.at("obstacle") == Approx((1 / 0.2 - 2.0) + (1 / 0.055 - 2.0)));
-  // The reading changes c2 only: crossings and c3 count as before.
-  CHECK(within.terms.obstacle_crossings == 1);
-  CHECK(within.at("violation") == evaluate_true_costs(agents, context, {}).at("violation"));
+  const TrueCostValues values = evaluate_true_costs(agents, context, config);
+  CHECK(values.at("obstacle") == Approx(1 / 0.2 + 1 / 0.8 + 1 / b_far + 1 / 0.055));
+  CHECK(values.at("obstacle_within_radius") == Approx((1 / 0.2 - 2.0) + (1 / 0.055 - 2.0)));
+  CHECK(values.at("obstacle_nearest") == Approx(1 / 0.2 + 1 / 0.055));
   // Continuous at r: a pair at r - 1e-9 adds almost nothing, beyond r exactly nothing.
   const Eigen::Matrix2Xd near_r = agents_at({Vec2(0.5 - 1e-9, 0)});
-  CHECK(evaluate_true_costs(near_r, context, config).at("obstacle") == Approx(0.0).margin(1e-7));
-  CHECK(evaluate_true_costs(agents_at({Vec2(0.5, 3)}), context, config).at("obstacle") == 0.0);
-
-  config.obstacle_reading = ObstacleReading::kNearest;
-  CHECK(evaluate_true_costs(agents, context, config).at("obstacle") ==
-        Approx(1 / 0.2 + 1 / 0.055));
+  CHECK(evaluate_true_costs(near_r, context, config).at("obstacle_within_radius") ==
+        Approx(0.0).margin(1e-7));
+  CHECK(evaluate_true_costs(agents_at({Vec2(0.5, 3)}), context, config).at("obstacle_within_radius") == 0.0);
+  // r decides which pairs count.
+  config.obstacle_radius_m = 0.9;
+  CHECK(evaluate_true_costs(agents, context, config).at("obstacle_within_radius") ==
+        Approx((1 / 0.2 - 1 / 0.9) + (1 / 0.8 - 1 / 0.9) + (1 / 0.055 - 1 / 0.9)));
   // No obstacles: every reading gives 0.
   const CostContext empty{Vec2(5, 5), nullptr, nullptr};
-  for (ObstacleReading r : {ObstacleReading::kAllPairs, ObstacleReading::kWithinRadius,
-                            ObstacleReading::kNearest}) {
-    config.obstacle_reading = r;
-    CHECK(evaluate_true_costs(agents, empty, config).at("obstacle") == 0.0);
-  }
+  const TrueCostValues none = evaluate_true_costs(agents, empty, config);
+  for (const char* name : {"obstacle", "obstacle_within_radius", "obstacle_nearest"}) CHECK(none.at(name) == 0.0);
 }
 
 TEST_CASE("obstacle_radius_m must exceed the distance floor", "[true_costs]") {
@@ -195,7 +188,8 @@ TEST_CASE("violation uses strict inequalities and configurable thresholds", "[tr
 }
 
 TEST_CASE("true cost registry by name", "[true_costs]") {
-  REQUIRE(true_cost_names() == std::vector<std::string>{"protection", "obstacle", "violation"});
+  REQUIRE(true_cost_names() == std::vector<std::string>{"protection", "obstacle", "violation",
+                                                       "obstacle_within_radius", "obstacle_nearest"});
   const std::vector<Vec2> threats{Vec2(1, 0.2), Vec2(-0.7, 0.5)};
   const std::vector<Vec2> obstacles{Vec2(0.3, -0.4), Vec2(-0.2, 0.1)};
   const CostContext context{Vec2(0.1, 0.05), &threats, &obstacles};

@@ -36,7 +36,7 @@ assert r["means"]["spread"] > 0, r["means"]
 PY
 "$extended" trial --env "$root/environments/env1.yaml" --method "$tmp/follow.yaml" --steps 50 \
   --trace "$tmp/trace.csv" --brief | grep -q 'spread' || fail "brief report lacks spread"
-head -1 "$tmp/trace.csv" | grep -q ',speed_fraction,protection,protection_raw,obstacle,violation,spread$' \
+head -1 "$tmp/trace.csv" | grep -q ',speed_fraction,protection,protection_raw,obstacle,violation,obstacle_within_radius,obstacle_nearest,spread$' \
   || fail "trace columns: $(head -1 "$tmp/trace.csv")"
 
 # The shipped binary has neither: both are refused as input errors.

@@ -209,7 +209,7 @@ def check_names_from_files(args, run, script, out, traces):
     texts = svg_texts(out("renamed_costs.svg"))
     for want in (NEW_METHOD, f"true cost: {NEW_COST}", "true cost: violation"):
         check(want in texts, f"plot_costs: the figure lacks the text '{want}'")
-    check(not any(OLD_COST in t and "true cost" in t for t in texts),
+    check(not any(t.strip() == f"true cost: {OLD_COST}" for t in texts),
           f"plot_costs still draws a '{OLD_COST}' panel")
 
     table2 = script("reproduction_tables.py", "table2", renamed)

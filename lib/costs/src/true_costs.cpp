@@ -17,6 +17,8 @@ double protection_value(const TrueCostInput& in) {
 }
 double protection_raw_value(const TrueCostInput& in) { return in.terms.protection_raw; }
 double obstacle_value(const TrueCostInput& in) { return in.terms.inverse_distance_sum; }
+double obstacle_within_radius_value(const TrueCostInput& in) { return in.terms.within_radius_sum; }
+double obstacle_nearest_value(const TrueCostInput& in) { return in.terms.nearest_sum; }
 double violation_value(const TrueCostInput& in) {
   return static_cast<double>(in.terms.uncovered_threats + in.terms.pairs_within_tau_o);
 }
@@ -27,10 +29,15 @@ std::vector<TrueCostDefinition>& registry() {
        {"tau_p", "los_epsilon_m"}, true, &protection_value},
       {"protection_raw", "cosine sum", "c1 of eq. (protection_cost) in [-T, T] (diagnostic)",
        {"los_epsilon_m"}, false, &protection_raw_value},
-      {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m, read as obstacle_reading",
-       {"obstacle_distance_floor_m", "obstacle_reading", "obstacle_radius_m"}, true, &obstacle_value},
+      {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m",
+       {"obstacle_distance_floor_m"}, true, &obstacle_value},
       {"violation", "count", "c3 of eq. (violation_cost)", {"tau_p", "tau_o_m", "los_epsilon_m"}, true,
        &violation_value},
+      {"obstacle_within_radius", "1/m",
+       "c2 over agent-obstacle pairs closer than obstacle_radius_m, each shifted by 1/r (a reading)",
+       {"obstacle_distance_floor_m", "obstacle_radius_m"}, true, &obstacle_within_radius_value},
+      {"obstacle_nearest", "1/m", "sum over agents of 1/d to the nearest obstacle (a reading of c2)",
+       {"obstacle_distance_floor_m"}, true, &obstacle_nearest_value},
   };
   return entries;
 }
@@ -86,24 +93,23 @@ TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
   }
   const double floor = config.obstacle_distance_floor_m;
   const double inverse_radius = 1.0 / config.obstacle_radius_m;
-  for (const Vec2& obstacle : context.obstacle_positions()) {
+  const auto obstacles = context.obstacle_positions();
+  // Obstacles outer, agents inner: the printed c2's summation order (its bits) stays as it was.
+  for (const Vec2& obstacle : obstacles) {
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       const double distance = (obstacle - agents.col(j)).norm();
       if (distance < floor) ++terms.obstacle_crossings;
       if (distance < config.obstacle_threshold_tau_o_m) ++terms.pairs_within_tau_o;
       const double inverse = 1.0 / std::max(distance, floor);
-      if (config.obstacle_reading == ObstacleReading::kAllPairs)
-        terms.inverse_distance_sum += inverse;
-      else if (config.obstacle_reading == ObstacleReading::kWithinRadius)
-        terms.inverse_distance_sum += std::max(0.0, inverse - inverse_radius);
+      terms.inverse_distance_sum += inverse;
+      terms.within_radius_sum += std::max(0.0, inverse - inverse_radius);
     }
   }
-  if (config.obstacle_reading == ObstacleReading::kNearest && !context.obstacle_positions().empty()) {
+  if (!obstacles.empty()) {
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       double nearest = std::numeric_limits<double>::infinity();
-      for (const Vec2& obstacle : context.obstacle_positions())
-        nearest = std::min(nearest, (obstacle - agents.col(j)).norm());
-      terms.inverse_distance_sum += 1.0 / std::max(nearest, floor);
+      for (const Vec2& obstacle : obstacles) nearest = std::min(nearest, (obstacle - agents.col(j)).norm());
+      terms.nearest_sum += 1.0 / std::max(nearest, floor);
     }
   }
   return terms;

@@ -12,9 +12,10 @@
 //   obstacle, eq. (obstacle_cost):      c2 = sum_k sum_j 1 / max(|o_k - x_j|, d_floor)
 //       The floor (the robot radius by default) keeps c2 finite when an agent drives over an
 //       obstacle's centre; such pairs (distance < d_floor) are counted as "crossings".
-//       `obstacle_reading` picks how the sum is read (docs/notes/readings.md):
-//         all_pairs (default, as printed), within_radius: sum of max(0, 1/d - 1/r) over pairs
-//         closer than r (far obstacles cost nothing), nearest: sum_j 1/d to x_j's nearest o_k.
+//       Two other readings of the sum are costs of their own (docs/notes/readings.md):
+//   obstacle_within_radius: sum over pairs closer than r of 1/max(d, d_floor) - 1/r (far
+//       obstacles cost nothing; continuous at r = obstacle_radius_m),
+//   obstacle_nearest:       sum_j 1/max(min_k |o_k - x_j|, d_floor) (each agent's nearest).
 //   violation, eq. (violation_cost):    c3 = sum_i [min_j los(s_i - x_j, p - x_j) > tau_p]
 //                                          + sum_k sum_j [|o_k - x_j| < tau_o]
 //       i.e. threat i counts once when no agent covers it (all cosines above tau_p), and each
@@ -30,16 +31,6 @@
 
 namespace formbench {
 
-/// How eq. (obstacle_cost)'s double sum is read (docs/notes/readings.md).
-enum class ObstacleReading { kAllPairs, kWithinRadius, kNearest };
-inline std::span<const EnumChoice<ObstacleReading>> enum_choices(ObstacleReading) {
-  static constexpr EnumChoice<ObstacleReading> kChoices[] = {
-      {ObstacleReading::kAllPairs, "all_pairs"},
-      {ObstacleReading::kWithinRadius, "within_radius"},
-      {ObstacleReading::kNearest, "nearest"}};
-  return kChoices;
-}
-
 /// The parameters every true cost reads (YAML section `true_cost_parameters` of an experiment).
 struct TrueCostConfig {
   /// tau_p, a cosine: a threat with min_j los > tau_p is not covered.
@@ -47,8 +38,7 @@ struct TrueCostConfig {
   double obstacle_threshold_tau_o_m = 0.2;   ///< agent-obstacle distance below which c3 counts
   double obstacle_distance_floor_m = 0.055;  ///< d_floor of c2 (Robotarium robot radius)
   double los_epsilon_m = 0.0;                ///< smoothing of los in c1 and c3 (0 = exact cosine)
-  ObstacleReading obstacle_reading = ObstacleReading::kAllPairs;
-  double obstacle_radius_m = 0.5;  ///< r of the within_radius reading
+  double obstacle_radius_m = 0.5;  ///< r of obstacle_within_radius
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 
@@ -59,8 +49,7 @@ struct TrueCostConfig {
     a.field("tau_o_m", obstacle_threshold_tau_o_m);
     a.field("obstacle_distance_floor_m", obstacle_distance_floor_m);
     a.field("los_epsilon_m", los_epsilon_m);
-    // Read only when given: experiments without them resolve (and digest) as before.
-    if (a.has("obstacle_reading")) a.field("obstacle_reading", obstacle_reading);
+    // Read only when given: experiments without it resolve (and digest) as before.
     if (a.has("obstacle_radius_m")) a.field("obstacle_radius_m", obstacle_radius_m);
   }
 };
@@ -70,7 +59,9 @@ struct TrueCostTerms {
   int threats = 0;
   double protection_raw = 0.0;        ///< c1
   int uncovered_threats = 0;          ///< threats with min_j los > tau_p
-  double inverse_distance_sum = 0.0;  ///< c2 under the configured obstacle_reading
+  double inverse_distance_sum = 0.0;  ///< c2
+  double within_radius_sum = 0.0;     ///< obstacle_within_radius
+  double nearest_sum = 0.0;           ///< obstacle_nearest
   int pairs_within_tau_o = 0;         ///< agent-obstacle pairs closer than tau_o
   int obstacle_crossings = 0;         ///< agent-obstacle pairs closer than the distance floor
 };
@@ -98,7 +89,8 @@ struct TrueCostDefinition {
   double (*value)(const TrueCostInput& input) = nullptr;
 };
 
-/// Every registered cost, built-ins first (protection, protection_raw, obstacle, violation), then
+/// Every registered cost, built-ins first (protection, protection_raw, obstacle, violation,
+/// obstacle_within_radius, obstacle_nearest), then
 /// extensions in registration order. The order is that of run records' means and trace columns.
 const std::vector<TrueCostDefinition>& true_cost_registry();
 /// Adds an extension (call it from a static initialiser). Throws std::invalid_argument on a
