@@ -16,7 +16,8 @@ until one changes nothing (at most 3 passes). The rule:
               near 0 (a violation count), so one cell would decide; a fixed reference does not,
               and a method's score depends on its own costs only;
   choice      the admissible candidate with the lowest score; when none is admissible, the one with
-              the fewest collisions (safety first).
+              the fewest collisions (safety first): the sum, over the planners the coordinate acts
+              on, of the collision count relative to the literal's.
 
 Shared surrogate readings (the basis functions, used by FP and FP-AW alike) are scored on FP-AW + FP
 together, so no reading is chosen for making FP-AW beat FP; FP-AW's own keys on FP-AW; each
@@ -30,6 +31,7 @@ writes DIR/tuning.md (every candidate's score, collisions and the choice) and DI
 import argparse
 import csv
 import glob
+import hashlib
 import json
 import os
 import subprocess
@@ -74,6 +76,18 @@ COORDINATES = [
     ])
     for shape in ("FS", "AF")
 ]
+
+# The literal candidates' keys written out, for going back to a literal value from the chosen
+# files (scripts/study.py); here the literal files already hold them.
+LITERAL_KEYS = {
+    "avoidance zeta (f4, f5)": ["planner.basis[agent_avoidance].zeta_per_m2=10", "planner.basis[payload_avoidance].zeta_per_m2=10"],
+    "weight lower bound": ["adaptive_weights.weight_lower_bound=0.001"],
+    "protection neighbours": ["planner.basis[protection].neighbours.kind=all"],
+    "validation point": ["adaptive_weights.validation=plan"],
+    "weight fit": ["adaptive_weights.fit=affine"],
+    "FS box half-size": ["box.half_length_m=0.25", "box.half_width_m=0.25"],
+    "AF box half-size": ["box.half_length_m=0.25", "box.half_width_m=0.25"],
+}
 
 
 def binary():
@@ -128,7 +142,6 @@ def main():
               "Score: the sum over the scored methods, environments and true costs of mean / (that cell's mean",
               "over the four methods under the literal readings); lower is better. Collisions: mean",
               "Robotarium collision count per run of FP-AW / FP. Admissible: both at most 10% of the literal's.", ""]
-    folders = {}  # override list -> result folder (the same point is never run twice)
     for sweep in range(1, 4):
         changed = False
         for index, (name, methods, scored, candidates) in enumerate(COORDINATES):
@@ -137,7 +150,9 @@ def main():
             results = []
             for label, keys in candidates:
                 sets = overrides(index, keys)
-                folder = folders.setdefault(tuple(sets), os.path.join(args.out, "runs", f"{len(folders) + 1:02d}"))
+                # A point's folder is named by its overrides, so a rerun finds it again.
+                point = hashlib.sha1("\n".join(sets).encode()).hexdigest()[:12]
+                folder = os.path.join(args.out, "runs", point)
                 means, collisions = evaluate(folder, sets, args)
                 if literal_collisions is None:
                     literal_collisions = {m: collisions[m] for m in PLANNERS}
@@ -150,7 +165,10 @@ def main():
                 ok = not touches_planners or all(collisions[m] <= 0.1 * literal_collisions[m] for m in PLANNERS)
                 score = sum(v / reference[(e, c)] for (m, e, c), v in means.items()
                             if m in scored and reference[(e, c)] > 0)
-                worst = max(collisions[m] / max(literal_collisions[m], 1e-9) for m in PLANNERS)
+                # Safety of the planners this coordinate acts on (a coordinate of FP-AW alone
+                # cannot change FP's count, so FP's would tie every candidate).
+                acted = [m for m in methods if m in PLANNERS] or PLANNERS
+                worst = sum(collisions[m] / max(literal_collisions[m], 1e-9) for m in acted)
                 results.append((label, score, collisions, ok, worst))
                 print(f"pass {sweep} {name:26s} {label:22s} score {score:8.3f}  collisions FP-AW "
                       f"{collisions['FP-AW']:8.1f} FP {collisions['FP']:8.1f}  {'admissible' if ok else ''}", flush=True)
@@ -172,7 +190,9 @@ def main():
     with open(os.path.join(args.out, "tuning.md"), "w") as f:
         f.write("\n".join(report))
     with open(os.path.join(args.out, "choice.json"), "w") as f:
-        json.dump({"overrides": chosen, "trials": args.trials}, f, indent=1)
+        json.dump({"overrides": chosen, "trials": args.trials,
+                   "choice": {name: c[choice[i]][0] for i, (name, _, _, c) in enumerate(COORDINATES)}},
+                  f, indent=1)
         f.write("\n")
     print("\n".join(chosen))
 

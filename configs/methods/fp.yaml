@@ -1,14 +1,16 @@
 # FP: the FP-AW planner with weights drawn once per trial uniformly on the simplex.
+# The readings marked 'tuned' were chosen by scripts/tune.py on the tuning environments only
+# (results/tuning/tuning.md, docs/fidelity.md); the literal readings are in configs/methods/literal/.
 name: FP
 kind: fp
 description: surrogate of five basis functions with random static weights, planned with Adam, Lyapunov controller
 planner:
   basis:
     - {name: proximity}
-    - {name: protection}
+    - {name: protection, neighbours: {kind: assigned}}     # tuned (literal: all)
     - {name: obstacle, zeta_per_m2: 10}
-    - {name: agent_avoidance, zeta_per_m2: 10}
-    - {name: payload_avoidance, zeta_per_m2: 10}
+    - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
+    - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
   adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
   arena_margin_m: 0.1
 static_weights: {weights: uniform_simplex}
