@@ -123,6 +123,12 @@ def table1(path):
     print("| Total Sum | " + " | ".join(cells) + " |")
 
 
+def paper_cost(cost):
+    """The paper's name for one of our costs: every reading of c2 (obstacle, obstacle_within_radius,
+    obstacle_nearest; docs/notes/readings.md) stands beside the paper's obstacle column."""
+    return "obstacle" if cost.startswith("obstacle") else cost
+
+
 def table2(path):
     r = Results(path)
     short = short_names(r.costs)
@@ -130,7 +136,7 @@ def table2(path):
     ours_and_paper("environment | true cost", r.methods, in_paper)
     for env in r.envs:
         for cost in r.costs:
-            cells = row_cells(lambda m: r.relative(cost, env, m), PAPER_TABLE2.get((env, cost)),
+            cells = row_cells(lambda m: r.relative(cost, env, m), PAPER_TABLE2.get((env, paper_cost(cost))),
                               r.methods, in_paper)
             print(f"| {env} | {short[cost]} | " + " | ".join(cells) + " |")
     cells = row_cells(lambda m: r.relative(pc.ALL_COSTS, pc.TOTAL_ENV, m), PAPER_TABLE2_TOTAL,
