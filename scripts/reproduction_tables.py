@@ -3,8 +3,8 @@
 
   scripts/reproduction_tables.py table1 results/paper
   scripts/reproduction_tables.py table2 results/paper
-  scripts/reproduction_tables.py fits results/paper-fit-simplex results/paper-fit-scaled results/paper
-  scripts/reproduction_tables.py ci results/paper-trials20      (means with 95% confidence intervals)
+  scripts/reproduction_tables.py fits FOLDER_FIT_SIMPLEX FOLDER_FIT_SCALED results/paper
+  scripts/reproduction_tables.py ci results/study/paper/chosen-readings   (means with 95% confidence intervals)
 
 Each argument is a result folder or its tables.csv. Environments, methods and true costs, and
 their order, are those of the folder's tables; the paper's printed values (below) are shown
