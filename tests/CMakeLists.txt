@@ -19,6 +19,14 @@ function(formbench_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" ${props})
 endfunction()
 
+# The tests that check a hot path allocates nothing link the counting allocator
+# (formbench::allocation_hooks), which replaces malloc as the sanitizers also do: with them it is
+# left out, and those tests find it unlinked and say so instead of checking.
+set(FORMBENCH_TEST_ALLOCATION_HOOKS formbench::allocation_hooks)
+if(FORMBENCH_SANITIZE)
+  set(FORMBENCH_TEST_ALLOCATION_HOOKS)
+endif()
+
 foreach(unit core scene sim solvers costs planner control experiment bench cli scripts slurm extension)
   add_subdirectory(${unit})
 endforeach()

@@ -2,7 +2,6 @@
 # of each method, certificate QP, planner and weight fits, whole experiments, peak memory,
 # allocations per simulation step). Nothing here is on a run's path: it only times library code.
 add_library(formbench_bench
-  src/allocation_counter.cpp
   src/sample_summary.cpp
   src/machine_info.cpp
   src/peak_memory.cpp
@@ -27,20 +26,15 @@ set_source_files_properties(src/machine_info.cpp PROPERTIES COMPILE_DEFINITIONS
 set_source_files_properties(src/benchmark_suite.cpp PROPERTIES COMPILE_DEFINITIONS
   "FORMBENCH_BENCH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
-# Counting malloc/calloc/realloc/memalign (allocation_counter.hpp). Its objects replace the C
-# allocator's entry points of whatever executable links them, so only the allocation test links
-# them, and the formbench binary only when asked (scripts/bench does, in its own build folder).
-add_library(formbench_allocation_hooks OBJECT src/allocation_hooks.cpp)
-add_library(formbench::allocation_hooks ALIAS formbench_allocation_hooks)
-target_include_directories(formbench_allocation_hooks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The counting allocator (formbench::allocation_hooks, lib/core) replaces malloc in the
+# executable that links it: the formbench binary only when asked (scripts/bench does, in its own
+# build folder); otherwise the allocation section reports it unavailable.
 option(FORMBENCH_BENCH_COUNT_ALLOCATIONS
        "Link the counting allocator into the formbench binary so `formbench bench` reports allocations per step" OFF)
 if(FORMBENCH_BENCH_COUNT_ALLOCATIONS)
   if(FORMBENCH_SANITIZE)
     message(FATAL_ERROR "FORMBENCH_BENCH_COUNT_ALLOCATIONS replaces malloc, which the sanitizers also do; use one or the other")
   endif()
-  # Object files on the consumer's link line are always linked whole (an archive member
-  # defining malloc would only be pulled in by chance).
   # $<TARGET_OBJECTS> on a link line carries no build order, hence the explicit dependency.
   target_link_libraries(formbench_bench INTERFACE $<TARGET_OBJECTS:formbench_allocation_hooks>)
   add_dependencies(formbench_bench formbench_allocation_hooks)

@@ -7,3 +7,12 @@ add_library(formbench_core
 add_library(formbench::core ALIAS formbench_core)
 target_include_directories(formbench_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(formbench_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+
+# The counting allocator (formbench/core/allocation_counter.hpp). Its objects replace the C
+# allocator's entry points of whatever executable links them, so only the tests that count
+# allocations link it, and the formbench binary only when asked (FORMBENCH_BENCH_COUNT_ALLOCATIONS
+# in lib/bench). A consumer must link it directly: object files on a link line are always linked
+# whole (an archive member defining malloc would only be pulled in by chance).
+add_library(formbench_allocation_hooks OBJECT src/allocation_hooks.cpp)
+add_library(formbench::allocation_hooks ALIAS formbench_allocation_hooks)
+target_include_directories(formbench_allocation_hooks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

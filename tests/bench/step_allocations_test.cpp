@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "formbench/bench/allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/bench/step_allocations.hpp"
 #include "formbench/scene/scene_io.hpp"
 

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/control/affine_formation_controller.hpp"
 #include "formbench/control/box_shape.hpp"
 #include "formbench/control/stress_matrix.hpp"
@@ -273,7 +273,7 @@ TEST_CASE("AF rejects invalid designs with the failing check named", "[control][
 }
 
 TEST_CASE("AF compute() does not allocate", "[control][affine]") {
-  if (!test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting unavailable in this build (sanitizer); not checked");
     return;
   }
@@ -283,13 +283,13 @@ TEST_CASE("AF compute() does not allocate", "[control][affine]") {
   Rng rng(91);
   const Eigen::Matrix2Xd agents = perturbed_slots(box_nominal(), Vec2::Zero(), rng, 0.3);
   Eigen::Matrix2Xd u(2, 4);
-  test::AllocationCounter counter;
+  AllocationCounter counter;
   for (int step = 0; step < 10; ++step) {
     controller.compute(agents, Vec2(0.1, 0.0), Vec2(0.05, 0.02), 0.3, 0.1, u);
     (void)controller.affine_error(agents, Vec2(0.1, 0.0));
     (void)controller.slot_error(agents, Vec2(0.1, 0.0), 0.3);
   }
-  CHECK(counter.count() == 0);
+  CHECK(counter.calls() == 0);
 }
 
 }  // namespace formbench

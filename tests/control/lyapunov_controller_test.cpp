@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/control/box_shape.hpp"
 #include "formbench/control/lyapunov_formation_controller.hpp"
 #include "formbench/core/random.hpp"
@@ -292,14 +292,14 @@ TEST_CASE("inconsistent entity references: P e decays, (I-P) e stays, V falls to
 }
 
 TEST_CASE("Lyapunov controller compute() does not allocate", "[control][lyapunov]") {
-  if (!test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting unavailable in this build (sanitizer); not checked");
     return;
   }
   {
-    test::AllocationCounter sanity;
+    AllocationCounter sanity;
     std::vector<double> heap(16, 1.0);
-    REQUIRE(sanity.count() >= 1);  // the counter sees allocations
+    REQUIRE(sanity.calls() >= 1);  // the counter sees allocations
   }
   for (int m : {4, 8}) {
     LyapunovFormationController controller(m, LyapunovControllerConfig{}, 2);
@@ -313,13 +313,13 @@ TEST_CASE("Lyapunov controller compute() does not allocate", "[control][lyapunov
     const Eigen::Matrix2Xd ents_dot = Eigen::Matrix2Xd::Zero(2, 2);
     const Vec2 leader(0.1, 0.2), leader_hat(0.0, 0.0), v(0.05, 0.0);
     Eigen::Matrix2Xd u(2, m);
-    test::AllocationCounter counter;
+    AllocationCounter counter;
     for (int step = 0; step < 10; ++step) {
       controller.compute(x, xhat, leader, leader_hat, v, u);
       controller_entities.compute(x, xhat, leader, leader_hat, v, ents, ents, ents_dot, u);
       (void)controller.lyapunov_value(x, xhat, leader, leader_hat);
     }
-    CHECK(counter.count() == 0);
+    CHECK(counter.calls() == 0);
   }
 }
 

@@ -10,7 +10,7 @@
 #include <numbers>
 #include <string>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_function.hpp"
 #include "formbench/costs/true_costs.hpp"
@@ -374,18 +374,22 @@ TEST_CASE("basis registry and spec validation", "[basis]") {
 }
 
 TEST_CASE("the allocation counter sees heap allocations", "[basis][allocation]") {
-  if (!formbench_test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting is off in this build (sanitizer)");
     return;
   }
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   Eigen::VectorXd buffer(1000);
   buffer.setOnes();
   auto boxed = std::make_unique<double>(buffer.sum());
-  CHECK(counter.allocations() >= 2);
+  CHECK(counter.calls() >= 2);
 }
 
 TEST_CASE("basis evaluation does not allocate", "[basis][allocation]") {
+  if (!allocation_counter_linked()) {
+    WARN("allocation counting is off in this build (sanitizer)");
+    return;
+  }
   const std::string name = GENERATE(from_range(basis_function_names()));
   const NeighbourKind kind = GENERATE(NeighbourKind::within_radius, NeighbourKind::assigned,
                                       NeighbourKind::nearest);
@@ -401,13 +405,13 @@ TEST_CASE("basis evaluation does not allocate", "[basis][allocation]") {
   Eigen::Matrix2Xd grad(2, c.agents.cols());
   Eigen::Matrix2Xd robots(2, c.agents.cols() + 1);
   robots.setZero();
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   f->prepare(moved, context);
   double sum = f->value(c.agents, context);
   sum += f->value_and_gradient(c.agents, context, grad);
   // A block of a larger matrix binds to the Ref arguments without a copy.
   sum += f->value(robots.rightCols(c.agents.cols()), context);
-  const std::size_t allocations = counter.allocations();
+  const std::size_t allocations = counter.calls();
   CHECK(allocations == 0);
   CHECK(std::isfinite(sum));
 }

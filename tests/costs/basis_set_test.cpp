@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_set.hpp"
 
@@ -140,14 +140,18 @@ TEST_CASE("basis set construction errors", "[basis_set]") {
 }
 
 TEST_CASE("basis set evaluation does not allocate", "[basis_set][allocation]") {
+  if (!allocation_counter_linked()) {
+    WARN("allocation counting is off in this build (sanitizer)");
+    return;
+  }
   const Fixture fixture;
   const CostContext context = fixture.context();
   const BasisSet set(paper_basis());
   Eigen::VectorXd f(set.size());
   Eigen::MatrixXd a(2 * fixture.agents.cols(), set.size());
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   set.values(fixture.agents, context, f);
   set.values_and_gradients(fixture.agents, context, f, a);
-  const std::size_t allocations = counter.allocations();
+  const std::size_t allocations = counter.calls();
   CHECK(allocations == 0);
 }

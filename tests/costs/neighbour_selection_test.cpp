@@ -9,7 +9,7 @@
 #include <numeric>
 #include <vector>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/min_cost_assignment.hpp"
 #include "formbench/costs/neighbour_selection.hpp"
@@ -281,7 +281,7 @@ TEST_CASE("nearest: each agent's k cheapest entities, with per-agent hysteresis"
 }
 
 TEST_CASE("neighbour selection does not allocate once sized", "[neighbours][allocation]") {
-  if (!formbench_test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting is off in this build (sanitizer)");
     return;
   }
@@ -293,8 +293,8 @@ TEST_CASE("neighbour selection does not allocate once sized", "[neighbours][allo
   assigned.update(cost);
   nearest.update(cost);
   cost = cost.reverse().eval();
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   assigned.update(cost);
   nearest.update(cost);
-  CHECK(counter.allocations() == 0);
+  CHECK(counter.calls() == 0);
 }

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string>
 
-#include "allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/true_costs.hpp"
 
@@ -196,20 +196,24 @@ TEST_CASE("true cost config validation names the field", "[true_costs]") {
 }
 
 TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {
+  if (!allocation_counter_linked()) {
+    WARN("allocation counting is off in this build (sanitizer)");
+    return;
+  }
   const std::vector<Vec2> threats{Vec2(1, 0.2), Vec2(-0.7, 0.5), Vec2(0.0, -0.8)};
   const std::vector<Vec2> obstacles{Vec2(0.3, -0.4), Vec2(-0.2, 0.1)};
   const CostContext context{Vec2(0.1, 0.05), &threats, &obstacles};
   const Eigen::Matrix2Xd agents = agents_at({Vec2(0.4, 0.1), Vec2(-0.3, 0.3), Vec2(0.2, -0.25)});
   const TrueCostDefinition& violation = true_cost("violation");
   std::vector<double> values(true_cost_registry().size());
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   evaluate_true_costs(agents, context, TrueCostConfig{}, values);
   const double v = evaluate_true_cost(violation, agents, context, TrueCostConfig{});
-  CHECK(counter.allocations() == 0);
+  CHECK(counter.calls() == 0);
   CHECK(v == values[static_cast<std::size_t>(true_cost_index("violation"))]);
 }
 
-TEST_CASE("a cost context from a scene, and the agents taken from robot poses", "[context]") {
+TEST_CASE("a cost context from a scene", "[context]") {
   Scene scene;
   scene.threats = {Vec2(1, 0), Vec2(0, 1)};
   scene.obstacles = {Vec2(-1, 0)};
@@ -218,22 +222,4 @@ TEST_CASE("a cost context from a scene, and the agents taken from robot poses", 
   CHECK(context.threat_positions().size() == 2);
   CHECK(context.obstacle_positions()[0] == Vec2(-1, 0));
   CHECK(CostContext{}.threat_positions().empty());
-
-  Eigen::Matrix3Xd poses(3, 4);
-  poses << 0.0, 1.0, 2.0, 3.0,
-           0.5, 1.5, 2.5, 3.5,
-           0.1, 0.2, 0.3, 0.4;
-  Eigen::Matrix2Xd agents(2, 3);
-  {
-    const formbench_test::AllocationCounter counter;
-    copy_agent_positions(poses, agents);
-    const std::size_t allocations = counter.allocations();
-    CHECK(allocations == 0);
-  }
-  Eigen::Matrix2Xd expected(2, 3);
-  expected << 1.0, 2.0, 3.0,
-              1.5, 2.5, 3.5;
-  CHECK(agents == expected);
-  Eigen::Matrix2Xd wrong(2, 2);
-  CHECK_THROWS_AS(copy_agent_positions(poses, wrong), std::invalid_argument);
 }

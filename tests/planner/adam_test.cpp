@@ -9,7 +9,7 @@
 
 // tests/planner/CMakeLists.txt compiles only the *_test.cpp files, so the allocation counter's
 // definitions (malloc interposition, one copy per executable) come in through this include.
-#include "../costs/allocation_counter.cpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/planner/formation_planner.hpp"
@@ -353,14 +353,14 @@ TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
   const CostContext context{payload, &threats, &obstacles};
   const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
   Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
-  if (!formbench_test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting is off in this build (sanitizer)");
     return;
   }
-  const formbench_test::AllocationCounter construction;
+  const AllocationCounter construction;
   FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), Arena{}, 4);
-  REQUIRE(construction.allocations() > 0);  // the counter does see the buffers being made
-  const formbench_test::AllocationCounter counter;
+  REQUIRE(construction.calls() > 0);  // the counter does see the buffers being made
+  const AllocationCounter counter;
   const auto start = std::chrono::steady_clock::now();
   const int calls = 50;
   double checksum = 0.0;
@@ -369,7 +369,7 @@ TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::size_t allocations = counter.allocations();
+  const std::size_t allocations = counter.calls();
   std::printf("[planner timing] 4 agents, 3 threats, 3 obstacles, 5 bases, %d Adam iterations: "
               "%.1f us per planning call\n",
               planner.config().adam.iterations, 1e6 * seconds / calls);

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "../costs/allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/planner/formation_planner.hpp"
 
 using namespace formbench;
@@ -67,7 +67,7 @@ TEST_CASE("a plan holds the neighbour sets chosen at the agents' positions",
 
 TEST_CASE("planning with per-plan neighbour sets does not allocate once sized",
           "[planner][neighbours][allocation]") {
-  if (!formbench_test::allocation_counting_available()) {
+  if (!allocation_counter_linked()) {
     WARN("allocation counting is off in this build (sanitizer)");
     return;
   }
@@ -78,11 +78,11 @@ TEST_CASE("planning with per-plan neighbour sets does not allocate once sized",
   const Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
   Eigen::Matrix2Xd agents = s.agents;
   double checksum = planner.plan(agents, context, weights).surrogate;
-  const formbench_test::AllocationCounter counter;
+  const AllocationCounter counter;
   for (int call = 0; call < 20; ++call) {
     agents.array() += 0.01;  // new positions, so the sets are chosen afresh each call
     checksum += planner.plan(agents, context, weights).surrogate;
   }
-  CHECK(counter.allocations() == 0);
+  CHECK(counter.calls() == 0);
   CHECK(std::isfinite(checksum));
 }

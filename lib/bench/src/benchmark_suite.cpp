@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "formbench/bench/allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/bench/certificate_timing.hpp"
 #include "formbench/bench/experiment_timing.hpp"
 #include "formbench/bench/machine_info.hpp"

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <thread>
 
-#include "formbench/bench/allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/experiment/output_folder.hpp"
 
 #ifndef FORMBENCH_BENCH_BUILD_TYPE

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "formbench/bench/allocation_counter.hpp"
+#include "formbench/core/allocation_counter.hpp"
 
 namespace formbench {
 

@@ -26,11 +26,4 @@ struct CostContext {
 /// outlive the context.
 CostContext make_cost_context(const Scene& scene, const Vec2& payload);
 
-/// Copies the agents' positions (robots 1..M) of a 2 x (1 + M) or 3 x (1 + M) position/pose
-/// matrix, leader in column 0, into out (2 x M, sized by the caller). A per-step helper for
-/// callers whose robots are stored with the leader: the costs take a contiguous 2 x M matrix, and
-/// a 3-row pose block would otherwise be copied into a temporary on every call. Does not allocate.
-void copy_agent_positions(const Eigen::Ref<const Eigen::MatrixXd>& robots,
-                          Eigen::Ref<Eigen::Matrix2Xd> out);
-
 }  // namespace formbench

@@ -1,6 +1,6 @@
-// Counting replacements of the C allocator's entry points (allocation_counter.hpp). Nothing here
-// may allocate: these functions are the allocator. The header is not included: its weak
-// declarations would make the definitions below weak too.
+// Counting replacements of the C allocator's entry points (formbench/core/allocation_counter.hpp).
+// Nothing here may allocate: these functions are the allocator. The header is not included: its
+// weak declarations would make the definitions below weak too.
 #include <errno.h>
 
 #include <atomic>

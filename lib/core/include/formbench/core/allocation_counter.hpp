@@ -6,11 +6,14 @@
 // Counting at the C level sees both kinds of heap use in formbench: operator new reaches malloc
 // through libstdc++, and Eigen's dynamic matrices call malloc directly (counting operator new
 // alone would miss every Eigen temporary). Counters are process-wide relaxed atomics: measure
-// single-threaded code only.
+// single-threaded code only. The tests that check a hot path allocates nothing and
+// `formbench bench` (its allocation section) both count with it.
 //
-// The functions below are weak: in an executable without the hooks their address is null and
-// allocation_counter_linked() is false, so formbench_bench links either way.
+// The functions below are weak: in an executable without the hooks (a sanitizer build, whose
+// runtime owns malloc, or a formbench binary built without FORMBENCH_BENCH_COUNT_ALLOCATIONS)
+// their address is null and allocation_counter_linked() is false, so everything links either way.
 #include <cstdint>
+#include <stdexcept>
 
 extern "C" {
 /// Allocating calls (malloc, calloc, realloc, posix_memalign, aligned_alloc, memalign) so far.
@@ -30,6 +33,23 @@ struct AllocationTally {
 };
 
 /// The counters now. Throws std::logic_error when the counting allocator is not linked.
-AllocationTally allocation_tally();
+inline AllocationTally allocation_tally() {
+  if (!allocation_counter_linked())
+    throw std::logic_error(
+        "allocation counting needs the counting allocator (link formbench::allocation_hooks, or "
+        "configure with -DFORMBENCH_BENCH_COUNT_ALLOCATIONS=ON)");
+  return {formbench_allocation_calls(), formbench_allocation_bytes()};
+}
+
+/// Allocating calls made since construction (a scope that must not allocate). Throws
+/// std::logic_error when the counting allocator is not linked.
+class AllocationCounter {
+ public:
+  AllocationCounter() : start_(allocation_tally().calls) {}
+  std::uint64_t calls() const { return allocation_tally().calls - start_; }
+
+ private:
+  std::uint64_t start_;
+};
 
 }  // namespace formbench
