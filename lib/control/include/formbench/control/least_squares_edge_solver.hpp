@@ -23,11 +23,9 @@ class LeastSquaresEdgeSolver {
   int num_agents() const { return static_cast<int>(solution_operator_.cols()); }
   int num_edges() const { return static_cast<int>(solution_operator_.rows()); }
   int rank() const { return rank_; }
-  /// pinv(B1): E x M.
-  const Eigen::MatrixXd& solution_operator() const { return solution_operator_; }
 
  private:
-  Eigen::MatrixXd solution_operator_;
+  Eigen::MatrixXd solution_operator_;  ///< pinv(B1): E x M
   int rank_ = 0;
 };
 

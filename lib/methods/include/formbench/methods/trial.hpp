@@ -39,7 +39,6 @@ class ClosedLoopTrial {
   /// Does not allocate once the method's own buffers are warm.
   void step();
 
-  int steps_done() const { return step_; }
   const Eigen::Matrix3Xd& poses() const { return sim_.poses(); }
   /// This step's true costs of the state before it moved (registry order).
   std::span<const double> costs() const { return costs_; }

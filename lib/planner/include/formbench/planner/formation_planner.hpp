@@ -58,7 +58,6 @@ class FormationPlanner {
   /// Forget the previous plan: the next call starts from the agents' positions.
   void reset() { has_previous_plan_ = false; }
   bool has_previous_plan() const { return has_previous_plan_; }
-  const FormationPlan& last_plan() const { return plan_; }
   const BasisSet& basis() const { return basis_; }
   const FormationPlannerConfig& config() const { return config_; }
   int num_agents() const { return num_agents_; }

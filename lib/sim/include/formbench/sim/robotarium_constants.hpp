@@ -21,7 +21,6 @@ struct RobotariumConstants {
   double collision_diameter_m = 0.135;    ///< two check points this close (or closer) collide
   double robot_radius_m = 0.055;          ///< physical radius (drawing, scene checks)
 
-  double max_linear_speed_m_s() const { return wheel_radius_m * max_wheel_speed_rad_s; }
   /// Throws std::invalid_argument naming the first constant that is not positive and finite.
   void validate() const;
 };

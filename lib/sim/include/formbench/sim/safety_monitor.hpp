@@ -38,7 +38,6 @@ class SafetyMonitor {
   SafetyCounts counts() const;
   const std::vector<long>& boundary_per_robot() const { return boundary_; }
   const std::vector<long>& collision_per_robot() const { return collision_; }
-  long actuator_steps() const { return actuator_steps_; }
   long steps_checked() const { return steps_; }
   int num_robots() const { return static_cast<int>(boundary_.size()); }
 
