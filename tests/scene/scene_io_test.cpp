@@ -59,6 +59,20 @@ TEST_CASE("scene_to_yaml round-trips exactly", "[scene]") {
   CHECK(b.generator == a.generator);
 }
 
+TEST_CASE("scene_to_yaml writes the generated environments byte for byte", "[scene]") {
+  // Scene::serialize is the one field list of reading and writing: the committed environments,
+  // written by `formbench env generate`, read and written again give the same text.
+  const std::filesystem::path root = std::filesystem::path(FORMBENCH_SOURCE_DIR) / "environments";
+  for (const char* name : {"env1", "env2", "env3", "env4", "tuning/tune1", "tuning/tune2",
+                           "tuning/tune3", "tuning/tune4"}) {
+    INFO(name);
+    const std::filesystem::path file = root / (std::string(name) + ".yaml");
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(scene_to_yaml(load_scene(file)) == text);
+  }
+}
+
 TEST_CASE("bad scene files name file, line and field", "[scene][bad-input]") {
   struct Case {
     const char* what;

@@ -17,19 +17,10 @@ struct Located {
 };
 
 /// A list of [x, y] points, every element checked and located.
-std::vector<Vec2> read_points(YamlReader& r, const std::string& key, std::size_t min_count,
-                              std::vector<Located>* where) {
+std::vector<Vec2> read_points(YamlReader& r, const std::string& key, std::vector<Located>* where) {
   YAML::Node n = r.raw(key);
-  if (!n.IsDefined() || n.IsNull()) {
-    if (min_count == 0 && !r.has(key)) {
-      // An explicitly empty list is fine; a missing key is not.
-    }
-    r.fail(key, "missing required list of [x, y] points");
-  }
+  if (!n.IsDefined() || n.IsNull()) r.fail(key, "missing required list of [x, y] points");
   if (!n.IsSequence()) r.fail(key, "expected a list of [x, y] points");
-  if (n.size() < min_count)
-    r.fail(key, "needs at least " + std::to_string(min_count) + " point(s), got " +
-                    std::to_string(n.size()));
   std::vector<Vec2> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
@@ -67,6 +58,107 @@ std::string fmt(double v) {
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
 }
+
+/// Where each robot and entity was read, for the validation errors after reading.
+struct SceneLocations {
+  Located arena, leader;
+  std::vector<Located> agents, threats, obstacles, waypoints;
+
+  std::vector<Located>* list(const std::string& key) {
+    if (key == "agents") return &agents;
+    if (key == "threats") return &threats;
+    if (key == "obstacles") return &obstacles;
+    if (key == "waypoints") return &waypoints;
+    return nullptr;
+  }
+};
+
+/// Reads Scene::serialize's fields from a scene file: every key required unless optional_field,
+/// each robot's and entity's location kept in `at`.
+class SceneReader {
+ public:
+  SceneReader(YamlReader& reader, SceneLocations& at) : r_(reader), at_(at) {}
+
+  void field(const char* key, std::string& v) { v = r_.string(key); }
+  void optional_field(const char* key, std::string& v) { v = r_.string(key, v); }
+  void field(const char* key, double& v) { v = r_.number(key); }
+  void field(const char* key, Arena& v) {
+    YamlReader child = r_.child(key);
+    at_.arena = {r_.location(key), key};
+    SceneReader sub(child, at_);
+    v.serialize(sub);
+    child.finish();
+  }
+  /// The one single pose of a scene is the leader's.
+  void field(const char* key, Pose& v) { v = read_pose(r_.child(key), &at_.leader); }
+  void field(const char* key, std::vector<Pose>& v) {
+    for (YamlReader& item : r_.children(key)) {
+      Located at;
+      v.push_back(read_pose(item, &at));
+      at_.list(key)->push_back(at);
+    }
+  }
+  void field(const char* key, std::vector<Vec2>& v) { v = read_points(r_, key, at_.list(key)); }
+  void optional_field(const char* key, nlohmann::json& v) {
+    YAML::Node g = r_.raw(key);  // read even when absent, so errors list it among the known keys
+    if (!r_.has(key)) return;
+    if (!g.IsMap()) r_.fail(key, "expected a map");
+    v = yaml_to_json(g);
+  }
+
+ private:
+  YamlReader& r_;
+  SceneLocations& at_;
+};
+
+/// Writes Scene::serialize's fields as scene-file YAML: one key a line, sections and poses in
+/// flow style, lists of robots and points one element a line, numbers at full precision.
+class SceneWriter {
+ public:
+  explicit SceneWriter(std::ostringstream& out) : os_(out) {}
+
+  void field(const char* key, const std::string& v) {
+    YAML::Emitter e;
+    e << YAML::DoubleQuoted << v;
+    os_ << key << ": " << e.c_str() << "\n";
+  }
+  void optional_field(const char* key, const std::string& v) { field(key, v); }
+  void field(const char* key, Arena v) {
+    FlowWriter flow;
+    v.serialize(flow);
+    os_ << key << ": {" << flow.text << "}\n";
+  }
+  void field(const char* key, const Pose& v) { os_ << key << ": " << pose(v) << "\n"; }
+  void field(const char* key, const std::vector<Pose>& v) {
+    os_ << key << ":";
+    for (const Pose& p : v) os_ << "\n  - " << pose(p);
+    os_ << "\n";
+  }
+  void field(const char* key, const std::vector<Vec2>& v) {
+    os_ << key << ":";
+    if (v.empty()) os_ << " []";
+    for (const Vec2& p : v) os_ << "\n  - [" << fmt(p.x()) << ", " << fmt(p.y()) << "]";
+    os_ << "\n";
+  }
+  /// Absent (null) is left out.
+  void optional_field(const char* key, const nlohmann::json& v) {
+    if (!v.is_null()) os_ << key << ": " << v.dump() << "\n";
+  }
+
+ private:
+  /// A section's numbers as `k: v, k: v`.
+  struct FlowWriter {
+    std::string text;
+    void field(const char* key, double v) {
+      text += (text.empty() ? "" : ", ") + std::string(key) + ": " + fmt(v);
+    }
+  };
+  static std::string pose(const Pose& p) {
+    return "{pose: [" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + "]}";
+  }
+
+  std::ostringstream& os_;
+};
 
 }  // namespace
 
@@ -115,40 +207,15 @@ Scene load_scene(const std::filesystem::path& file) {
   YamlReader r(root, file.string());
   Scene s;
   s.source_file = file.string();
-  s.name = r.string("name");
+  SceneLocations at;
+  SceneReader reader(r, at);
+  s.serialize(reader);
   if (!is_safe_file_component(s.name))
     r.fail("name", "must be a plain name usable as a file name (no '/', no '..'), got '" + s.name + "'");
-  s.description = r.string("description", std::string());
-  YamlReader arena = r.child("arena");
-  const Located arena_at{r.location("arena"), "arena"};
-  s.arena.x_min = arena.number("x_min");
-  s.arena.x_max = arena.number("x_max");
-  s.arena.y_min = arena.number("y_min");
-  s.arena.y_max = arena.number("y_max");
-  arena.finish();
-  Located leader_at;
-  s.leader = read_pose(r.child("leader"), &leader_at);
-  std::vector<Located> agents_at;
-  if (!r.has("agents")) r.fail("agents", "missing required list of agents");
-  for (YamlReader& a : r.children("agents")) {
-    Located at;
-    s.agents.push_back(read_pose(a, &at));
-    agents_at.push_back(at);
-  }
   if (s.agents.empty()) r.fail("agents", "needs at least 1 agent");
-  std::vector<Located> threats_at, obstacles_at, waypoints_at;
-  s.threats = read_points(r, "threats", 0, &threats_at);
-  s.obstacles = read_points(r, "obstacles", 0, &obstacles_at);
-  s.waypoints = read_points(r, "waypoints", 1, &waypoints_at);
-  if (r.has("generator")) {
-    YAML::Node g = r.raw("generator");
-    if (!g.IsMap()) r.fail("generator", "expected a map");
-    s.generator = yaml_to_json(g);
-  } else {
-    r.raw("generator");
-  }
+  if (s.waypoints.empty()) r.fail("waypoints", "needs at least 1 point(s), got 0");
   r.finish();
-  validate_with_locations(s, leader_at, agents_at, threats_at, obstacles_at, waypoints_at, arena_at);
+  validate_with_locations(s, at.leader, at.agents, at.threats, at.obstacles, at.waypoints, at.arena);
   return s;
 }
 
@@ -165,33 +232,9 @@ void validate_scene(const Scene& s) {
 
 std::string scene_to_yaml(const Scene& s) {
   std::ostringstream os;
-  auto quoted = [](const std::string& t) {
-    YAML::Emitter e;
-    e << YAML::DoubleQuoted << t;
-    return std::string(e.c_str());
-  };
-  auto point = [](const Vec2& p) { return "[" + fmt(p.x()) + ", " + fmt(p.y()) + "]"; };
-  auto points = [&](const std::vector<Vec2>& v) {
-    if (v.empty()) return std::string("[]");
-    std::string out;
-    for (const auto& p : v) out += "\n  - " + point(p);
-    return out;
-  };
-  auto pose = [](const Pose& p) {
-    return "{pose: [" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + "]}";
-  };
-  os << "name: " << quoted(s.name) << "\n";
-  os << "description: " << quoted(s.description) << "\n";
-  os << "arena: {x_min: " << fmt(s.arena.x_min) << ", x_max: " << fmt(s.arena.x_max)
-     << ", y_min: " << fmt(s.arena.y_min) << ", y_max: " << fmt(s.arena.y_max) << "}\n";
-  os << "leader: " << pose(s.leader) << "\n";
-  os << "agents:";
-  for (const auto& a : s.agents) os << "\n  - " << pose(a);
-  os << "\n";
-  os << "threats:" << (s.threats.empty() ? " " : "") << points(s.threats) << "\n";
-  os << "obstacles:" << (s.obstacles.empty() ? " " : "") << points(s.obstacles) << "\n";
-  os << "waypoints:" << points(s.waypoints) << "\n";
-  if (!s.generator.is_null()) os << "generator: " << s.generator.dump() << "\n";
+  SceneWriter writer(os);
+  Scene fields = s;  // serialize() also serves reading, so it takes a mutable scene
+  fields.serialize(writer);
   return os.str();
 }
 

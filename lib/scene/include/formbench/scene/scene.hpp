@@ -21,6 +21,14 @@ struct Arena {
     return p.x() >= x_min + margin_m && p.x() <= x_max - margin_m && p.y() >= y_min + margin_m &&
            p.y() <= y_max - margin_m;
   }
+  /// The scene file's `arena` keys (see Scene::serialize).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("x_min", x_min);
+    a.field("x_max", x_max);
+    a.field("y_min", y_min);
+    a.field("y_max", y_max);
+  }
 };
 
 struct Scene {
@@ -39,6 +47,21 @@ struct Scene {
   int num_robots() const { return 1 + num_agents(); }
   /// 3 x (1 + M) initial poses, leader first.
   Eigen::Matrix3Xd initial_poses() const;
+
+  /// The scene file's keys in file order (schema: docs/scenes.md); scene_io.cpp reads and writes
+  /// scene files from this one list. source_file is not a key: it is where the file was.
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("name", name);
+    a.optional_field("description", description);
+    a.field("arena", arena);
+    a.field("leader", leader);
+    a.field("agents", agents);
+    a.field("threats", threats);
+    a.field("obstacles", obstacles);
+    a.field("waypoints", waypoints);
+    a.optional_field("generator", generator);
+  }
 };
 
 }  // namespace formbench
