@@ -28,6 +28,7 @@ include(cmake/Dependencies.cmake)
 include(cmake/BuildStamp.cmake)
 
 # Libraries in dependency order; one target per concern (docs/architecture.md).
+include(cmake/FormbenchLibrary.cmake)
 foreach(unit core solvers scene sim costs planner control methods experiment bench)
   add_subdirectory(lib/${unit})
 endforeach()

@@ -1,23 +1,12 @@
 # formbench::bench: the measurements behind `formbench bench` and docs/performance.md (throughput
 # of each method, certificate QP, planner and weight fits, whole experiments, peak memory,
 # allocations per simulation step). Nothing here is on a run's path: it only times library code.
-add_library(formbench_bench
-  src/sample_summary.cpp
-  src/machine_info.cpp
-  src/peak_memory.cpp
-  src/method_throughput.cpp
-  src/certificate_timing.cpp
-  src/planner_timing.cpp
-  src/experiment_timing.cpp
-  src/step_allocations.cpp
-  src/targets.cpp
-  src/benchmark_suite.cpp
-  src/benchmark_report.cpp)
-add_library(formbench::bench ALIAS formbench_bench)
-target_include_directories(formbench_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(formbench_bench PUBLIC formbench::experiment formbench::methods
-                                             formbench::planner formbench::sim formbench::costs
-                                             formbench::control formbench::core)
+formbench_library(bench
+  SOURCES src/sample_summary.cpp src/machine_info.cpp src/peak_memory.cpp src/method_throughput.cpp
+          src/certificate_timing.cpp src/planner_timing.cpp src/experiment_timing.cpp
+          src/step_allocations.cpp src/targets.cpp src/benchmark_suite.cpp src/benchmark_report.cpp
+  DEPENDS formbench::experiment formbench::methods formbench::planner formbench::sim
+          formbench::costs formbench::control formbench::core)
 # What machine_info() reports about the build (the figures mean little without it).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" formbench_bench_build_type)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${formbench_bench_build_type}}" formbench_bench_flags)

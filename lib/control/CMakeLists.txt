@@ -1,15 +1,7 @@
 # formbench::control: the formation controllers that turn desired formations into single-integrator
 # velocities (Lyapunov formation controller, box shape, stress matrix, affine formation controller).
-add_library(formbench_control
-  src/speed_limit.cpp
-  src/formation_edges.cpp
-  src/least_squares_edge_solver.cpp
-  src/lyapunov_formation_controller.cpp
-  src/box_shape.cpp
-  src/undirected_graph.cpp
-  src/stress_matrix.cpp
-  src/stress_check.cpp
-  src/affine_formation_controller.cpp)
-add_library(formbench::control ALIAS formbench_control)
-target_include_directories(formbench_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(formbench_control PUBLIC formbench::scene Eigen3::Eigen)
+formbench_library(control
+  SOURCES src/speed_limit.cpp src/formation_edges.cpp src/least_squares_edge_solver.cpp
+          src/lyapunov_formation_controller.cpp src/box_shape.cpp src/undirected_graph.cpp
+          src/stress_matrix.cpp src/stress_check.cpp src/affine_formation_controller.cpp
+  DEPENDS formbench::scene Eigen3::Eigen)

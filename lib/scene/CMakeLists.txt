@@ -1,4 +1,3 @@
-add_library(formbench_scene src/scene.cpp src/scene_io.cpp src/scene_generator.cpp)
-add_library(formbench::scene ALIAS formbench_scene)
-target_include_directories(formbench_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(formbench_scene PUBLIC formbench::core)
+# formbench::scene: scenes, scene files (read and written from one field list), the generator.
+formbench_library(scene SOURCES src/scene.cpp src/scene_io.cpp src/scene_generator.cpp
+                  DEPENDS formbench::core)
