@@ -18,26 +18,12 @@
 #include <thread>
 
 #include "formbench/core/output_error.hpp"
+#include "host_and_time.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string this_host() {
-  char buf[256] = {0};
-  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
 
 std::string read_text(const fs::path& file, bool* exists = nullptr) {
   std::ifstream in(file, std::ios::binary);

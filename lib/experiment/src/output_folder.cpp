@@ -10,6 +10,7 @@
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
+#include "host_and_time.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -37,21 +38,6 @@ ShardSelection parse_shard(const std::string& text) {
 }
 
 namespace {
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {0};
-  if (::gethostname(buf, sizeof buf - 1) != 0) return "unknown";
-  return buf;
-}
 
 std::optional<nlohmann::json> read_json(const fs::path& p) {
   std::error_code ec;
@@ -124,8 +110,8 @@ nlohmann::json make_manifest(const Experiment& e, const std::vector<RunSpec>& ru
   for (const auto& m : e.methods) method_names.push_back(m.name);
   return {{"schema", "formbench.manifest/1"},
           {"tool", {{"name", "formbench"}, {"version", formbench_version()}, {"commit", formbench_git_commit()}}},
-          {"host", host_name()},
-          {"start_time", now_utc()},
+          {"host", this_host()},
+          {"start_time", utc_now()},
           {"experiment", e.name},
           {"source_file", e.source_file},
           {"config_digest", e.digest},
