@@ -84,6 +84,20 @@ void fill_distances(const AgentsRef& x, Entity entity, Eigen::Index entities,
     for (Eigen::Index i = 0; i < x.cols(); ++i) cost(i, j) = (entity(j) - x.col(i)).norm();
 }
 
+// Sum over the chosen (agent, entity) pairs of term(pair, &g); when with_gradient, g (zero
+// before the term adds to or sets it) goes into the agent's column of grad, zeroed first.
+template <bool with_gradient, class Term>
+double sum_over_pairs(std::span<const NeighbourPair> pairs, GradientRef* grad, Term term) {
+  if constexpr (with_gradient) grad->setZero();
+  double sum = 0.0;
+  for (const NeighbourPair& pair : pairs) {
+    Vec2 g = Vec2::Zero();
+    sum += term(pair, &g);
+    if constexpr (with_gradient) grad->col(pair.agent) += g;
+  }
+  return sum;
+}
+
 /// value() and value_and_gradient() of a basis whose Derived::evaluate<with_gradient>(x, context,
 /// grad) computes f (and, when asked, its gradient) in one pass: one body for both.
 template <class Derived>
@@ -198,17 +212,12 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
   double evaluate_planned(const AgentsRef& x, const CostContext& context,
                           GradientRef* grad) const {
     const auto threats = context.threat_positions();
-    const auto pairs =
-        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(threats.size()));
-    if constexpr (with_gradient) grad->setZero();
-    double sum = 0.0;
-    for (const NeighbourPair& pair : pairs) {
-      Vec2 g = Vec2::Zero();
-      sum += term<with_gradient>(x.col(pair.agent), threats[static_cast<size_t>(pair.entity)],
-                                 context.payload, &g);
-      if constexpr (with_gradient) grad->col(pair.agent) += g;
-    }
-    return sum;
+    return sum_over_pairs<with_gradient>(
+        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(threats.size())), grad,
+        [&](const NeighbourPair& pair, Vec2* g) {
+          return term<with_gradient>(x.col(pair.agent), threats[static_cast<size_t>(pair.entity)],
+                                     context.payload, g);
+        });
   }
 
   BasisSpec spec_;
@@ -305,18 +314,13 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
   double evaluate_planned(const AgentsRef& x, const CostContext& context,
                           GradientRef* grad) const {
     const auto obstacles = context.obstacle_positions();
-    const auto pairs =
-        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(obstacles.size()));
-    if constexpr (with_gradient) grad->setZero();
-    double sum = 0.0;
-    for (const NeighbourPair& pair : pairs) {
-      Vec2 d_x;
-      sum += weighted_gaussian<with_gradient>(x.col(pair.agent),
-                                              obstacles[static_cast<size_t>(pair.entity)],
-                                              spec_.zeta_per_m2, kEveryone, &d_x);
-      if constexpr (with_gradient) grad->col(pair.agent) += d_x;
-    }
-    return sum;
+    return sum_over_pairs<with_gradient>(
+        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(obstacles.size())), grad,
+        [&](const NeighbourPair& pair, Vec2* d_x) {
+          return weighted_gaussian<with_gradient>(x.col(pair.agent),
+                                                  obstacles[static_cast<size_t>(pair.entity)],
+                                                  spec_.zeta_per_m2, kEveryone, d_x);
+        });
   }
 
   BasisSpec spec_;
