@@ -17,10 +17,8 @@ namespace {
 
 const std::string kSmoke = (source_dir() / "configs/smoke.yaml").string();
 
-nlohmann::json trial_means(const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"trial", "--env", (source_dir() / "environments/env1.yaml").string(),
-                                   "--method", (source_dir() / "configs/methods/fp-aw.yaml").string(),
-                                   "--true-cost", "obstacle", "--steps", "150", "--seed", "3"};
+/// Runs `args` with a --set per element of `sets`; the command must succeed.
+CliResult run_with_sets(std::vector<std::string> args, const std::vector<std::string>& sets) {
   for (const auto& s : sets) {
     args.push_back("--set");
     args.push_back(s);
@@ -28,20 +26,23 @@ nlohmann::json trial_means(const std::vector<std::string>& sets) {
   const CliResult r = run_cli(args);
   INFO(describe(r));
   REQUIRE(r.exit_code == 0);
+  return r;
+}
+
+nlohmann::json trial_means(const std::vector<std::string>& sets) {
+  const CliResult r = run_with_sets(
+      {"trial", "--env", (source_dir() / "environments/env1.yaml").string(), "--method",
+       (source_dir() / "configs/methods/fp-aw.yaml").string(), "--true-cost", "obstacle", "--steps",
+       "150", "--seed", "3"},
+      sets);
   return nlohmann::json::parse(r.out).at("means");
 }
 
 /// A small smoke run (20 steps, 1 trial) into `out` with `sets`; returns its manifest.
 nlohmann::json small_run(const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"run", kSmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1",
-                                   "--out", out.string()};
-  for (const auto& s : sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  const CliResult r = run_cli(args);
-  INFO(describe(r));
-  REQUIRE(r.exit_code == 0);
+  run_with_sets({"run", kSmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1", "--out",
+                 out.string()},
+                sets);
   return nlohmann::json::parse(slurp(out / "manifest.json"));
 }
 

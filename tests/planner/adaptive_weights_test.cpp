@@ -32,6 +32,20 @@ struct Case {
   bool redraw;             // expected outcome of line 12
 };
 
+/// After line 12: one redraw of forgetting and tau_x (the next two draws of `expected`, the rng's
+/// state before validating), or the configured values kept.
+void check_outcome(const AdaptiveWeights& aw, const AdaptiveWeightsConfig& config, bool redraw,
+                   Rng& expected) {
+  CHECK(aw.stats().redraws == (redraw ? 1 : 0));
+  if (redraw) {
+    CHECK(aw.forgetting() == expected.uniform(config.forgetting_range[0], config.forgetting_range[1]));
+    CHECK(aw.tau_x_m() == expected.uniform(config.tau_x_range_m[0], config.tau_x_range_m[1]));
+  } else {
+    CHECK(aw.forgetting() == config.forgetting);
+    CHECK(aw.tau_x_m() == config.tau_x_m);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("validation point names", "[adaptive][validation]") {
@@ -58,14 +72,7 @@ TEST_CASE("validation at the plan: lines 12-17 decided in validate()", "[adaptiv
   aw.validate(2.0, c.true_cost_next, c.surrogate_next, rng);
   CHECK_FALSE(aw.validation_pending());
   CHECK(aw.active() == c.redraw);
-  CHECK(aw.stats().redraws == (c.redraw ? 1 : 0));
-  if (c.redraw) {
-    CHECK(aw.forgetting() == expected.uniform(config.forgetting_range[0], config.forgetting_range[1]));
-    CHECK(aw.tau_x_m() == expected.uniform(config.tau_x_range_m[0], config.tau_x_range_m[1]));
-  } else {
-    CHECK(aw.forgetting() == config.forgetting);
-    CHECK(aw.tau_x_m() == config.tau_x_m);
-  }
+  check_outcome(aw, config, c.redraw, expected);
   CHECK(rng.next_u64() == expected.next_u64());  // exactly two draws on a redraw, none otherwise
   // The next observe runs lines 1-7 with that a, and its true cost does not revisit line 12
   // (a c* far below c*_t would have said "false").
@@ -101,14 +108,7 @@ TEST_CASE("validation at the next state: lines 12-17 completed by the next obser
   aw.observe(c.true_cost_next, kBasis, at(0.1));
   CHECK_FALSE(aw.validation_pending());
   CHECK(aw.active() == c.redraw);
-  CHECK(aw.stats().redraws == (c.redraw ? 1 : 0));
-  if (c.redraw) {
-    CHECK(aw.forgetting() == expected.uniform(config.forgetting_range[0], config.forgetting_range[1]));
-    CHECK(aw.tau_x_m() == expected.uniform(config.tau_x_range_m[0], config.tau_x_range_m[1]));
-  } else {
-    CHECK(aw.forgetting() == config.forgetting);
-    CHECK(aw.tau_x_m() == config.tau_x_m);
-  }
+  check_outcome(aw, config, c.redraw, expected);
   CHECK(rng.next_u64() == expected.next_u64());
   // Lines 1-7 of that same observe ran with the new a: the gate opened exactly when a_{t+1} is
   // true and the sample is unique (in the tie case c*_{t+1} = c*_t it is not: |d_c| <= tau_c).
