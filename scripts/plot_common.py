@@ -135,10 +135,13 @@ class Trace:
 
 
 REQUIRED_TRACE_COLUMNS = ("step", "time_s", "leader_x", "leader_y")
-# The columns of a trace that are not true costs (docs/results.md, "Trace CSV"); every other
-# column is a true cost, named by its header.
-TRACE_COLUMNS = re.compile(r"step|time_s|leader_[xy]|agent\d+_[xy]|planned\d+_[xy]|w\d+|f\d+"
-                           r"|surrogate|observed_true_cost|sigma_min")
+# The columns of a trace that are not true costs (docs/results.md, "Trace CSV"): the robots, the
+# method's desired positions, then the columns a method adds (FormationMethod::trace_columns():
+# weights w<k>, basis values f<k>, surrogate, observed_true_cost, sigma_min, speed_fraction).
+# Every other column is a true cost, named by its header; tests/scripts/plot_scripts_test.py
+# checks that these are exactly the true costs of the trial's own summary.
+TRACE_COLUMNS = re.compile(r"step|time_s|leader_[xy]|agent\d+_[xy]|planned\d+_[xy]"
+                           r"|w\d+|f\d+|surrogate|observed_true_cost|sigma_min|speed_fraction")
 
 
 def read_trace(path):

@@ -25,18 +25,12 @@ import sys
 import tempfile
 import time
 
-PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+# The failure-collecting check() of the install tests.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "install"))
+from install_common import PNG_SIGNATURE, check, failures  # noqa: E402
+
 MIN_PNG_BYTES = 10 * 1024
 STEPS = 200
-
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print(f"FAIL: {message}", flush=True)
-    return condition
 
 
 def run(cmd, **kwargs):
@@ -45,6 +39,16 @@ def run(cmd, **kwargs):
     print(f"[{time.monotonic() - started:5.2f} s, rc {proc.returncode}] "
           + " ".join(os.path.basename(c) if i == 1 else c for i, c in enumerate(cmd)), flush=True)
     return proc
+
+
+def check_trace_cost_columns(scripts, trace_path, summary, what):
+    """The columns plot_common draws as true costs are the trial's true costs, no more (a
+    method's own trace columns, such as weights or sigma_min, are not cost panels)."""
+    sys.path.insert(0, scripts)
+    import plot_common
+    drawn = plot_common.read_trace(trace_path).true_costs()
+    check(sorted(drawn) == sorted(summary["means"]),
+          f"trace {what}: cost columns {drawn}, the trial's true costs {sorted(summary['means'])}")
 
 
 def png_size(path):
@@ -258,6 +262,8 @@ def main():
                         os.path.join(methods, f"{name}.yaml"), "--true-cost", cost,
                         "--steps", str(STEPS), "--trace", traces[name]])
             check_script_ok(proc, f"formbench trial {name}")
+            if proc.returncode == 0:
+                check_trace_cost_columns(scripts, traces[name], json.loads(proc.stdout), name)
         smoke = os.path.join(work, "smoke")
         proc = run([args.formbench, "run", os.path.join(args.source, "configs", "smoke.yaml"),
                     "--jobs", "1", "--quiet", "--out", smoke])
