@@ -29,8 +29,8 @@ Eigen::Matrix2Xd box_nominal() {
   return box_nominal_configuration(config);
 }
 
-// The Robotarium-style leader of §7: SI position controller, gain 1, |v| <= 0.1 m/s, cycling
-// through (+-1, +-0.8) and switching when within 0.05 m.
+// The Robotarium-style leader of that section 7: SI position controller, gain 1, |v| <= 0.1 m/s,
+// cycling through (+-1, +-0.8) and switching when within 0.05 m.
 class WaypointLeader {
  public:
   Vec2 position{0.0, 0.0};

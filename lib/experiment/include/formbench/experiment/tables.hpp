@@ -2,7 +2,7 @@
 // Relative-cost tables (the paper's Tables 1 and 2) from run outcomes.
 //
 //   mean(c, e, m)     = mean over the ok trials of the run's mean-over-steps true cost c
-//   relative(c, e, m) = mean(c, e, m) / min_m' mean(c, e, m')                    (paper §Evaluation)
+//   relative(c, e, m) = mean(c, e, m) / min_m' mean(c, e, m')   (paper, "Evaluation Metrics")
 //   TOTAL(c, m)       = sum_e relative(c, e, m);   ALL(m) = sum_c TOTAL(c, m)
 //
 // Zero rule (docs/results.md): the denominator is the lowest *positive* mean; a method whose mean

@@ -2,7 +2,8 @@
 // FormationMethod: one formation system (FP-AW, FP, FS, AF, or an extension) behind one
 // interface. Each step it receives the state and the leader's velocity and returns
 // single-integrator velocities of every robot's look-ahead point (column 0 = the leader). The
-// trial loop maps them to unicycle commands and steps the simulator (docs/architecture.md).
+// trial loop maps them to unicycle commands and steps the simulator (docs/architecture.md, "One
+// step of a trial").
 #include <Eigen/Dense>
 #include <memory>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The closed-loop trial of a method in a scene (docs/architecture.md), one step:
+// The closed-loop trial of a method in a scene (docs/architecture.md, "One step of a trial"):
 //   look-ahead points -> true costs of the state (value only, every registered cost)
 //   -> leader waypoint velocity -> method (planner/controller[/certificate])
 //   -> SI-to-unicycle map -> Robotarium safety checks, wheel clip and unicycle step.
