@@ -1,5 +1,5 @@
 #pragma once
-// The closed-loop trial of a method in a scene (docs/architecture.md), one step:
+// The closed-loop trial of a method in a scene (docs/architecture.md, "One step of a trial"):
 //   look-ahead points -> true costs of the state (value only, every registered cost)
 //   -> leader waypoint velocity -> method (planner/controller[/certificate])
 //   -> SI-to-unicycle map -> Robotarium safety checks, wheel clip and unicycle step.
@@ -39,7 +39,6 @@ class ClosedLoopTrial {
   /// Does not allocate once the method's own buffers are warm.
   void step();
 
-  int steps_done() const { return step_; }
   const Eigen::Matrix3Xd& poses() const { return sim_.poses(); }
   /// This step's true costs of the state before it moved (registry order).
   std::span<const double> costs() const { return costs_; }
