@@ -14,7 +14,7 @@ set(FORMBENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/formbench)
 # Whole folders, so files added later (configs/claims/, new scenes) ship without a rule each.
 install(DIRECTORY configs environments DESTINATION ${FORMBENCH_INSTALL_DATADIR})
 install(PROGRAMS scripts/plot_common.py scripts/plot_costs.py scripts/plot_tables.py
-                 scripts/plot_trajectories.py scripts/sweep.sh
+                 scripts/plot_trajectories.py scripts/plot_sweep.py scripts/sweep.sh
         DESTINATION ${FORMBENCH_INSTALL_DATADIR}/scripts)
 install(DIRECTORY scripts/slurm DESTINATION ${FORMBENCH_INSTALL_DATADIR}/scripts USE_SOURCE_PERMISSIONS)
 install(FILES apps/formbench/formbench-completion.bash RENAME formbench

@@ -18,7 +18,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from install_common import scratch_folder, check, check_png, env_without_formbench, finish, install_into, run  # noqa: E402
 
-SCRIPTS = ["plot_common.py", "plot_costs.py", "plot_tables.py", "plot_trajectories.py", "sweep.sh",
+SCRIPTS = ["plot_common.py", "plot_costs.py", "plot_tables.py", "plot_trajectories.py", "plot_sweep.py", "sweep.sh",
            "slurm/submit.sh", "slurm/formbench-array.sbatch", "slurm/formbench-merge.sbatch"]
 
 
