@@ -1,4 +1,5 @@
-// formbench trial: one trial of one method in one scene, summary as JSON on stdout.
+// formbench trial: one trial of one method in one scene, summary as JSON on stdout; or, with
+// --from DIR --run ID, the replay of one run of an output folder (replay.hpp).
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/experiment/experiment_config.hpp"
+#include "formbench/experiment/replay.hpp"
 #include "formbench/methods/trial.hpp"
 #include "formbench/scene/scene_io.hpp"
 
@@ -17,25 +19,53 @@ namespace formbench::cli {
 
 void register_trial_command(CLI::App& app, Action& action) {
   auto* trial = app.add_subcommand("trial", "run one trial and print its JSON summary");
-  static std::string env, method, true_cost, trace, experiment;
+  static std::string env, method, true_cost, trace, experiment, from, run_id;
   static std::string seed_text = "1";
   static int steps = 3000;
   static bool brief = false;
   static std::vector<std::string> sets;
   std::string cost_list;
   for (const std::string& name : true_cost_names()) cost_list += (cost_list.empty() ? "" : ", ") + name;
-  trial->add_option("--env", env, "scene YAML")->required();
-  trial->add_option("--method", method, "method YAML (configs/methods/*.yaml)")->required();
-  trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list);
-  trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str();
-  trial->add_option("--steps", steps, "simulation steps")->capture_default_str();
+  auto* env_option = trial->add_option("--env", env, "scene YAML (required unless --from)");
+  auto* method_option = trial->add_option("--method", method, "method YAML (configs/methods/*.yaml; required unless --from)");
+  const std::vector<CLI::Option*> own_options = {
+      env_option, method_option,
+      trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list),
+      trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str(),
+      trial->add_option("--steps", steps, "simulation steps")->capture_default_str(),
+      trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)"),
+      trial->add_option("--experiment", experiment,
+                        "take the leader, true-cost and perturbation settings of this experiment file"),
+      trial->add_flag("--brief", brief, "print a one-line report instead of the JSON summary")};
   trial->add_option("--trace", trace, "write one CSV row per step to this file");
-  trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)");
-  trial->add_option("--experiment", experiment,
-                    "take the leader, true-cost and perturbation settings of this experiment file");
-  trial->add_flag("--brief", brief, "print a one-line report instead of the JSON summary");
+  auto* from_option = trial->add_option(
+      "--from", from, "replay a run of this output folder from its manifest and check its means bit for bit");
+  auto* run_option = trial->add_option("--run", run_id, "the run id to replay (runs/<id>.json of --from)");
+  from_option->needs(run_option);
+  run_option->needs(from_option);
+  for (CLI::Option* o : own_options) from_option->excludes(o);
   trial->callback([&action] {
     action = [] {
+      if (!trace.empty()) {
+        const auto parent = std::filesystem::absolute(trace).parent_path();
+        if (!std::filesystem::is_directory(parent))
+          throw InputError({trace}, "--trace", "the folder of the trace file does not exist");
+      }
+      if (!from.empty()) {
+        const ReplayResult r = replay_run(from, run_id, trace);
+        if (r.equal()) {
+          std::cout << "replayed " << r.run_id << ": " << r.means_compared << " means equal"
+                    << (r.recorded_ok ? "" : " (failed as recorded)") << "\n";
+          return kExitOk;
+        }
+        for (const ReplayDifference& d : r.differences)
+          std::cout << d.field << ": record " << d.recorded << ", replay " << d.replayed << "\n";
+        std::cout << "replay of " << r.run_id << " differs from its record in " << r.differences.size()
+                  << " field(s)\n";
+        return kExitCheckFailed;
+      }
+      if (env.empty()) throw InputError({}, "--env", "is required (or replay a run: --from DIR --run ID)");
+      if (method.empty()) throw InputError({}, "--method", "is required (or replay a run: --from DIR --run ID)");
       const std::uint64_t seed = parse_unsigned_flag("--seed", seed_text);
       const Scene scene = load_scene(env);
       std::vector<std::pair<std::string, std::string>> overrides;
@@ -51,11 +81,6 @@ void register_trial_command(CLI::App& app, Action& action) {
                            "method '" + m.name + "' observes a true cost: give --true-cost " + list);
         if (std::find(names.begin(), names.end(), true_cost) == names.end())
           throw InputError({}, "--true-cost", "unknown true cost '" + true_cost + "' (known: " + list + ")");
-      }
-      if (!trace.empty()) {
-        const auto parent = std::filesystem::absolute(trace).parent_path();
-        if (!std::filesystem::is_directory(parent))
-          throw InputError({trace}, "--trace", "the folder of the trace file does not exist");
       }
       const TrialSettings settings = experiment.empty() ? TrialSettings{} : load_experiment(experiment).trial;
       TrialRequest request;

@@ -21,7 +21,7 @@ _formbench_flags() {
     tables) echo "--help -h --wait" ;;
     merge) echo "--help -h --out --wait" ;;
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --name --description --out" ;;
-    trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
+    trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief --from --run" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait" ;;
     compare) echo "--help -h --tolerance" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
@@ -44,11 +44,11 @@ _formbench_flag_value() {
   case "$path:$flag" in
     "trial:--env" | "trial:--method") _formbench_complete yaml "$cur" ;;
     "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json") _formbench_complete file "$cur" ;;
-    "run:--out" | "merge:--out" | "bench:--root") _formbench_complete folder "$cur" ;;
+    "run:--out" | "merge:--out" | "bench:--root" | "trial:--from") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
     "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner experiment" -- "$cur") ;;
     # Free values (numbers, names, key.path=value): nothing to offer.
-    "env generate:--"* | trial:--seed | trial:--steps | trial:--set | run:--jobs | run:-j | run:--set | \
+    "env generate:--"* | trial:--seed | trial:--steps | trial:--set | trial:--run | run:--jobs | run:-j | run:--set | \
       run:--shard | compare:--tolerance | bench:--repeats) COMPREPLY=() ;;
     *) return 1 ;;
   esac

@@ -6,7 +6,8 @@ add_library(formbench_experiment
   src/experiment_config.cpp
   src/output_folder.cpp
   src/folder_lock.cpp
-  src/trial_runner.cpp)
+  src/trial_runner.cpp
+  src/replay.cpp)
 add_library(formbench::experiment ALIAS formbench_experiment)
 target_include_directories(formbench_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(formbench_experiment PUBLIC formbench::methods formbench::core Threads::Threads)

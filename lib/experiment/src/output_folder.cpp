@@ -170,6 +170,8 @@ Tables tables_for(const nlohmann::json& manifest, const std::vector<RunOutcome>&
                       names_of(manifest.at("methods")), outcomes);
 }
 
+}  // namespace
+
 nlohmann::json read_manifest(const fs::path& folder) {
   const fs::path p = folder / "manifest.json";
   auto m = read_json(p);
@@ -190,8 +192,6 @@ nlohmann::json read_manifest(const fs::path& folder) {
   }
   return *m;
 }
-
-}  // namespace
 
 RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
                                    const RunExperimentOptions& o) {

@@ -110,11 +110,12 @@ void validate_with_locations(const Scene& s, const Located& leader_at,
 }
 }  // namespace
 
-Scene load_scene(const std::filesystem::path& file) {
-  YAML::Node root = load_yaml_file(file);
-  YamlReader r(root, file.string());
+Scene load_scene(const std::filesystem::path& file) { return parse_scene(load_yaml_file(file), file.string()); }
+
+Scene parse_scene(const YAML::Node& root, const std::string& file) {
+  YamlReader r(root, file);
   Scene s;
-  s.source_file = file.string();
+  s.source_file = file;
   s.name = r.string("name");
   if (!is_safe_file_component(s.name))
     r.fail("name", "must be a plain name usable as a file name (no '/', no '..'), got '" + s.name + "'");

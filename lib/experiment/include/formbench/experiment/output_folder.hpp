@@ -66,6 +66,10 @@ RunPlan plan_run(const Experiment& experiment, const RunExperimentOptions& optio
 nlohmann::json make_manifest(const Experiment& experiment, const std::vector<RunSpec>& runs,
                              const ShardSelection& shard);
 
+/// The manifest.json of an output folder, checked enough to find its runs; throws InputError
+/// naming the file when it is missing, unreadable or lacks a field the tables need.
+nlohmann::json read_manifest(const std::filesystem::path& folder);
+
 /// Rebuild the tables of a folder from its manifest and run records; throws InputError when a
 /// record is missing, unreadable or from another config.
 Tables tables_from_folder(const std::filesystem::path& folder);

@@ -5,7 +5,8 @@
 
 namespace formbench {
 
-nlohmann::json run_one(const Experiment& experiment, const RunSpec& spec);
+/// `trace_csv`, when not empty, receives the run's per-step trace (formbench trial --trace).
+nlohmann::json run_one(const Experiment& experiment, const RunSpec& spec, const std::string& trace_csv = "");
 RunFunction make_run_function(const Experiment& experiment);
 
 }  // namespace formbench
