@@ -4,11 +4,16 @@ Besides the Python standard library: numpy, matplotlib and PyYAML (Debian's pyth
 python3-matplotlib and python3-yaml, installed by scripts/setup.sh).
 """
 
+import atexit
 import csv
+import json
 import math
 import os
 import re
+import shutil
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 import yaml
@@ -330,7 +335,11 @@ def _points(doc, path, key, required):
 
 def read_scene(path):
     """The parts of an environment YAML (schema: environments/env1.yaml) a figure draws."""
-    doc = load_yaml(path)
+    return scene_from_document(load_yaml(path), path)
+
+
+def scene_from_document(doc, path):
+    """read_scene of a document already read; `path` names it in errors."""
     if not isinstance(doc, dict):
         raise InputError(f"{path}: expected an environment (a YAML mapping)")
     arena = doc.get("arena")
@@ -361,7 +370,11 @@ def read_scene(path):
 
 def read_basis_names(path):
     """Names of the basis functions of a method YAML (planner.basis[*].name), in order."""
-    doc = load_yaml(path)
+    return basis_names_of(load_yaml(path), path)
+
+
+def basis_names_of(doc, path):
+    """read_basis_names of a method document already read; `path` names it in errors."""
     basis = doc.get("planner", {}).get("basis") if isinstance(doc, dict) else None
     if not isinstance(basis, list) or not all(isinstance(b, dict) and "name" in b for b in basis):
         raise InputError(f"{path}: no planner.basis list of {{name: ...}} entries "
@@ -380,3 +393,106 @@ def label_list(text, count, what):
 
 def default_label(path):
     return os.path.splitext(os.path.basename(path))[0]
+
+
+# ----------------------------------------------------------------------------- replayed runs
+
+def formbench_binary():
+    """The formbench binary as scripts/sweep.sh finds it: $FORMBENCH_BIN, else `formbench` on
+    PATH, else build/apps/formbench/formbench of this checkout, or PREFIX/bin/formbench for a copy
+    installed in PREFIX/share/formbench/scripts."""
+    if os.environ.get("FORMBENCH_BIN"):
+        return os.environ["FORMBENCH_BIN"]
+    on_path = shutil.which("formbench")
+    if on_path:
+        return on_path
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    if os.path.isfile(os.path.join(root, "CMakeLists.txt")):
+        return os.path.join(root, "build", "apps", "formbench", "formbench")
+    return os.path.join(os.path.dirname(os.path.dirname(root)), "bin", "formbench")
+
+
+def add_replay_arguments(parser):
+    """--from DIR --run ID...: draw runs of an output folder instead of trace files."""
+    parser.add_argument("--from", dest="from_dir", metavar="DIR",
+                        help="a formbench output folder: draw its runs --run, replayed with "
+                             "'formbench trial --from DIR --run ID --trace' (instead of TRACE.csv)")
+    parser.add_argument("--run", nargs="+", default=[], metavar="ID",
+                        help="run id(s) of --from (runs/<id>.json), one panel or line each")
+
+
+class ReplayedRun:
+    """One run of an output folder, replayed: its trace file and what the manifest says of it."""
+
+    def __init__(self, run_id, trace, entry, scene, method_config):
+        self.id = run_id
+        self.trace = trace
+        self.environment = entry.get("environment")
+        self.method = entry.get("method")
+        self.true_cost = entry.get("true_cost")
+        self.scene = scene                  # as read_scene gives it
+        self.method_config = method_config  # the resolved method config (a dict)
+
+
+def replayed_runs(args):
+    """The runs --from/--run name, each replayed into a temporary trace (removed at exit); None
+    when the figure draws trace files. Checks that exactly one of the two was given."""
+    if args.from_dir is None:
+        if args.run:
+            raise InputError("--run needs --from DIR")
+        if not args.traces:
+            raise InputError("give trace file(s), or --from DIR --run ID")
+        return None
+    if args.traces:
+        raise InputError("give trace files or --from DIR --run ID, not both")
+    if not args.run:
+        raise InputError("--from needs --run ID (the run ids are the names in DIR/runs/)")
+    manifest_path = os.path.join(args.from_dir, "manifest.json")
+    if not os.path.isfile(manifest_path):
+        raise InputError(f"--from '{args.from_dir}': no manifest.json (not a formbench output folder)")
+    try:
+        with open(manifest_path, encoding="utf-8") as f:
+            manifest = json.load(f)
+        entries = {r["id"]: r for r in manifest["runs"]}
+        config = manifest["config"]
+        scenes = {}
+        for i, e in enumerate(config["environments"]):
+            where = f"{manifest_path} config.environments[{i}].scene"
+            doc = yaml.load(e["scene"], Loader=_FormbenchLoader)
+            scene = scene_from_document(doc, where)
+            scenes[scene["name"]] = scene
+        methods = {m["config"]["name"]: m["config"] for m in config["methods"]}
+    except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as e:
+        raise InputError(f"cannot read '{manifest_path}': {e}") from None
+    binary = formbench_binary()
+    if not shutil.which(binary):
+        raise InputError(f"no formbench binary at '{binary}': build it or set FORMBENCH_BIN")
+    folder = tempfile.mkdtemp(prefix="formbench-replay-")
+    atexit.register(shutil.rmtree, folder, True)
+    runs = []
+    for k, run_id in enumerate(args.run):
+        trace = os.path.join(folder, f"{k}.csv")
+        proc = subprocess.run([binary, "trial", "--from", args.from_dir, "--run", run_id,
+                               "--trace", trace], capture_output=True, text=True)
+        if proc.returncode == 1 and os.path.isfile(trace):
+            # The trace is this build's run: say so, and draw it.
+            print(f"warning: the replay of {run_id} differs from its record (the figure shows "
+                  f"this build's run):\n{proc.stdout.rstrip()}", file=sys.stderr)
+        elif proc.returncode != 0:
+            reason = proc.stderr.strip().replace("formbench: error: ", "") or proc.stdout.strip()
+            raise InputError(f"replay of run '{run_id}' failed (exit {proc.returncode}): {reason}")
+        entry = entries[run_id]  # formbench checked that the manifest lists it
+        runs.append(ReplayedRun(run_id, trace, entry, scenes.get(entry.get("environment")),
+                                methods.get(entry.get("method"))))
+    return runs
+
+
+def replay_labels(runs):
+    """Default labels of replayed runs: the method, with the true cost it observes when the
+    runs' methods repeat, and the run id when that still repeats."""
+    labels = [r.method for r in runs]
+    if len(set(labels)) < len(labels):
+        labels = [r.method if r.true_cost == "all" else f"{r.method} ({r.true_cost})" for r in runs]
+    if len(set(labels)) < len(labels):
+        labels = [r.id for r in runs]
+    return labels

@@ -15,6 +15,11 @@ Example (the paper's Figure 4: FP-AW and FP in Environment 3, true cost: obstacl
       --method configs/methods/$m.yaml --true-cost obstacle --trace /tmp/$m.csv; done
   scripts/plot_costs.py /tmp/fp-aw.csv /tmp/fp.csv --labels FP-AW,FP \\
       --method configs/methods/fp-aw.yaml --out fig4.png
+
+Or any runs of an output folder, replayed from its manifest (`formbench trial --from`), with the
+basis names of the run's method config:
+  scripts/plot_costs.py --from results/paper --run env3__FP-AW__obstacle__t0 env3__FP__all__t0 \\
+      --out fig4.png
 """
 
 import argparse
@@ -32,11 +37,13 @@ def parse_args(argv):
         description="Plot surrogate weights, surrogate and true costs over time from trial "
                     "traces (the paper's Figure 4). Uses basis columns f0, f1, ... when present.",
         epilog="Exit code 2 on missing or malformed input.")
-    p.add_argument("traces", nargs="+", metavar="TRACE.csv",
+    p.add_argument("traces", nargs="*", metavar="TRACE.csv",
                    help="per-step trace(s) written by 'formbench trial --trace'")
+    pc.add_replay_arguments(p)
     p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
     p.add_argument("--labels", metavar="A,B,...",
-                   help="comma-separated names, one per trace (default: the file names); the "
+                   help="comma-separated names, one per trace (default: the file names, or the "
+                        "methods of --run); the "
                         "k-th trace gets the k-th method colour, as the k-th method of a tables "
                         "figure does")
     names = p.add_mutually_exclusive_group()
@@ -67,13 +74,20 @@ def basis_columns(trace):
     return trace.indexed("w"), trace.indexed("f")
 
 
-def basis_labels(args, count):
+def basis_labels(args, count, runs):
+    planning = [r for r in runs or [] if isinstance(r.method_config, dict)
+                and isinstance(r.method_config.get("planner"), dict)
+                and "basis" in r.method_config["planner"]]
     if args.method:
         names = pc.read_basis_names(args.method)
         source = f"--method {args.method}"
     elif args.basis_names:
         names = [s.strip() for s in args.basis_names.split(",")]
         source = "--basis-names"
+    elif planning:
+        names = pc.basis_names_of(planning[0].method_config,
+                                  f"{args.from_dir}/manifest.json, method {planning[0].method}")
+        source = f"the method config of run {planning[0].id}"
     else:
         return [f"f{k}" for k in range(count)]
     if len(names) != count:
@@ -216,9 +230,12 @@ def main():
     pc.check_output_path(args.out)
     if args.dpi < 10:
         raise pc.InputError("--dpi must be >= 10")
+    runs = pc.replayed_runs(args)
+    if runs is not None:
+        args.traces = [r.trace for r in runs]
     traces = [pc.read_trace(p) for p in args.traces]
     labels = (pc.label_list(args.labels, len(traces), "trace") if args.labels
-              else [pc.default_label(p) for p in args.traces])
+              else pc.replay_labels(runs) if runs else [pc.default_label(p) for p in args.traces])
 
     # Rows: per planning trace one (weights | surrogate) row, plus (f_k | w_k f_k) when the trace
     # holds basis values; then the true-cost row shared by every trace.
@@ -239,7 +256,7 @@ def main():
         if basis:
             rows.append(("basis", trace, label, weights, basis))
     if weight_count:
-        names = basis_labels(args, weight_count)
+        names = basis_labels(args, weight_count, runs)
     else:
         names = []
         if args.method:

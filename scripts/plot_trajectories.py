@@ -15,6 +15,11 @@ Example (the paper's Figure 5: the four methods on Environment 1, true cost: vio
       --method configs/methods/$m.yaml --true-cost violation --trace /tmp/$m.csv; done
   scripts/plot_trajectories.py /tmp/{fp-aw,fp,fs,af}.csv --labels FP-AW,FP,FS,AF \\
       --env environments/env1.yaml --time 36 --out fig5.png
+
+Or any runs of an output folder, replayed from its manifest (`formbench trial --from`), each in
+the scene the manifest records:
+  scripts/plot_trajectories.py --from results/paper --run env1__FP-AW__violation__t0 \\
+      env1__FS__all__t0 --time 36 --out fig5.png
 """
 
 import argparse
@@ -41,14 +46,16 @@ def parse_args(argv):
         description="Draw leader and agent paths and a formation snapshot over the scene "
                     "(the paper's Figure 5). Several traces give one panel each.",
         epilog="Exit code 2 on missing or malformed input.")
-    p.add_argument("traces", nargs="+", metavar="TRACE.csv",
+    p.add_argument("traces", nargs="*", metavar="TRACE.csv",
                    help="per-step trace(s) written by 'formbench trial --trace'")
-    p.add_argument("--env", required=True, nargs="+", metavar="ENV.yaml",
+    pc.add_replay_arguments(p)
+    p.add_argument("--env", nargs="+", metavar="ENV.yaml",
                    help="the environment the traces ran in (environments/*.yaml): one for all "
-                        "traces, or one per trace")
+                        "traces, or one per trace (with --from: the manifest's scene of each run)")
     p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
     p.add_argument("--labels", metavar="A,B,...",
-                   help="comma-separated panel titles, one per trace (default: the file names)")
+                   help="comma-separated panel titles, one per trace (default: the file names, "
+                        "or the methods of --run)")
     p.add_argument("--time", type=float, metavar="T",
                    help="snapshot time in seconds (default: the middle of the traces' common time span)")
     p.add_argument("--title", help="figure title (default: the environment's name)")
@@ -176,17 +183,27 @@ def main():
         raise pc.InputError("--columns must be >= 1")
     if args.dpi < 10:
         raise pc.InputError("--dpi must be >= 10")
-    if len(args.env) not in (1, len(args.traces)):
-        raise pc.InputError(f"--env needs 1 environment or one per trace ({len(args.traces)}), "
-                            f"got {len(args.env)}")
-    scenes = [pc.read_scene(p) for p in args.env]
-    if len(scenes) == 1:
-        scenes = scenes * len(args.traces)
+    if args.from_dir is not None and args.env:
+        raise pc.InputError("--env and --from: the runs of --from are drawn in the scenes "
+                            "their manifest records")
+    runs = pc.replayed_runs(args)
+    if runs is not None:
+        args.traces = [r.trace for r in runs]
+        scenes = [r.scene for r in runs]
+    else:
+        if not args.env:
+            raise pc.InputError("--env is required with trace files")
+        if len(args.env) not in (1, len(args.traces)):
+            raise pc.InputError(f"--env needs 1 environment or one per trace ({len(args.traces)}), "
+                                f"got {len(args.env)}")
+        scenes = [pc.read_scene(p) for p in args.env]
+        if len(scenes) == 1:
+            scenes = scenes * len(args.traces)
     traces = [pc.read_trace(p) for p in args.traces]
     for trace, scene in zip(traces, scenes):
         warn_if_other_scene(trace, scene)
     labels = (pc.label_list(args.labels, len(traces), "trace") if args.labels
-              else [pc.default_label(p) for p in args.traces])
+              else pc.replay_labels(runs) if runs else [pc.default_label(p) for p in args.traces])
 
     start = max(float(t.time()[0]) for t in traces)
     end = min(float(t.time()[-1]) for t in traces)
