@@ -28,7 +28,9 @@ void register_trial_command(CLI::App& app, Action& action) {
   for (const std::string& name : true_cost_names()) cost_list += (cost_list.empty() ? "" : ", ") + name;
   auto* env_option = trial->add_option("--env", env, "scene YAML (required unless --from)");
   auto* method_option = trial->add_option("--method", method, "method YAML (configs/methods/*.yaml; required unless --from)");
-  const std::vector<CLI::Option*> own_options = {
+  // What --from replaces (checked in the callback: CLI11's excludes() would print on every line of the help).
+  static std::vector<CLI::Option*> own_options;
+  own_options = {
       env_option, method_option,
       trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list),
       trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str(),
@@ -43,15 +45,19 @@ void register_trial_command(CLI::App& app, Action& action) {
   auto* run_option = trial->add_option("--run", run_id, "the run id to replay (runs/<id>.json of --from)");
   from_option->needs(run_option);
   run_option->needs(from_option);
-  for (CLI::Option* o : own_options) from_option->excludes(o);
   trial->callback([&action] {
     action = [] {
-      if (!trace.empty()) {
+      auto check_trace_folder = [] {
+        if (trace.empty()) return;
         const auto parent = std::filesystem::absolute(trace).parent_path();
         if (!std::filesystem::is_directory(parent))
           throw InputError({trace}, "--trace", "the folder of the trace file does not exist");
-      }
+      };
       if (!from.empty()) {
+        for (const CLI::Option* o : own_options)
+          if (o->count() > 0)
+            throw InputError({}, o->get_name(), "cannot be given with --from: the run's manifest sets it");
+        check_trace_folder();
         const ReplayResult r = replay_run(from, run_id, trace);
         if (r.equal()) {
           std::cout << "replayed " << r.run_id << ": " << r.means_compared << " means equal"
@@ -82,6 +88,7 @@ void register_trial_command(CLI::App& app, Action& action) {
         if (std::find(names.begin(), names.end(), true_cost) == names.end())
           throw InputError({}, "--true-cost", "unknown true cost '" + true_cost + "' (known: " + list + ")");
       }
+      check_trace_folder();
       const TrialSettings settings = experiment.empty() ? TrialSettings{} : load_experiment(experiment).trial;
       TrialRequest request;
       request.steps = steps;
