@@ -424,7 +424,7 @@ def add_replay_arguments(parser):
 class ReplayedRun:
     """One run of an output folder, replayed: its trace file and what the manifest says of it."""
 
-    def __init__(self, run_id, trace, entry, scene, method_config):
+    def __init__(self, run_id, trace, entry, scene, method_config, tau_o_m):
         self.id = run_id
         self.trace = trace
         self.environment = entry.get("environment")
@@ -432,6 +432,7 @@ class ReplayedRun:
         self.true_cost = entry.get("true_cost")
         self.scene = scene                  # as read_scene gives it
         self.method_config = method_config  # the resolved method config (a dict)
+        self.tau_o_m = tau_o_m              # the experiment's violation radius, None if unknown
 
 
 def replayed_runs(args):
@@ -462,6 +463,7 @@ def replayed_runs(args):
             scene = scene_from_document(doc, where)
             scenes[scene["name"]] = scene
         methods = {m["config"]["name"]: m["config"] for m in config["methods"]}
+        tau_o_m = config["experiment"].get("true_cost_parameters", {}).get("tau_o_m")
     except (OSError, ValueError, KeyError, TypeError, yaml.YAMLError) as e:
         raise InputError(f"cannot read '{manifest_path}': {e}") from None
     binary = formbench_binary()
@@ -483,7 +485,7 @@ def replayed_runs(args):
             raise InputError(f"replay of run '{run_id}' failed (exit {proc.returncode}): {reason}")
         entry = entries[run_id]  # formbench checked that the manifest lists it
         runs.append(ReplayedRun(run_id, trace, entry, scenes.get(entry.get("environment")),
-                                methods.get(entry.get("method"))))
+                                methods.get(entry.get("method")), tau_o_m))
     return runs
 
 

@@ -59,9 +59,10 @@ def parse_args(argv):
     p.add_argument("--time", type=float, metavar="T",
                    help="snapshot time in seconds (default: the middle of the traces' common time span)")
     p.add_argument("--title", help="figure title (default: the environment's name)")
-    p.add_argument("--tau-o", type=float, default=0.2, metavar="M",
+    p.add_argument("--tau-o", type=float, metavar="M",
                    help="radius in metres of the dashed circle around each obstacle: the violation "
-                        "cost's threshold tau_o (default 0.2; 0 hides it)")
+                        "cost's threshold tau_o (default 0.2, or with --from the manifest's "
+                        "true_cost_parameters.tau_o_m; 0 hides it)")
     p.add_argument("--no-planned", action="store_true", help="do not draw the planned positions")
     p.add_argument("--no-sight-lines", action="store_true",
                    help="do not draw the threat-to-leader lines of sight at the snapshot")
@@ -177,7 +178,7 @@ def legend_handles(scenes, tau_o, show_planned, show_sight):
 def main():
     args = parse_args(sys.argv[1:])
     pc.check_output_path(args.out)
-    if not math.isfinite(args.tau_o) or args.tau_o < 0:
+    if args.tau_o is not None and (not math.isfinite(args.tau_o) or args.tau_o < 0):
         raise pc.InputError("--tau-o must be a finite number >= 0")
     if args.columns is not None and args.columns < 1:
         raise pc.InputError("--columns must be >= 1")
@@ -199,6 +200,8 @@ def main():
         scenes = [pc.read_scene(p) for p in args.env]
         if len(scenes) == 1:
             scenes = scenes * len(args.traces)
+    if args.tau_o is None:
+        args.tau_o = runs[0].tau_o_m if runs and runs[0].tau_o_m is not None else 0.2
     traces = [pc.read_trace(p) for p in args.traces]
     for trace, scene in zip(traces, scenes):
         warn_if_other_scene(trace, scene)
