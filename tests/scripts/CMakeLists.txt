@@ -10,3 +10,9 @@ add_test(NAME plot_scripts
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_scripts_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(plot_scripts PROPERTIES LABELS scripts TIMEOUT 180)
+# scripts/sweep.sh on a 2 x 2 grid (sweep.csv), scripts/plot_sweep.py on it, and plot_costs.py /
+# plot_trajectories.py drawing runs of a folder with --from/--run (replayed by the CLI).
+add_test(NAME sweep_replay
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_replay_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(sweep_replay PROPERTIES LABELS scripts TIMEOUT 180)
