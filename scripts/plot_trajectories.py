@@ -15,6 +15,11 @@ Example (the paper's Figure 5: the four methods on Environment 1, true cost: vio
       --method configs/methods/$m.yaml --true-cost violation --trace /tmp/$m.csv; done
   scripts/plot_trajectories.py /tmp/{fp-aw,fp,fs,af}.csv --labels FP-AW,FP,FS,AF \\
       --env environments/env1.yaml --time 36 --out fig5.png
+
+Or any runs of an output folder, replayed from its manifest (`formbench trial --from`), each in
+the scene the manifest records:
+  scripts/plot_trajectories.py --from results/paper --run env1__FP-AW__violation__t0 \\
+      env1__FS__all__t0 --time 36 --out fig5.png
 """
 
 import argparse
@@ -41,20 +46,23 @@ def parse_args(argv):
         description="Draw leader and agent paths and a formation snapshot over the scene "
                     "(the paper's Figure 5). Several traces give one panel each.",
         epilog="Exit code 2 on missing or malformed input.")
-    p.add_argument("traces", nargs="+", metavar="TRACE.csv",
+    p.add_argument("traces", nargs="*", metavar="TRACE.csv",
                    help="per-step trace(s) written by 'formbench trial --trace'")
-    p.add_argument("--env", required=True, nargs="+", metavar="ENV.yaml",
+    pc.add_replay_arguments(p)
+    p.add_argument("--env", nargs="+", metavar="ENV.yaml",
                    help="the environment the traces ran in (environments/*.yaml): one for all "
-                        "traces, or one per trace")
+                        "traces, or one per trace (with --from: the manifest's scene of each run)")
     p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
     p.add_argument("--labels", metavar="A,B,...",
-                   help="comma-separated panel titles, one per trace (default: the file names)")
+                   help="comma-separated panel titles, one per trace (default: the file names, "
+                        "or the methods of --run)")
     p.add_argument("--time", type=float, metavar="T",
                    help="snapshot time in seconds (default: the middle of the traces' common time span)")
     p.add_argument("--title", help="figure title (default: the environment's name)")
-    p.add_argument("--tau-o", type=float, default=0.2, metavar="M",
+    p.add_argument("--tau-o", type=float, metavar="M",
                    help="radius in metres of the dashed circle around each obstacle: the violation "
-                        "cost's threshold tau_o (default 0.2; 0 hides it)")
+                        "cost's threshold tau_o (default 0.2, or with --from the manifest's "
+                        "true_cost_parameters.tau_o_m; 0 hides it)")
     p.add_argument("--no-planned", action="store_true", help="do not draw the planned positions")
     p.add_argument("--no-sight-lines", action="store_true",
                    help="do not draw the threat-to-leader lines of sight at the snapshot")
@@ -170,23 +178,35 @@ def legend_handles(scenes, tau_o, show_planned, show_sight):
 def main():
     args = parse_args(sys.argv[1:])
     pc.check_output_path(args.out)
-    if not math.isfinite(args.tau_o) or args.tau_o < 0:
+    if args.tau_o is not None and (not math.isfinite(args.tau_o) or args.tau_o < 0):
         raise pc.InputError("--tau-o must be a finite number >= 0")
     if args.columns is not None and args.columns < 1:
         raise pc.InputError("--columns must be >= 1")
     if args.dpi < 10:
         raise pc.InputError("--dpi must be >= 10")
-    if len(args.env) not in (1, len(args.traces)):
-        raise pc.InputError(f"--env needs 1 environment or one per trace ({len(args.traces)}), "
-                            f"got {len(args.env)}")
-    scenes = [pc.read_scene(p) for p in args.env]
-    if len(scenes) == 1:
-        scenes = scenes * len(args.traces)
+    if args.from_dir is not None and args.env:
+        raise pc.InputError("--env and --from: the runs of --from are drawn in the scenes "
+                            "their manifest records")
+    runs = pc.replayed_runs(args)
+    if runs is not None:
+        args.traces = [r.trace for r in runs]
+        scenes = [r.scene for r in runs]
+    else:
+        if not args.env:
+            raise pc.InputError("--env is required with trace files")
+        if len(args.env) not in (1, len(args.traces)):
+            raise pc.InputError(f"--env needs 1 environment or one per trace ({len(args.traces)}), "
+                                f"got {len(args.env)}")
+        scenes = [pc.read_scene(p) for p in args.env]
+        if len(scenes) == 1:
+            scenes = scenes * len(args.traces)
+    if args.tau_o is None:
+        args.tau_o = runs[0].tau_o_m if runs and runs[0].tau_o_m is not None else 0.2
     traces = [pc.read_trace(p) for p in args.traces]
     for trace, scene in zip(traces, scenes):
         warn_if_other_scene(trace, scene)
     labels = (pc.label_list(args.labels, len(traces), "trace") if args.labels
-              else [pc.default_label(p) for p in args.traces])
+              else pc.replay_labels(runs) if runs else [pc.default_label(p) for p in args.traces])
 
     start = max(float(t.time()[0]) for t in traces)
     end = min(float(t.time()[-1]) for t in traces)
