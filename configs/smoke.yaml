@@ -6,7 +6,7 @@ steps: 300
 trials: 2
 environments: [../environments/env1.yaml]
 methods: [methods/fp-aw.yaml, methods/fp.yaml, methods/fs.yaml, methods/af.yaml]
-# The obstacle cost read as "obstacles within 0.5 m" (docs/fidelity.md); the printed all-pairs
-# sum is `obstacle` (configs/paper-literal.yaml).
-true_costs: [protection, obstacle_within_radius, violation]
+# The printed obstacle cost (configs/paper.yaml tabulates obstacle_within_radius): the smoke
+# baseline checks that the printed sum does not move either.
+true_costs: [protection, obstacle, violation]
 output: ../results/smoke

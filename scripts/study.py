@@ -10,8 +10,8 @@ the paper's four environments (configs/study/paper.yaml) and on the 20 evaluatio
 shared through one run cache, so a row simulates only the runs its reading changes.
 
   scripts/study [--out DIR] [--jobs N] [--rows LABEL,...] [--trials N]
-writes DIR/<set>/<row>/ (tables, claims.json; runs/ are not committed), DIR/robustness.md and
-DIR/robustness.json (rows x claims), default DIR = results/study.
+writes one folder per set and row under DIR (tables, claims.json; runs/ are not committed) and
+the rows x claims table as robustness.md and robustness.json in DIR, default DIR = results/study.
 """
 import argparse
 import csv
@@ -147,16 +147,18 @@ def main():
 
 
 def claim_cell(claim):
-    """'holds 0.81 [0.74, 0.86]' from one claim of claims.json."""
-    lo, hi = claim["interval"]
+    """'holds 0.81 [0.74, 0.86] r:holds' from one claim of claims.json (docs/results.md)."""
+    interval = claim["interval"]
     sure = "" if claim.get("confident", True) else "?"
-    return f"{claim['verdict']}{sure} {claim['value']:.2f} [{lo:.2f}, {hi:.2f}]"
+    rank = claim.get("rank_opinion", {}).get("verdict", "-")
+    return (f"{claim['verdict']}{sure} {claim['value']:.2f} [{interval['low']:.2f}, "
+            f"{interval['high']:.2f}] r:{rank}")
 
 
 def write_markdown(summary, elapsed, args):
     lines = ["# Claims under every reading (scripts/study)", "",
              "Each cell: verdict of `formbench claims` (a `?` when the bootstrap 95% interval crosses the",
-             "threshold), the claim's value and its interval. Claims (configs/claims/paper.yaml): (a) planning",
+             "threshold), the claim's value, its interval, and `r:` the mean-rank second opinion. Claims (configs/claims/paper.yaml): (a) planning",
              "cuts protection by about 75% against FS and AF; (b) FP-AW lowest Table 2 total, >= 20% below every",
              "other; (c) FP worst on Table 2; (d) FP-AW on par with FP on protection. Targets of issue 12:",
              "T1 ratio = FP-AW's protection total / min(FS's, AF's) (target <= 0.5); collisions = mean",

@@ -25,7 +25,7 @@ shape's box on that shape's own total. The true costs' readings are not tuned: a
 which method it favours would decide the verdict (docs/fidelity.md says how they were chosen).
 
   scripts/tune.py [--out DIR] [--trials N] [--jobs N]
-writes DIR/tuning.md (every candidate's score, collisions and the choice) and DIR/choice.json
+writes tuning.md (every candidate's score, collisions and the choice) and choice.json into DIR
 (the chosen --set overrides), default DIR = results/tuning.
 """
 import argparse
