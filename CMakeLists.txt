@@ -23,6 +23,7 @@ if(FORMBENCH_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(cmake/BuildSpeed.cmake)  # FORMBENCH_DEBUG_INFO, FORMBENCH_PCH
 
 # Version and git commit of manifests and --version, stamped on every build.
 include(cmake/BuildStamp.cmake)
@@ -33,6 +34,10 @@ foreach(unit core solvers scene sim costs planner control methods experiment ben
 endforeach()
 
 add_subdirectory(apps/formbench)
+# Every library and the CLI reuse one precompiled header (cmake/BuildSpeed.cmake).
+get_property(formbench_source_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
+formbench_precompile_headers(formbench_core DIRECTORIES ${formbench_source_dirs}
+  HEADERS <Eigen/Dense> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <string> <vector>)
 
 include(cmake/Install.cmake)
 include(cmake/Packaging.cmake)

@@ -37,9 +37,11 @@ else
   FORMBENCH_BUILD_DIR="$FORMBENCH_ROOT/build"
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
+# Line tables only (-g1): file:line in backtraces and sanitizer reports at a fraction of the
+# build time of full debug info (cmake/BuildSpeed.cmake); a build configured by hand keeps -g.
 if [[ ! -f "$FORMBENCH_BUILD_DIR/CMakeCache.txt" ]]; then
   cmake -S "$FORMBENCH_ROOT" -B "$FORMBENCH_BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DFORMBENCH_SANITIZE="$FORMBENCH_SANITIZE" >/dev/null
+        -DFORMBENCH_DEBUG_INFO=lines -DFORMBENCH_SANITIZE="$FORMBENCH_SANITIZE" >/dev/null
 fi
 cmake --build "$FORMBENCH_BUILD_DIR" -j "$jobs"
 export FORMBENCH_BUILD_DIR

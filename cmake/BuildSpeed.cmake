@@ -1,0 +1,60 @@
+# What makes a cold build (and so a fresh clone's ./scripts/test) fast; figures and how they were
+# measured in docs/performance.md ("Build time"). Neither knob changes the machine code of the
+# libraries or the binary: results are byte-identical whatever they are set to.
+
+# Debug info is most of a cold build's CPU time (Eigen's templates make it huge): `full` is
+# CMake's -g, `lines` is -g1 (file:line in backtraces, gdb, perf and sanitizer reports, but no
+# variables), `none` is -g0. Applies to the Debug and RelWithDebInfo build types.
+set(FORMBENCH_DEBUG_INFO full CACHE STRING "Debug info of Debug/RelWithDebInfo builds: full (-g), lines (-g1) or none (-g0)")
+set_property(CACHE FORMBENCH_DEBUG_INFO PROPERTY STRINGS full lines none)
+if(FORMBENCH_DEBUG_INFO STREQUAL "lines")
+  set(formbench_debug_flag -g1)
+elseif(FORMBENCH_DEBUG_INFO STREQUAL "none")
+  set(formbench_debug_flag -g0)
+elseif(NOT FORMBENCH_DEBUG_INFO STREQUAL "full")
+  message(FATAL_ERROR "FORMBENCH_DEBUG_INFO is '${FORMBENCH_DEBUG_INFO}': use full, lines or none")
+endif()
+if(DEFINED formbench_debug_flag)
+  foreach(config DEBUG RELWITHDEBINFO)
+    string(REGEX REPLACE "(^| )-g( |$)" "\\1${formbench_debug_flag}\\2"
+           CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+  endforeach()
+endif()
+
+# Precompiled headers: Eigen, nlohmann-json and yaml-cpp take seconds to parse in every source
+# file, Catch2 in every test. One header per group is compiled once and reused by every target
+# (REUSE_FROM; all targets share the same flags). ccache cannot cache a compile that reads a
+# precompiled header unless its sloppiness settings say so, so with a ccache launcher the default
+# is OFF: warm cache hits beat precompiled headers. Off for the fuzz build (clang refuses a header
+# precompiled without the libraries' -fsanitize=fuzzer-no-link).
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR FORMBENCH_FUZZ)
+  set(formbench_pch_default OFF)
+else()
+  set(formbench_pch_default ON)
+endif()
+option(FORMBENCH_PCH "Precompile the Eigen, nlohmann-json, yaml-cpp (and Catch2) headers" ${formbench_pch_default})
+if(FORMBENCH_FUZZ)
+  set(FORMBENCH_PCH OFF)
+endif()
+
+# Every library and executable defined in `dir` (not below it) reuses the precompiled header of
+# `owner`, which precompiles `headers`. Called once per folder after it is added, so a target
+# added there later needs no line of its own.
+function(formbench_precompile_headers owner)
+  cmake_parse_arguments(P "" "" "DIRECTORIES;HEADERS;EXCLUDE" ${ARGN})
+  if(NOT FORMBENCH_PCH)
+    return()
+  endif()
+  target_precompile_headers(${owner} PRIVATE ${P_HEADERS})
+  foreach(dir IN LISTS P_DIRECTORIES)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target IN LISTS targets)
+      get_target_property(type ${target} TYPE)
+      if(target STREQUAL owner OR target IN_LIST P_EXCLUDE
+         OR NOT type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|EXECUTABLE)$")
+        continue()
+      endif()
+      target_precompile_headers(${target} REUSE_FROM ${owner})
+    endforeach()
+  endforeach()
+endfunction()
