@@ -37,11 +37,11 @@ if(FORMBENCH_FUZZ)
   set(FORMBENCH_PCH OFF)
 endif()
 
-# Every library and executable defined in `dir` (not below it) reuses the precompiled header of
-# `owner`, which precompiles `headers`. Called once per folder after it is added, so a target
+# `owner` precompiles HEADERS, and every library and executable defined in one of DIRECTORIES
+# (not below them) reuses that header. Called once after those folders are added, so a target
 # added there later needs no line of its own.
 function(formbench_precompile_headers owner)
-  cmake_parse_arguments(P "" "" "DIRECTORIES;HEADERS;EXCLUDE" ${ARGN})
+  cmake_parse_arguments(P "" "" "DIRECTORIES;HEADERS" ${ARGN})
   if(NOT FORMBENCH_PCH)
     return()
   endif()
@@ -50,8 +50,7 @@ function(formbench_precompile_headers owner)
     get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
     foreach(target IN LISTS targets)
       get_target_property(type ${target} TYPE)
-      if(target STREQUAL owner OR target IN_LIST P_EXCLUDE
-         OR NOT type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|EXECUTABLE)$")
+      if(target STREQUAL owner OR NOT type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|EXECUTABLE)$")
         continue()
       endif()
       target_precompile_headers(${target} REUSE_FROM ${owner})
