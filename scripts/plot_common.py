@@ -223,7 +223,8 @@ def read_tables(path):
     if not rows:
         raise InputError(f"tables file '{path}' is empty")
     header = [h.strip() for h in rows[0]]
-    if header != TABLES_HEADER:
+    # Later versions append columns (rank, mean_rank, safety_<counter>); the first 8 never change.
+    if header[:len(TABLES_HEADER)] != TABLES_HEADER:
         got = ",".join(header)
         got = got if len(got) <= 80 else got[:77] + "..."
         raise InputError(f"'{path}' has the header '{got}', expected "
@@ -233,9 +234,9 @@ def read_tables(path):
     for line_no, row in enumerate(rows[1:], start=2):
         if not row:
             continue
-        if len(row) != len(TABLES_HEADER):
+        if len(row) != len(header):
             raise InputError(f"{path} line {line_no}: {len(row)} cells, "
-                             f"expected {len(TABLES_HEADER)}")
+                             f"expected {len(header)}")
         cost, env, method = (c.strip() for c in row[:3])
         if not cost or not env or not method:
             raise InputError(f"{path} line {line_no}: true_cost, environment and method "

@@ -140,7 +140,7 @@ void register_run_commands(CLI::App& app, Action& action) {
   });
 
   // ---- tables
-  auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables of an output folder");
+  auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables (and runs.csv) of an output folder");
   static std::string tables_dir;
   static bool tables_wait = false;
   tables->add_option("folder", tables_dir, "output folder")->required();
@@ -155,8 +155,9 @@ void register_run_commands(CLI::App& app, Action& action) {
         options.wait = tables_wait;
         lock.emplace(tables_dir, options);
       }
-      const Tables t = tables_from_folder(tables_dir);
-      write_tables(tables_dir, t);
+      const FolderRuns runs = read_folder_runs(tables_dir);
+      const Tables t = build_tables(runs);
+      write_tables(tables_dir, t, runs);
       std::cout << tables_to_markdown(t);
       return kExitOk;
     };

@@ -1,6 +1,7 @@
 add_library(formbench_experiment
   src/run_record.cpp
   src/tables.cpp
+  src/runs_table.cpp
   src/compare.cpp
   src/batch_runner.cpp
   src/experiment_config.cpp

@@ -2,6 +2,7 @@
 // function, a failing Ipopt weight fit, an infeasible certificate QP with fail_on_infeasible, an
 // exception); each of their runs must be recorded `failed` with its reason, every other run must
 // finish `ok`, tables.csv must count the failures, and the exit code must be 1.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -34,14 +35,16 @@ std::vector<CsvRow> read_tables_csv(const fs::path& file) {
   std::istringstream in(slurp(file));
   std::string line;
   std::getline(in, line);
-  REQUIRE(line == "true_cost,environment,method,mean,std,relative,trials,failed");
+  // The first version's 8 columns come first; later ones (ranks, safety) are appended.
+  REQUIRE(line.rfind("true_cost,environment,method,mean,std,relative,trials,failed,", 0) == 0);
+  const auto columns = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',') + 1);
   std::vector<CsvRow> rows;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
     std::istringstream cells(line);
     for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
     if (!line.empty() && line.back() == ',') f.push_back("");
-    REQUIRE(f.size() == 8);
+    REQUIRE(f.size() == columns);
     rows.push_back({f[0], f[1], f[2], std::stoi(f[6]), std::stoi(f[7])});
   }
   return rows;

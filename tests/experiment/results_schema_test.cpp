@@ -58,14 +58,10 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::set<std::s
   }
 }
 
-void check_file(const std::string& section, const nlohmann::json& real,
-                const std::map<std::string, std::string>& named = {},
-                const std::set<std::string>& opaque = {}) {
+void check_fields(const std::string& section, const std::set<std::string>& fields) {
   const auto docs = documented_fields();
   REQUIRE(docs.count(section));
   const Documented& d = docs.at(section);
-  std::set<std::string> fields;
-  flatten(real, "", fields, named, opaque);
   for (const auto& f : fields) {
     INFO(section << ": field in the output but not in docs/results.md: " << f);
     CHECK(d.fields.count(f));
@@ -75,6 +71,24 @@ void check_file(const std::string& section, const nlohmann::json& real,
     INFO(section << ": documented field missing from the output: " << f);
     CHECK(fields.count(f));
   }
+}
+
+void check_file(const std::string& section, const nlohmann::json& real,
+                const std::map<std::string, std::string>& named = {},
+                const std::set<std::string>& opaque = {}) {
+  std::set<std::string> fields;
+  flatten(real, "", fields, named, opaque);
+  check_fields(section, fields);
+}
+
+std::vector<std::string> csv_header(const fs::path& file) {
+  std::istringstream in(read_file(file));
+  std::string line, cell;
+  std::getline(in, line);
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  return cells;
 }
 }  // namespace
 
@@ -101,9 +115,30 @@ TEST_CASE("a real run's output matches docs/results.md", "[experiment][schema]")
   check_file("tables.json", nlohmann::json::parse(read_file(dir / "tables.json")),
              {{"tables", "<cost>"}, {"tables.<cost>.environments", "<env>"},
               {"tables.<cost>.environments.<env>", "<method>"}, {"tables.<cost>.total", "<method>"},
-              {"all_total", "<method>"}},
-             {"true_costs", "environments", "methods"});
-  CHECK(read_file(dir / "tables.csv").rfind("true_cost,environment,method,mean,std,relative,trials,failed\n", 0) == 0);
+              {"all_total", "<method>"}, {"tables.<cost>.environments.<env>.<method>.safety", "<counter>"},
+              {"tables.<cost>.total.<method>.safety", "<counter>"}, {"all_total.<method>.safety", "<counter>"}},
+             {"true_costs", "environments", "methods", "safety_counters"});
+
+  // tables.csv: the first version's columns, then the appended ones, named as documented.
+  std::set<std::string> table_columns;
+  for (const std::string& c : csv_header(dir / "tables.csv"))
+    table_columns.insert(c.rfind("safety_", 0) == 0 ? "safety_<counter>" : c);
+  check_fields("tables.csv", table_columns);
+  CHECK(read_file(dir / "tables.csv").rfind("true_cost,environment,method,mean,std,relative,trials,failed,", 0) == 0);
+  CHECK(table_columns.count("safety_<counter>"));  // the Robotarium counters are there
+
+  // runs.csv: one row per run, mean_<name> and safety_<counter> columns as the records hold them.
+  std::set<std::string> run_columns;
+  for (const std::string& c : csv_header(dir / "runs.csv"))
+    run_columns.insert(c.rfind("mean_", 0) == 0 ? "mean_<name>" : c.rfind("safety_", 0) == 0 ? "safety_<counter>" : c);
+  check_fields("runs.csv", run_columns);
+  const auto header = csv_header(dir / "runs.csv");
+  for (const std::string& cost : e.true_costs)
+    CHECK(std::find(header.begin(), header.end(), "mean_" + cost) != header.end());
+  std::istringstream rows(read_file(dir / "runs.csv"));
+  int lines = 0;
+  for (std::string line; std::getline(rows, line);) ++lines;
+  CHECK(lines == 1 + static_cast<int>(enumerate_runs(e).size()));
 }
 
 TEST_CASE("a folder lock matches docs/results.md", "[experiment][schema]") {

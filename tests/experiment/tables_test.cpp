@@ -3,6 +3,8 @@
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/tables.hpp"
 
+#include <nlohmann/json.hpp>
+
 using namespace formbench;
 
 namespace {
@@ -64,14 +66,60 @@ TEST_CASE("tables: CSV layout is fixed and round-trips", "[tables]") {
   std::vector<RunOutcome> runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0)};
   const Tables t = build_tables({"protection", "obstacle"}, {"e1"}, {"A", "B"}, runs);
   const std::string csv = tables_to_csv(t);
-  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed\n", 0) == 0);
-  CHECK(csv.find("protection,e1,B,0.5,0,2,1,0\n") != std::string::npos);
-  CHECK(csv.find("protection,TOTAL,A,,,1,1,0\n") != std::string::npos);
-  CHECK(csv.find("ALL,TOTAL,B,,,4,2,0\n") != std::string::npos);
+  // The first version's 8 columns stay first and in order; rank and mean_rank are appended.
+  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank\n", 0) == 0);
+  CHECK(csv.find("protection,e1,B,0.5,0,2,1,0,2,2\n") != std::string::npos);
+  CHECK(csv.find("protection,TOTAL,A,,,1,1,0,1,1\n") != std::string::npos);
+  CHECK(csv.find("ALL,TOTAL,B,,,4,2,0,4,2\n") != std::string::npos);
   const Tables back = tables_from_csv(csv);
   CHECK(tables_to_csv(back) == csv);
   CHECK(compare_tables(back, t, 0.0).empty());
   CHECK_THROWS(tables_from_csv("a,b\n"));
+  CHECK_THROWS(tables_from_csv("true_cost,environment,method,mean,std,relative,trials,failed,colour\n"));
+  // A file of the first version (8 columns) still reads, for compare against old baselines.
+  const Tables old = tables_from_csv("true_cost,environment,method,mean,std,relative,trials,failed\n"
+                                     "protection,e1,A,0.25,0,1,1,0\nprotection,e1,B,0.5,0,2,1,0\n"
+                                     "protection,TOTAL,A,,,1,1,0\nprotection,TOTAL,B,,,2,1,0\n");
+  CHECK(*old.find("protection", "e1", "B")->relative == 2.0);
+  CHECK_FALSE(old.find("protection", "e1", "B")->rank.has_value());
+}
+
+TEST_CASE("tables: safety counters are means over the runs that score each row", "[tables][safety]") {
+  // A observes each cost (its own runs per cost), B is one "all" run per trial.
+  auto with_safety = [](RunOutcome r, double collision, double boundary) {
+    r.safety = {{"collision", collision}, {"boundary", boundary}};
+    return r;
+  };
+  std::vector<RunOutcome> runs = {
+      with_safety(outcome("e1", "A", "protection", 0, 0.2, 9), 10, 0),
+      with_safety(outcome("e1", "A", "protection", 1, 0.4, 9), 30, 2),
+      with_safety(outcome("e1", "A", "obstacle", 0, 9, 3.0), 100, 0),
+      with_safety(outcome("e1", "B", "all", 0, 0.6, 2.0), 1, 0),
+      with_safety(outcome("e1", "B", "all", 1, 0.6, 2.0), 3, 0),
+      outcome("e1", "B", "all", 2, 0, 0, false),  // failed: no counters, not in the means
+  };
+  const Tables t = build_tables({"protection", "obstacle"}, {"e1"}, {"A", "B"}, runs);
+  CHECK(t.safety_counters == std::vector<std::string>{"boundary", "collision"});
+  CHECK(t.find("protection", "e1", "A")->safety.at("collision") == Approx(20));
+  CHECK(t.find("protection", "e1", "A")->safety.at("boundary") == Approx(1));
+  CHECK(t.find("obstacle", "e1", "A")->safety.at("collision") == Approx(100));
+  CHECK(t.find("protection", "e1", "B")->safety.at("collision") == Approx(2));
+  CHECK(t.find("obstacle", "e1", "B")->safety.at("collision") == Approx(2));
+  // ALL: every distinct run once (A: 10, 30, 100; B: 1, 3).
+  CHECK(t.find("ALL", "TOTAL", "A")->safety.at("collision") == Approx(140.0 / 3));
+  CHECK(t.find("ALL", "TOTAL", "B")->safety.at("collision") == Approx(2));
+  const std::string csv = tables_to_csv(t);
+  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank,safety_boundary,"
+                  "safety_collision\n", 0) == 0);
+  CHECK(tables_to_csv(tables_from_csv(csv)) == csv);
+  const std::string md = tables_to_markdown(t);
+  CHECK(md.find("### Safety") != std::string::npos);
+  CHECK(md.find("#### collision") != std::string::npos);
+  CHECK(md.find("| e1 | protection | 20.0 | 2.0 |") != std::string::npos);
+  CHECK(md.find("### Mean rank") != std::string::npos);
+  const auto j = nlohmann::json::parse(tables_to_json(t));
+  CHECK(j["tables"]["protection"]["environments"]["e1"]["A"]["safety"]["collision"] == 20.0);
+  CHECK(j["tables"]["protection"]["environments"]["e1"]["A"]["rank"] == 1.0);
 }
 
 TEST_CASE("compare reports moved, missing and failed cells", "[tables][compare]") {

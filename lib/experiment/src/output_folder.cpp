@@ -10,6 +10,7 @@
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
+#include "formbench/experiment/runs_table.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -137,37 +138,44 @@ nlohmann::json make_manifest(const Experiment& e, const std::vector<RunSpec>& ru
           {"runs", run_list}};
 }
 
-void write_tables(const fs::path& folder, const Tables& t) {
+void write_tables(const fs::path& folder, const Tables& t, const FolderRuns& runs) {
   write_file_atomically(folder / "tables.csv", tables_to_csv(t));
   write_file_atomically(folder / "tables.json", tables_to_json(t));
   write_file_atomically(folder / "tables.md", tables_to_markdown(t));
+  write_file_atomically(folder / "runs.csv", runs_to_csv(runs.true_costs, runs.runs, runs.wall_s));
 }
+
+Tables build_tables(const FolderRuns& r) { return build_tables(r.true_costs, r.environments, r.methods, r.runs); }
 
 namespace {
 
-/// Outcomes of every run listed in `manifest` that has a whole record of the same digest.
-std::vector<RunOutcome> collect_outcomes(const fs::path& folder, const nlohmann::json& manifest,
-                                         std::vector<std::string>* missing) {
-  std::vector<RunOutcome> out;
+/// The runs listed in `manifest` that have a whole record of the same digest, with their wall
+/// times; the ids of the others go to `missing`.
+FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manifest,
+                            std::vector<std::string>* missing) {
+  FolderRuns out;
+  out.true_costs = names_of(manifest.at("true_costs"));
+  out.environments = names_of(manifest.at("environments"));
+  out.methods = names_of(manifest.at("methods"));
   const std::string digest = manifest.at("config_digest");
-  const std::vector<std::string> true_costs = names_of(manifest.at("true_costs"));
+  out.config_digest = digest;
   // Run ids are safe file names: read_manifest checked a manifest read from disk, and one made
   // by make_manifest holds ids of validated names.
   for (const auto& r : manifest.at("runs")) {
     const std::string id = r.at("id");
-    auto rec = finished_record(folder, id, digest, true_costs);
+    auto rec = finished_record(folder, id, digest, out.true_costs);
     if (!rec) {
       if (missing) missing->push_back(id);
       continue;
     }
-    out.push_back(run_outcome_from_json(*rec));
+    out.runs.push_back(run_outcome_from_json(*rec));
+    std::optional<double> wall;
+    if (auto timing = read_json(folder / "timing" / (id + ".json"));
+        timing && timing->is_object() && timing->contains("wall_s") && (*timing)["wall_s"].is_number())
+      wall = (*timing)["wall_s"].get<double>();
+    out.wall_s.push_back(wall);
   }
   return out;
-}
-
-Tables tables_for(const nlohmann::json& manifest, const std::vector<RunOutcome>& outcomes) {
-  return build_tables(names_of(manifest.at("true_costs")), names_of(manifest.at("environments")),
-                      names_of(manifest.at("methods")), outcomes);
 }
 
 nlohmann::json read_manifest(const fs::path& folder) {
@@ -216,7 +224,7 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
       std::error_code ec;
       for (const char* sub : {"runs", "timing"})
         if (fs::remove_all(out / sub, ec); ec) throw OutputError(out / sub, "cannot remove (--force)", ec.value());
-      for (const char* f : {"manifest.json", "tables.csv", "tables.json", "tables.md"})
+      for (const char* f : {"manifest.json", "tables.csv", "tables.json", "tables.md", "runs.csv", "claims.json"})
         if (fs::remove(out / f, ec); ec) throw OutputError(out / f, "cannot remove (--force)", ec.value());
     }
   }
@@ -252,26 +260,28 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
   }, out, bo);
 
   std::vector<std::string> missing;
-  const std::vector<RunOutcome> outcomes = collect_outcomes(out, manifest, &missing);
-  for (const auto& r : outcomes) result.failed_runs += r.ok ? 0 : 1;
+  const FolderRuns outcomes = collect_outcomes(out, manifest, &missing);
+  for (const auto& r : outcomes.runs) result.failed_runs += r.ok ? 0 : 1;
   result.complete = missing.empty();
   if (result.complete) {
-    result.tables = tables_for(manifest, outcomes);
-    write_tables(out, *result.tables);
+    result.tables = build_tables(outcomes);
+    write_tables(out, *result.tables, outcomes);
   }
   return result;
 }
 
-Tables tables_from_folder(const fs::path& folder) {
+FolderRuns read_folder_runs(const fs::path& folder) {
   const nlohmann::json manifest = read_manifest(folder);
   std::vector<std::string> missing;
-  const auto outcomes = collect_outcomes(folder, manifest, &missing);
+  FolderRuns runs = collect_outcomes(folder, manifest, &missing);
   if (!missing.empty())
     throw InputError({folder.string()}, "runs",
                      std::to_string(missing.size()) + " run(s) have no finished record, e.g. " +
                          missing.front() + " (resume with formbench run, or merge the other shards)");
-  return tables_for(manifest, outcomes);
+  return runs;
 }
+
+Tables tables_from_folder(const fs::path& folder) { return build_tables(read_folder_runs(folder)); }
 
 Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output,
                      const FolderLockOptions& lock_options) {
@@ -312,8 +322,9 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
   for (const auto& s : shards) from.push_back(s.string());
   merged["merged_from"] = from;
   write_file_atomically(output / "manifest.json", merged.dump(1) + "\n");
-  Tables t = tables_from_folder(output);
-  write_tables(output, t);
+  const FolderRuns runs = read_folder_runs(output);
+  Tables t = build_tables(runs);
+  write_tables(output, t, runs);
   return t;
 }
 

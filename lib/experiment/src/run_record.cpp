@@ -23,7 +23,15 @@ RunOutcome run_outcome_from_json(const nlohmann::json& r) {
     if (!status) throw std::runtime_error("status must be ok or failed");
     o.ok = *status == RunStatus::kOk;
     o.reason = r.value("reason", std::string());
-    if (o.ok) o.means = r.at("means");
+    if (r.contains("seed") && r["seed"].is_number_unsigned()) o.seed = r["seed"].get<std::uint64_t>();
+    if (o.ok) {
+      o.means = r.at("means");
+      if (const auto s = r.find("safety"); s != r.end() && s->is_object())
+        for (const auto& [name, value] : s->items())
+          if (value.is_number()) o.safety[name] = value.get<double>();
+      if (const auto c = r.find("obstacle_crossings"); c != r.end() && c->is_number())
+        o.safety["obstacle_crossings"] = c->get<double>();
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("malformed run record: ") + e.what());
   }

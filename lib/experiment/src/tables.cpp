@@ -1,5 +1,6 @@
 #include "formbench/experiment/tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -28,10 +29,10 @@ const TableCell* Tables::find(const std::string& c, const std::string& e, const 
   return scan(overall);
 }
 
-Tables build_tables(const std::vector<std::string>& true_costs,
-                    const std::vector<std::string>& environments,
-                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs) {
-  Tables t{true_costs, environments, methods, {}, {}, {}};
+std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
+                                            const std::vector<std::string>& environments,
+                                            const std::vector<std::string>& methods,
+                                            const std::vector<RunOutcome>& runs) {
   // Runs keyed by (cost, env, method) -> values by trial (a std::map keeps trial order fixed,
   // so sums are taken in the same order whatever order the runs finished in).
   std::map<std::tuple<std::string, std::string, std::string>, std::map<int, double>> values;
@@ -49,80 +50,191 @@ Tables build_tables(const std::vector<std::string>& true_costs,
       values[key][r.trial] = r.means[c].get<double>();
     }
   }
-  for (const std::string& c : true_costs) {
-    for (const std::string& e : environments) {
-      std::vector<TableCell> row;
+  std::vector<CellTrials> out;
+  for (const std::string& c : true_costs)
+    for (const std::string& e : environments)
       for (const std::string& m : methods) {
-        TableCell cell{c, e, m, {}, {}, {}, 0, 0};
+        CellTrials cell;
         const auto key = std::make_tuple(c, e, m);
         if (auto it = failed.find(key); it != failed.end()) cell.failed = static_cast<int>(it->second.size());
-        if (auto it = values.find(key); it != values.end() && !it->second.empty()) {
-          double sum = 0;
-          for (const auto& [k, v] : it->second) sum += v;
-          const double n = static_cast<double>(it->second.size());
-          const double mean = sum / n;
-          double ss = 0;
-          for (const auto& [k, v] : it->second) ss += (v - mean) * (v - mean);
-          cell.mean = mean;
-          cell.std = it->second.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
-          cell.trials = static_cast<int>(it->second.size());
-        }
-        row.push_back(cell);
+        if (auto it = values.find(key); it != values.end())
+          for (const auto& [k, v] : it->second) cell.values.push_back(v);
+        out.push_back(std::move(cell));
       }
-      std::optional<double> lowest_positive;
-      bool any = false;
-      for (const auto& cell : row)
-        if (cell.mean) {
-          any = true;
-          if (*cell.mean > 0 && (!lowest_positive || *cell.mean < *lowest_positive)) lowest_positive = *cell.mean;
-        }
-      for (auto& cell : row) {
-        if (!cell.mean || !any) continue;
-        cell.relative = lowest_positive ? *cell.mean / *lowest_positive : 1.0;
+  return out;
+}
+
+void derive_relative_costs(Tables& t) {
+  const std::size_t n_methods = t.methods.size();
+  for (std::size_t row = 0; row + n_methods <= t.cells.size(); row += n_methods) {
+    const auto first = t.cells.begin() + static_cast<std::ptrdiff_t>(row);
+    const auto last = first + static_cast<std::ptrdiff_t>(n_methods);
+    std::optional<double> lowest_positive;
+    bool any = false;
+    for (auto it = first; it != last; ++it)
+      if (it->mean) {
+        any = true;
+        if (*it->mean > 0 && (!lowest_positive || *it->mean < *lowest_positive)) lowest_positive = *it->mean;
       }
-      t.cells.insert(t.cells.end(), row.begin(), row.end());
-    }
-    for (const std::string& m : methods) {
-      TableCell total{c, "TOTAL", m, {}, {}, 0.0, 0, 0};
-      for (const auto& cell : t.cells)
-        if (cell.true_cost == c && cell.method == m) {
-          if (cell.relative) *total.relative += *cell.relative;
-          total.trials += cell.trials;
-          total.failed += cell.failed;
+    for (auto it = first; it != last; ++it) {
+      it->relative.reset();
+      it->rank.reset();
+      it->mean_rank.reset();
+      if (!it->mean || !any) continue;
+      it->relative = lowest_positive ? *it->mean / *lowest_positive : 1.0;
+      // Rank among the row's methods with a mean: 1 + (methods strictly lower) + (ties - 1) / 2.
+      double lower = 0, equal = 0;
+      for (auto other = first; other != last; ++other)
+        if (other->mean) {
+          if (*other->mean < *it->mean) lower += 1;
+          else if (*other->mean == *it->mean) equal += 1;
         }
-      t.totals.push_back(total);
+      it->rank = 1.0 + lower + (equal - 1.0) / 2.0;
+      it->mean_rank = it->rank;
     }
   }
-  for (const std::string& m : methods) {
-    TableCell all{"ALL", "TOTAL", m, {}, {}, 0.0, 0, 0};
+  auto sum_into = [](TableCell& total, const TableCell& cell, int& ranked) {
+    if (cell.relative) *total.relative += *cell.relative;
+    if (cell.rank) {
+      *total.rank += *cell.rank;
+      ++ranked;
+    }
+    total.trials += cell.trials;
+    total.failed += cell.failed;
+  };
+  auto finish = [](TableCell& total, int ranked) {
+    if (ranked > 0) total.mean_rank = *total.rank / ranked;
+  };
+  t.totals.clear();
+  t.overall.clear();
+  for (const std::string& c : t.true_costs)
+    for (const std::string& m : t.methods) {
+      TableCell total{c, "TOTAL", m, {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+      int ranked = 0;
+      for (const auto& cell : t.cells)
+        if (cell.true_cost == c && cell.method == m) sum_into(total, cell, ranked);
+      finish(total, ranked);
+      t.totals.push_back(total);
+    }
+  // ALL sums the TOTAL rows (not the cells directly): the float order of the first version.
+  for (const std::string& m : t.methods) {
+    TableCell all{"ALL", "TOTAL", m, {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+    int ranked = 0;
     for (const auto& total : t.totals)
       if (total.method == m) {
         *all.relative += *total.relative;
+        *all.rank += *total.rank;
         all.trials += total.trials;
         all.failed += total.failed;
       }
+    for (const auto& cell : t.cells)
+      if (cell.method == m && cell.rank) ++ranked;
+    finish(all, ranked);
     t.overall.push_back(all);
   }
+}
+
+Tables tables_from_trials(const std::vector<std::string>& true_costs,
+                          const std::vector<std::string>& environments,
+                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials) {
+  Tables t{true_costs, environments, methods, {}, {}, {}, {}};
+  if (trials.size() != true_costs.size() * environments.size() * methods.size())
+    throw std::logic_error("tables_from_trials: one CellTrials per (true cost, environment, method) expected");
+  std::size_t k = 0;
+  for (const std::string& c : true_costs)
+    for (const std::string& e : environments)
+      for (const std::string& m : methods) {
+        const CellTrials& in = trials[k++];
+        TableCell cell{c, e, m, {}, {}, {}, 0, in.failed, {}, {}, {}};
+        if (!in.values.empty()) {
+          double sum = 0;
+          for (double v : in.values) sum += v;
+          const double n = static_cast<double>(in.values.size());
+          const double mean = sum / n;
+          double ss = 0;
+          for (double v : in.values) ss += (v - mean) * (v - mean);
+          cell.mean = mean;
+          cell.std = in.values.size() > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+          cell.trials = static_cast<int>(in.values.size());
+        }
+        t.cells.push_back(std::move(cell));
+      }
+  derive_relative_costs(t);
+  return t;
+}
+
+Tables build_tables(const std::vector<std::string>& true_costs,
+                    const std::vector<std::string>& environments,
+                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs) {
+  Tables t = tables_from_trials(true_costs, environments, methods,
+                                collect_cell_trials(true_costs, environments, methods, runs));
+  // Safety: the mean of each counter over the distinct ok runs that score a row's cells (a run of
+  // an "all" method scores every cost but counts once in the ALL row).
+  std::set<std::string> counters;
+  for (const RunOutcome& r : runs)
+    if (r.ok)
+      for (const auto& [name, value] : r.safety) counters.insert(name);
+  t.safety_counters.assign(counters.begin(), counters.end());
+  if (counters.empty()) return t;
+  auto scores = [](const RunOutcome& r, const TableCell& row) {
+    if (!r.ok || r.method != row.method) return false;
+    if (row.environment != "TOTAL" && r.environment != row.environment) return false;
+    return row.true_cost == "ALL" || r.true_cost == kAllTrueCosts || r.true_cost == row.true_cost;
+  };
+  auto fill = [&](TableCell& row) {
+    for (const std::string& name : t.safety_counters) {
+      // Runs are summed in trial order of each (environment, true cost): the same order whatever
+      // order they finished in, since `runs` follows the manifest's run list.
+      double sum = 0;
+      int n = 0;
+      for (const RunOutcome& r : runs)
+        if (scores(r, row))
+          if (auto it = r.safety.find(name); it != r.safety.end()) {
+            sum += it->second;
+            ++n;
+          }
+      if (n > 0) row.safety[name] = sum / n;
+    }
+  };
+  for (auto* group : {&t.cells, &t.totals, &t.overall})
+    for (TableCell& row : *group) fill(row);
   return t;
 }
 
 namespace {
+constexpr const char* kFixedHeader = "true_cost,environment,method,mean,std,relative,trials,failed";
+constexpr const char* kSafetyPrefix = "safety_";
+
 std::string opt(const std::optional<double>& v) { return v ? format_number(*v) : std::string(); }
 nlohmann::json opt_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
-nlohmann::json cell_json(const TableCell& c) {
-  return {{"mean", opt_json(c.mean)}, {"std", opt_json(c.std)}, {"relative", opt_json(c.relative)},
-          {"trials", c.trials},       {"failed", c.failed}};
+nlohmann::json cell_json(const Tables& t, const TableCell& c) {
+  nlohmann::json safety = nlohmann::json::object();
+  for (const std::string& name : t.safety_counters) {
+    auto it = c.safety.find(name);
+    safety[name] = it == c.safety.end() ? nlohmann::json(nullptr) : nlohmann::json(it->second);
+  }
+  return {{"mean", opt_json(c.mean)},         {"std", opt_json(c.std)},   {"relative", opt_json(c.relative)},
+          {"trials", c.trials},               {"failed", c.failed},       {"rank", opt_json(c.rank)},
+          {"mean_rank", opt_json(c.mean_rank)}, {"safety", safety}};
 }
 }  // namespace
 
 std::string tables_to_csv(const Tables& t) {
   std::ostringstream os;
-  os << "true_cost,environment,method,mean,std,relative,trials,failed\n";
+  os << kFixedHeader << ",rank,mean_rank";
+  for (const std::string& name : t.safety_counters) os << ',' << kSafetyPrefix << name;
+  os << '\n';
   auto line = [&](const TableCell& c) {
     os << c.true_cost << ',' << c.environment << ',' << c.method << ',' << opt(c.mean) << ','
-       << opt(c.std) << ',' << opt(c.relative) << ',' << c.trials << ',' << c.failed << '\n';
+       << opt(c.std) << ',' << opt(c.relative) << ',' << c.trials << ',' << c.failed << ','
+       << opt(c.rank) << ',' << opt(c.mean_rank);
+    for (const std::string& name : t.safety_counters) {
+      auto it = c.safety.find(name);
+      os << ',' << (it == c.safety.end() ? std::string() : format_number(it->second));
+    }
+    os << '\n';
   };
   for (const std::string& cost : t.true_costs) {
     for (const auto& c : t.cells)
@@ -140,34 +252,40 @@ std::string tables_to_json(const Tables& t) {
   j["relative_rule"] =
       "relative = mean / lowest positive mean among methods for the same environment and true cost; "
       "a mean of 0 gives relative 0; all means 0 gives relative 1";
+  j["rank_rule"] =
+      "rank = rank of mean among the methods for the same environment and true cost (1 = lowest, ties "
+      "share the average rank); totals: rank = sum of the cells' ranks, mean_rank = that sum / ranked cells";
+  j["safety_rule"] = "safety.<counter> = mean over the distinct ok runs that score the row's cells";
   j["true_costs"] = t.true_costs;
   j["environments"] = t.environments;
   j["methods"] = t.methods;
+  j["safety_counters"] = t.safety_counters;
   nlohmann::json costs = nlohmann::json::object();
   for (const std::string& cost : t.true_costs) {
     nlohmann::json envs = nlohmann::json::object();
     for (const auto& c : t.cells)
-      if (c.true_cost == cost) envs[c.environment][c.method] = cell_json(c);
+      if (c.true_cost == cost) envs[c.environment][c.method] = cell_json(t, c);
     nlohmann::json totals = nlohmann::json::object();
     for (const auto& c : t.totals)
-      if (c.true_cost == cost) totals[c.method] = cell_json(c);
+      if (c.true_cost == cost) totals[c.method] = cell_json(t, c);
     costs[cost] = {{"environments", envs}, {"total", totals}};
   }
   j["tables"] = costs;
   nlohmann::json all = nlohmann::json::object();
-  for (const auto& c : t.overall) all[c.method] = cell_json(c);
+  for (const auto& c : t.overall) all[c.method] = cell_json(t, c);
   j["all_total"] = all;
   return j.dump(2) + "\n";
 }
 
 std::string tables_to_markdown(const Tables& t) {
   std::ostringstream os;
-  auto rel = [](const std::optional<double>& v) {
+  auto fixed = [](const std::optional<double>& v, int digits = 2) {
     if (!v) return std::string("n/a");
     std::ostringstream s;
-    s << std::fixed << std::setprecision(2) << *v;
+    s << std::fixed << std::setprecision(digits) << *v;
     return s.str();
   };
+  auto rel = [&](const std::optional<double>& v) { return fixed(v); };
   auto header = [&](const std::string& first, int leading = 1) {
     os << "| " << first << " |";
     for (const auto& m : t.methods) os << ' ' << m << " |";
@@ -214,15 +332,80 @@ std::string tables_to_markdown(const Tables& t) {
   os << "| **Total Sum** | |";
   for (const std::string& m : t.methods) os << ' ' << rel(t.find("ALL", "TOTAL", m)->relative) << " |";
   os << '\n';
+
+  os << "\n### Mean rank (companion to the relative cost)\n\n"
+        "Each method's rank by mean in every (environment, true cost) row (1 = best, ties share the\n"
+        "average rank), averaged over the rows; the rank sum in brackets. Bounded by the number of\n"
+        "methods, so no single row can dominate it.\n\n";
+  header("true cost");
+  auto rank_cell = [&](const TableCell* c) {
+    return fixed(c->mean_rank) + " (" + (c->rank ? format_number(*c->rank) : std::string("n/a")) + ")";
+  };
+  for (const std::string& cost : t.true_costs) {
+    os << "| " << cost << " |";
+    for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find(cost, "TOTAL", m)) << " |";
+    os << '\n';
+  }
+  os << "| **every true cost** |";
+  for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find("ALL", "TOTAL", m)) << " |";
+  os << '\n';
+
+  if (!t.safety_counters.empty()) {
+    os << "\n### Safety (Robotarium counters, mean per run)\n\n"
+          "Means over the runs that score each row (docs/results.md, runs/<id>.json `safety`); a method\n"
+          "that observes the true cost has its own runs per true cost.\n";
+    auto count = [&](const TableCell* c, const std::string& name) {
+      auto it = c->safety.find(name);
+      return it == c->safety.end() ? std::string("n/a") : fixed(it->second, 1);
+    };
+    for (const std::string& name : t.safety_counters) {
+      os << "\n#### " << name << "\n\n";
+      header("environment | true cost", 2);
+      for (const std::string& e : t.environments)
+        for (const std::string& cost : t.true_costs) {
+          os << "| " << e << " | " << cost << " |";
+          for (const std::string& m : t.methods) os << ' ' << count(t.find(cost, e, m), name) << " |";
+          os << '\n';
+        }
+      os << "| **every run** | |";
+      for (const std::string& m : t.methods) os << ' ' << count(t.find("ALL", "TOTAL", m), name) << " |";
+      os << '\n';
+    }
+  }
   return os.str();
 }
 
 Tables tables_from_csv(const std::string& csv) {
   std::istringstream in(csv);
   std::string line;
-  if (!std::getline(in, line) || line != "true_cost,environment,method,mean,std,relative,trials,failed")
+  auto split = [](const std::string& text) {
+    std::vector<std::string> f;
+    std::stringstream ss(text);
+    std::string field;
+    while (std::getline(ss, field, ',')) f.push_back(field);
+    if (!text.empty() && text.back() == ',') f.emplace_back();
+    return f;
+  };
+  const std::string fixed_header = kFixedHeader;
+  if (!std::getline(in, line) || line.rfind(fixed_header, 0) != 0 ||
+      (line.size() > fixed_header.size() && line[fixed_header.size()] != ','))
     throw std::runtime_error("not a formbench tables.csv (unexpected header)");
+  // The first version had the 8 fixed columns only; later ones append rank, mean_rank, safety_*.
+  const std::vector<std::string> header = split(line);
   Tables t;
+  bool ranks = false;
+  std::size_t next = 8;
+  if (header.size() > next) {
+    if (header.size() < 10 || header[8] != "rank" || header[9] != "mean_rank")
+      throw std::runtime_error("tables.csv: expected rank,mean_rank after the failed column");
+    ranks = true;
+    next = 10;
+  }
+  for (std::size_t k = next; k < header.size(); ++k) {
+    if (header[k].rfind(kSafetyPrefix, 0) != 0 || header[k].size() == std::string(kSafetyPrefix).size())
+      throw std::runtime_error("tables.csv: unexpected column '" + header[k] + "'");
+    t.safety_counters.push_back(header[k].substr(std::string(kSafetyPrefix).size()));
+  }
   auto add_unique = [](std::vector<std::string>& v, const std::string& s) {
     if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
   };
@@ -230,17 +413,21 @@ Tables tables_from_csv(const std::string& csv) {
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string field;
-    while (std::getline(ss, field, ',')) f.push_back(field);
-    if (!line.empty() && line.back() == ',') f.emplace_back();
-    if (f.size() != 8) throw std::runtime_error("tables.csv line " + std::to_string(lineno) + ": expected 8 fields");
+    const std::vector<std::string> f = split(line);
+    if (f.size() != header.size())
+      throw std::runtime_error("tables.csv line " + std::to_string(lineno) + ": expected " +
+                               std::to_string(header.size()) + " fields");
     auto num = [&](const std::string& s) -> std::optional<double> {
       if (s.empty()) return std::nullopt;
       return std::stod(s);
     };
-    TableCell c{f[0], f[1], f[2], num(f[3]), num(f[4]), num(f[5]), std::stoi(f[6]), std::stoi(f[7])};
+    TableCell c{f[0], f[1], f[2], num(f[3]), num(f[4]), num(f[5]), std::stoi(f[6]), std::stoi(f[7]), {}, {}, {}};
+    if (ranks) {
+      c.rank = num(f[8]);
+      c.mean_rank = num(f[9]);
+    }
+    for (std::size_t k = 0; k < t.safety_counters.size(); ++k)
+      if (auto v = num(f[next + k])) c.safety[t.safety_counters[k]] = *v;
     if (c.true_cost == "ALL") {
       t.overall.push_back(c);
     } else if (c.environment == "TOTAL") {

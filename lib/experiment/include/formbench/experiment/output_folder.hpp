@@ -1,6 +1,6 @@
 #pragma once
 // The output folder of an experiment (layout in docs/results.md):
-//   manifest.json, runs/<id>.json, timing/<id>.json, tables.{csv,json,md}
+//   manifest.json, runs/<id>.json, timing/<id>.json, tables.{csv,json,md}, runs.csv
 // Resume: a run whose record exists with the same config digest is not run again.
 // A folder holding another config is refused unless `force`.
 #include <atomic>
@@ -66,10 +66,24 @@ RunPlan plan_run(const Experiment& experiment, const RunExperimentOptions& optio
 nlohmann::json make_manifest(const Experiment& experiment, const std::vector<RunSpec>& runs,
                              const ShardSelection& shard);
 
+/// The finished runs of a complete folder: the manifest's names and, in the manifest's run order,
+/// every run's outcome and wall time (timing/<id>.json; none when that file is missing).
+struct FolderRuns {
+  std::string config_digest;
+  std::vector<std::string> true_costs, environments, methods;
+  std::vector<RunOutcome> runs;
+  std::vector<std::optional<double>> wall_s;
+};
+/// Throws InputError when the folder has no readable manifest, or a run has no finished record of
+/// the manifest's config.
+FolderRuns read_folder_runs(const std::filesystem::path& folder);
+Tables build_tables(const FolderRuns& runs);
+
 /// Rebuild the tables of a folder from its manifest and run records; throws InputError when a
 /// record is missing, unreadable or from another config.
 Tables tables_from_folder(const std::filesystem::path& folder);
-void write_tables(const std::filesystem::path& folder, const Tables& tables);
+/// Write tables.{csv,json,md} and runs.csv (each atomically).
+void write_tables(const std::filesystem::path& folder, const Tables& tables, const FolderRuns& runs);
 
 /// Join shard folders of one config into `output` (copies the run records, writes the manifest
 /// and the tables). Throws InputError when the configs differ or a run is missing.

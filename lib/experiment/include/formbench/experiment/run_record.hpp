@@ -2,6 +2,7 @@
 // RunSpec: one unique run of an experiment (environment x method x observed true cost x trial).
 // RunRecord: what the run produced, stored as runs/<id>.json (schema in docs/results.md).
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -28,9 +29,13 @@ nlohmann::json to_json(const RunSpec& spec);
 struct RunOutcome {
   std::string id, environment, method, true_cost;
   int trial = 0;
+  std::uint64_t seed = 0;
   bool ok = false;
   std::string reason;
   nlohmann::json means;  ///< true cost name -> mean over steps
+  /// Robotarium safety counters of an ok run: every number of the record's `safety` object under
+  /// its own name, and `obstacle_crossings` (docs/results.md).
+  std::map<std::string, double> safety;
 };
 
 /// Parse the fields the tables need; throws std::runtime_error naming what is missing.

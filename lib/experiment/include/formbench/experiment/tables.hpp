@@ -8,6 +8,15 @@
 // Zero rule (docs/results.md): the denominator is the lowest *positive* mean; a method whose mean
 // is 0 gets relative 0; when every mean is 0 all relatives are 1. Cells whose trials all failed
 // have no mean and no relative, and count in no total.
+//
+// Companion metric (issue 12 item 7): rank(c, e, m) = rank of mean(c, e, m) among the methods of
+// the row (1 = lowest mean, ties share the average rank). It is bounded by the number of methods,
+// so a best mean near zero cannot blow a total up. TOTAL and ALL rows carry the rank sum and the
+// mean rank over their ranked cells.
+//
+// Safety: every row also carries the mean, over the distinct ok runs that score its cells, of each
+// Robotarium counter the run records hold (safety.* and obstacle_crossings).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,10 +30,14 @@ struct TableCell {
   std::optional<double> mean, std, relative;
   int trials = 0;  ///< ok trials that enter the mean
   int failed = 0;
+  std::optional<double> rank;       ///< cell: rank in its row; TOTAL / ALL: sum of the cells' ranks
+  std::optional<double> mean_rank;  ///< rank / number of ranked cells (a cell: its rank)
+  std::map<std::string, double> safety;  ///< counter -> mean per run (counters no run holds are absent)
 };
 
 struct Tables {
   std::vector<std::string> true_costs, environments, methods;  ///< in experiment order
+  std::vector<std::string> safety_counters;  ///< counter names in column order (may be empty)
   std::vector<TableCell> cells;   ///< per (true cost, environment, method), in that order
   std::vector<TableCell> totals;  ///< environment "TOTAL", per (true cost, method)
   std::vector<TableCell> overall; ///< true cost "ALL", environment "TOTAL", per method
@@ -32,17 +45,43 @@ struct Tables {
                         const std::string& method) const;
 };
 
-/// Which runs score which cells: a run observing cost c scores only c; an "all" run scores every cost.
+/// The ok trials of one cell: their means in trial order, and how many trials failed.
+struct CellTrials {
+  std::vector<double> values;
+  int failed = 0;
+};
+
+/// Per (true cost, environment, method), in the order of Tables::cells, the trials that score it:
+/// a run observing cost c scores only c; an "all" run scores every cost.
+std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
+                                            const std::vector<std::string>& environments,
+                                            const std::vector<std::string>& methods,
+                                            const std::vector<RunOutcome>& runs);
+
+/// Tables (means, std, relative costs, ranks and totals; no safety) from per-cell trials in the
+/// order of collect_cell_trials. The claims' bootstrap calls it on resampled trials.
+Tables tables_from_trials(const std::vector<std::string>& true_costs,
+                          const std::vector<std::string>& environments,
+                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials);
+
+/// Recompute every relative cost, rank and TOTAL / ALL row of `t` from its cells' means (the one
+/// place of the rules above). Safety means of the TOTAL / ALL rows are dropped.
+void derive_relative_costs(Tables& t);
+
+/// tables_from_trials(collect_cell_trials(...)) plus the safety means.
 Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
                     const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs);
 
-/// CSV with the fixed header true_cost,environment,method,mean,std,relative,trials,failed.
+/// CSV: the header true_cost,environment,method,mean,std,relative,trials,failed (fixed since the
+/// first version), then rank,mean_rank and one safety_<counter> column per safety counter.
 std::string tables_to_csv(const Tables& t);
 std::string tables_to_json(const Tables& t);
-/// Markdown laid out like the paper (one table per true cost, then the combined Table 2).
+/// Markdown laid out like the paper (one table per true cost, then the combined Table 2), then the
+/// mean ranks and the safety counters.
 std::string tables_to_markdown(const Tables& t);
-/// Parse tables.csv back (used by compare); throws std::runtime_error on a malformed file.
+/// Parse tables.csv back (used by compare), with or without the appended columns; throws
+/// std::runtime_error on a malformed file.
 Tables tables_from_csv(const std::string& csv);
 
 /// Deterministic number text for table files (9 significant digits).

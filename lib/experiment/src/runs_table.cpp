@@ -1,0 +1,71 @@
+#include "formbench/experiment/runs_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "formbench/methods/trial_result.hpp"
+
+namespace formbench {
+namespace {
+/// Full precision: runs.csv is the raw data, so a mean read back equals the record's bit for bit.
+std::string exact_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + '"';
+}
+
+std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::vector<RunOutcome>& runs,
+                        const std::vector<std::optional<double>>& wall_s) {
+  if (wall_s.size() != runs.size()) throw std::logic_error("runs_to_csv: one wall time per run expected");
+  std::set<std::string> mean_names, counters;
+  for (const RunOutcome& r : runs) {
+    if (r.ok && r.means.is_object())
+      for (const auto& [name, value] : r.means.items())
+        if (value.is_number()) mean_names.insert(name);
+    for (const auto& [name, value] : r.safety) counters.insert(name);
+  }
+  std::vector<std::string> means;
+  for (const std::string& c : true_costs)
+    if (mean_names.count(c)) means.push_back(c);
+  for (const std::string& name : mean_names)
+    if (std::find(means.begin(), means.end(), name) == means.end()) means.push_back(name);
+
+  std::ostringstream os;
+  os << "id,environment,method,true_cost,trial,seed,status,reason";
+  for (const std::string& name : means) os << ',' << csv_field("mean_" + name);
+  for (const std::string& name : counters) os << ',' << csv_field("safety_" + name);
+  os << ",wall_s\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunOutcome& r = runs[i];
+    os << csv_field(r.id) << ',' << csv_field(r.environment) << ',' << csv_field(r.method) << ','
+       << csv_field(r.true_cost) << ',' << r.trial << ',' << r.seed << ','
+       << to_string(r.ok ? RunStatus::kOk : RunStatus::kFailed) << ',' << csv_field(r.reason);
+    for (const std::string& name : means) {
+      os << ',';
+      if (r.ok && r.means.is_object() && r.means.contains(name) && r.means[name].is_number())
+        os << exact_number(r.means[name].get<double>());
+    }
+    for (const std::string& name : counters) {
+      os << ',';
+      if (auto it = r.safety.find(name); it != r.safety.end()) os << exact_number(it->second);
+    }
+    os << ',' << (wall_s[i] ? exact_number(*wall_s[i]) : std::string()) << '\n';
+  }
+  return os.str();
+}
+
+}  // namespace formbench
