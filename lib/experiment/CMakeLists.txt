@@ -2,6 +2,9 @@ add_library(formbench_experiment
   src/run_record.cpp
   src/tables.cpp
   src/runs_table.cpp
+  src/claim_kinds.cpp
+  src/bootstrap.cpp
+  src/claims.cpp
   src/compare.cpp
   src/batch_runner.cpp
   src/experiment_config.cpp

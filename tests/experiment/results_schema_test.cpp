@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 
@@ -139,6 +140,23 @@ TEST_CASE("a real run's output matches docs/results.md", "[experiment][schema]")
   int lines = 0;
   for (std::string line; std::getline(rows, line);) ++lines;
   CHECK(lines == 1 + static_cast<int>(enumerate_runs(e).size()));
+
+  // claims.json of the shipped paper claims on this folder (the smoke experiment has the paper's
+  // four methods and three true costs).
+  const FolderRuns runs = read_folder_runs(dir);
+  const Tables tables = build_tables(runs);
+  ClaimsReport report = check_claims(load_claims_file(kSource / "configs/claims/paper.yaml", tables), tables,
+                                     collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
+  report.folder = dir.string();
+  report.config_digest = runs.config_digest;
+  const auto claims = nlohmann::json::parse(claims_to_json(report));
+  std::set<std::string> claim_fields;
+  flatten(claims, "", claim_fields, {}, {"claims"});
+  REQUIRE(claims["claims"].size() == 4);
+  for (const auto& c : claims["claims"])
+    flatten(c, "claims[]", claim_fields, {{"claims[].totals", "<method>"}, {"claims[].rank_opinion.mean_ranks", "<method>"}},
+            {"claims[].parameters"});
+  check_fields("claims.json", claim_fields);
 }
 
 TEST_CASE("a folder lock matches docs/results.md", "[experiment][schema]") {
