@@ -1,7 +1,8 @@
 # `cmake --install build --prefix P` (and the Debian package, which installs into /usr):
 #   P/bin/formbench                                    the CLI (apps/formbench/CMakeLists.txt)
 #   P/share/formbench/configs, P/share/formbench/environments
-#                                                      the shipped experiments, methods and scenes,
+#                                                      the shipped experiments, methods, claims
+#                                                      (configs/claims/) and scenes,
 #                                                      side by side as in the checkout so their
 #                                                      relative paths (../environments/...) resolve
 #   P/share/formbench/scripts                          figure scripts, sweep.sh, slurm/; sweep.sh and
@@ -10,6 +11,10 @@
 #   P/share/doc/formbench                              README.md, tutorial.md
 include(GNUInstallDirs)
 set(FORMBENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/formbench)
+# The binary finds its shipped files (the default claims file of `formbench claims`) there,
+# relative to PREFIX/bin, else in the source tree it was built from (apps/formbench/shipped_data.cpp).
+target_compile_definitions(formbench_cli PRIVATE FORMBENCH_INSTALL_DATADIR="${FORMBENCH_INSTALL_DATADIR}"
+                                                 FORMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Whole folders, so files added later (configs/claims/, new scenes) ship without a rule each.
 install(DIRECTORY configs environments DESTINATION ${FORMBENCH_INSTALL_DATADIR})

@@ -18,6 +18,7 @@ int run_cli(int argc, char** argv) {
   register_env_commands(app, action);
   register_trial_command(app, action);
   register_run_commands(app, action);
+  register_claims_command(app, action);
   register_bench_command(app, action);
   try {
     app.parse(argc, argv);

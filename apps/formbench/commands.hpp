@@ -7,7 +7,7 @@ namespace formbench::cli {
 
 /// Exit codes (docs/results.md): whose fault it is, so a script knows what to do next.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitCheckFailed = 1;   ///< compare drift, failed runs
+inline constexpr int kExitCheckFailed = 1;   ///< compare drift, failed runs, a required claim fails
 inline constexpr int kExitBadInput = 2;      ///< InputError: fix the input
 inline constexpr int kExitInternal = 3;      ///< a bug in formbench
 inline constexpr int kExitOutputError = 4;   ///< OutputError: make room or fix the path, rerun
@@ -24,5 +24,6 @@ void register_env_commands(CLI::App& app, Action& action);
 void register_trial_command(CLI::App& app, Action& action);
 void register_run_commands(CLI::App& app, Action& action);
 void register_bench_command(CLI::App& app, Action& action);
+void register_claims_command(CLI::App& app, Action& action);
 
 }  // namespace formbench::cli

@@ -8,7 +8,7 @@
 # Subcommands of a command path ("" is the top level).
 _formbench_subcommands() {
   case $1 in
-    "") echo "env trial run merge tables compare bench" ;;
+    "") echo "env trial run merge tables compare claims bench" ;;
     env) echo "validate show generate" ;;
   esac
 }
@@ -24,6 +24,7 @@ _formbench_flags() {
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait" ;;
     compare) echo "--help -h --tolerance" ;;
+    claims) echo "--help -h" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
   esac
 }
@@ -34,6 +35,7 @@ _formbench_positional() {
     "env validate" | "env show" | run) echo yaml ;;
     merge | tables) echo folder ;;
     compare) echo path ;;  # an output folder or its tables.csv
+    claims) echo path ;;   # a result folder, then a claims YAML
     *) echo none ;;
   esac
 }

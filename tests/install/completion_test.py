@@ -96,6 +96,8 @@ def main():
             (["merge", "o"], {"out-a"}),
             (["run", "exp.yaml", "--out", ""], {"out-a"}),
             (["compare", ""], {"exp.yaml", "out-a", "trace.csv"}),
+            (["claims", ""], {"exp.yaml", "out-a", "trace.csv"}),
+            (["claims", "out-a", "e"], {"exp.yaml"}),
             (["trial", "--true-cost", ""], {"protection", "obstacle", "violation"}),
             (["run", "exp.yaml", "--jobs", ""], set()),            # a number: nothing to offer
             (["run", "exp.yaml", "--q"], {"--quiet"}),

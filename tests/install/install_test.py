@@ -4,7 +4,8 @@ then use the installed tree from another folder with no formbench on PATH, as a 
 
 Checks that every file of configs/ and environments/ is installed under P/share/formbench (so
 claims files and new scenes ship without a rule each), that the shipped paper config runs from
-there (its ../environments paths resolve), that the installed sweep.sh and slurm/submit.sh find
+there (its ../environments paths resolve) and `formbench claims` finds the installed claims file,
+that the installed sweep.sh and slurm/submit.sh find
 P/bin/formbench and write into the working directory, and that an installed plot script runs.
 Usage: install_test.py --build BUILD --source REPO --version X.Y.Z [--keep]
 """
@@ -85,6 +86,14 @@ def main():
             check({r["environment"] for r in rows} >= {"env1", "env2", "env3", "env4"},
                   "paper tables lack one of env1..env4")
             check({r["method"] for r in rows} >= {"FP-AW", "FP", "FS", "AF"}, "paper tables lack a method")
+            # `formbench claims` without a claims file checks the installed configs/claims/paper.yaml
+            # (found next to P/bin, not in the source tree); 1 = a required claim fails, fine here.
+            proc = run([binary, "claims", "paper"], check_rc=False, cwd=elsewhere, env=env)
+            installed_claims = os.path.join(share, "configs", "claims", "paper.yaml")
+            check(proc.returncode in (0, 1), f"claims exited {proc.returncode}: {proc.stderr}")
+            check(f"claims of {installed_claims} on paper" in proc.stdout,
+                  f"claims did not use the installed {installed_claims}: {proc.stdout[:300]!r}")
+            check(os.path.isfile(os.path.join(elsewhere, "paper", "claims.json")), "claims wrote no claims.json")
 
         # The installed sweep.sh: default config (smoke.yaml of share/), binary found beside it,
         # results in the working directory.

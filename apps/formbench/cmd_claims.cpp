@@ -1,0 +1,47 @@
+// formbench claims RESULT_DIR [CLAIMS_FILE]: check a claims file on a result folder (claims.hpp).
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "commands.hpp"
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/experiment/claims.hpp"
+#include "formbench/experiment/folder_lock.hpp"
+#include "formbench/experiment/output_folder.hpp"
+#include "shipped_data.hpp"
+
+namespace formbench::cli {
+
+void register_claims_command(CLI::App& app, Action& action) {
+  auto* claims = app.add_subcommand(
+      "claims", "check a claims file on a result folder, write claims.json; exit 1 when a required claim fails");
+  static std::string folder, claims_file;
+  claims->add_option("folder", folder, "result folder (complete: every run has its record)")->required();
+  claims->add_option("claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)");
+  claims->callback([&action] {
+    action = [] {
+      namespace fs = std::filesystem;
+      std::error_code ec;
+      if (!fs::is_directory(folder, ec))
+        throw InputError({folder}, "RESULT_DIR", fs::exists(folder, ec) ? "is not a folder" : "no such folder");
+      const fs::path file = claims_file.empty() ? shipped_file("configs/claims/paper.yaml", "CLAIMS_FILE")
+                                                : fs::path(claims_file);
+      // claims.json is written into the folder: one writer at a time (folder_lock.hpp).
+      FolderLock lock(folder, FolderLockOptions{"formbench claims"});
+      const FolderRuns runs = read_folder_runs(folder);
+      const Tables tables = build_tables(runs);
+      const ClaimsFile parsed = load_claims_file(file, tables);
+      ClaimsReport report = check_claims(
+          parsed, tables, collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
+      report.folder = folder;
+      report.config_digest = runs.config_digest;
+      write_file_atomically(fs::path(folder) / "claims.json", claims_to_json(report));
+      std::cout << claims_to_text(report);
+      std::cout << "wrote " << (fs::path(folder) / "claims.json").string() << "\n";
+      return report.required_hold ? kExitOk : kExitCheckFailed;
+    };
+  });
+}
+
+}  // namespace formbench::cli
