@@ -1,6 +1,6 @@
 #pragma once
 // Seeded generator of paper-style environments: 3.2 m x 2.0 m arena, leader with agents at the
-// corners of a box around it, waypoints inside the arena, threats and obstacles kept a
+// corners of a box around it (4 agents) or on a grid around it (any other team size), waypoints inside the arena, threats and obstacles kept a
 // clearance away from the leader's closed waypoint path. Same options, same scene.
 #include <cstdint>
 
@@ -19,10 +19,19 @@ struct SceneGeneratorOptions {
   double entity_spacing_m = 0.3;      ///< min distance between threats/obstacles
   double box_half_length_m = 0.25;    ///< agent start box around the leader
   double box_half_width_m = 0.25;
+  /// Spacing of the agents' start grid for any team size but 4 (formation_layout.hpp) [m].
+  double grid_spacing_m = 0.2;
   std::string name = "generated";
 };
 
-/// Throws std::invalid_argument when the options are impossible (counts < 0, no placement found).
+/// Threats (and as many obstacles) of the scaling scenes of a team of `agents` (formbench bench,
+/// docs/performance.md): the paper's 3 up to 8 agents, then one more per 8 agents, so 8 for 50
+/// agents. Fewer than the agents: a 50-agent grid covers half the arena, and entities keep
+/// clear of the leader's start and path.
+inline int scaled_entity_count(int agents) { return 3 + (agents > 8 ? (agents - 8) / 8 : 0); }
+
+/// Throws std::invalid_argument saying why when the options are impossible (counts out of range,
+/// a team that does not fit the arena, no room found for the threats or obstacles).
 Scene generate_scene(const SceneGeneratorOptions& options);
 
 }  // namespace formbench
