@@ -6,6 +6,7 @@ add_library(formbench_control
   src/least_squares_edge_solver.cpp
   src/lyapunov_formation_controller.cpp
   src/box_shape.cpp
+  src/formation_shape.cpp
   src/undirected_graph.cpp
   src/stress_matrix.cpp
   src/stress_check.cpp

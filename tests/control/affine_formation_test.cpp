@@ -14,6 +14,8 @@
 #include "allocation_counter.hpp"
 #include "formbench/control/affine_formation_controller.hpp"
 #include "formbench/control/box_shape.hpp"
+#include "formbench/control/formation_shape.hpp"
+#include "formbench/control/stress_check.hpp"
 #include "formbench/control/stress_matrix.hpp"
 #include "formbench/core/random.hpp"
 
@@ -290,6 +292,55 @@ TEST_CASE("AF compute() does not allocate", "[control][affine]") {
     (void)controller.slot_error(agents, Vec2(0.1, 0.0), 0.3);
   }
   CHECK(counter.count() == 0);
+}
+
+TEST_CASE("AF on a grid or ring of any team: the section 4.3 checks pass and followers reach the affine image",
+          "[control][affine][scale]") {
+  Rng rng(15);
+  for (const ShapeKind kind : {ShapeKind::kGrid, ShapeKind::kRing}) {
+    for (int agents : {2, 3, 8, 20, 50}) {
+      FormationShapeConfig shape;
+      shape.kind = kind;
+      const Eigen::Matrix2Xd r = shape_nominal_configuration(shape, BoxShapeConfig{}, agents);
+      INFO(enum_name(kind) << ", " << agents << " agents");
+      if (kind == ShapeKind::kRing && agents == 2) {
+        // Two ring slots are opposite, collinear with L: the team does not span the plane.
+        CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::complete(3), AffineFormationConfig{}),
+                          Catch::Contains("nominal_spans"));
+        continue;
+      }
+      const AffineFormationController c(r, UndirectedGraph::complete(agents + 1), AffineFormationConfig{});
+      CHECK(check_stress_matrix(c.stress(), r, UndirectedGraph::complete(agents + 1), c.leaders()).ok());
+      CHECK(static_cast<int>(c.followers().size()) == agents - 2);
+      // For random affine maps q = A r + b the followers' targets G q_l are their own images.
+      for (int trial = 0; trial < 5; ++trial) {
+        Eigen::Matrix2d a;
+        a << rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2);
+        const Vec2 b(rng.uniform(-1, 1), rng.uniform(-1, 1));
+        const Eigen::Matrix2Xd q = (a * r).colwise() + b;
+        for (std::size_t f = 0; f < c.followers().size(); ++f) {
+          Vec2 target = Vec2::Zero();
+          for (std::size_t l = 0; l < c.leaders().size(); ++l)
+            target += c.follower_map()(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(l)) * q.col(c.leaders()[l]);
+          CHECK((target - q.col(c.followers()[f])).norm() < 1e-9 * std::max(1.0, q.cwiseAbs().maxCoeff()));
+        }
+      }
+    }
+  }
+  // One agent: the leader and it cannot span the plane (Zhao A1).
+  CHECK_THROWS_WITH(design_stress_matrix(Eigen::Matrix2Xd::Random(2, 2), UndirectedGraph::complete(2)),
+                    Catch::Contains("nominal_spans"));
+}
+
+TEST_CASE("AF's box design is the same matrix through the shape path", "[control][affine][scale]") {
+  const BoxShapeConfig box;
+  const Eigen::Matrix2Xd through_shape = shape_nominal_configuration(FormationShapeConfig{}, box, 4);
+  CHECK((through_shape - Eigen::Matrix2Xd(box_nominal_configuration(box))).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((design_stress_matrix(through_shape, UndirectedGraph::complete(5)) -
+         design_stress_matrix(box_nominal_configuration(box), UndirectedGraph::complete(5)))
+            .cwiseAbs()
+            .maxCoeff() == 0.0);
+  CHECK_THROWS_WITH(shape_offsets(FormationShapeConfig{}, box, 5), Catch::Contains("exactly 4 agents"));
 }
 
 }  // namespace formbench

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace formbench {
 
@@ -69,6 +70,14 @@ BoxShape::BoxShape(BoxShapeConfig config, double initial_heading_rad) : config_(
   reset(initial_heading_rad);
 }
 
+BoxShape::BoxShape(BoxShapeConfig config, Eigen::Matrix2Xd offsets, double initial_heading_rad)
+    : config_(config), offsets_(std::move(offsets)) {
+  config_.validate();
+  if (offsets_.cols() < 1 || !offsets_.allFinite())
+    throw std::invalid_argument("box shape: needs at least one finite slot offset");
+  reset(initial_heading_rad);
+}
+
 void BoxShape::reset(double heading_rad) {
   heading_rad_ = config_.orientation == BoxOrientation::kWorldFixed ? 0.0
                                                                      : std::remainder(heading_rad, kTwoPi);
@@ -86,11 +95,17 @@ void BoxShape::update_heading(const Vec2& leader_velocity, double dt_s) {
   heading_rad_ = std::remainder(heading_rad_ + fraction * gap, kTwoPi);
 }
 
-Eigen::Matrix<double, 2, kBoxCorners> BoxShape::slots(const Vec2& leader) const {
-  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(heading_rad_).toRotationMatrix();
-  Eigen::Matrix<double, 2, kBoxCorners> world = rotation * offsets_;
-  world.colwise() += leader;
+Eigen::Matrix2Xd BoxShape::slots(const Vec2& leader) const {
+  Eigen::Matrix2Xd world;
+  slots_into(leader, world);
   return world;
+}
+
+void BoxShape::slots_into(const Vec2& leader, Eigen::Matrix2Xd& out) const {
+  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(heading_rad_).toRotationMatrix();
+  out.resize(2, offsets_.cols());
+  // Column by column, R o_c + p_L: the same operations for every team size.
+  for (Eigen::Index c = 0; c < offsets_.cols(); ++c) out.col(c) = rotation * offsets_.col(c) + leader;
 }
 
 }  // namespace formbench

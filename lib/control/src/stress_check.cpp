@@ -82,13 +82,24 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
                     ", the nominal configuration has " + std::to_string(nominal.cols()) +
                     " points and the graph " + std::to_string(graph.num_nodes()) + " nodes");
   }
-  if (n < kDim + 2) return fail(StressCheck::kDimensions, "needs at least d + 2 = 4 nodes");
+  if (n < kDim + 1) {
+    return fail(StressCheck::kNominalSpans, std::to_string(n) +
+                                                " nodes cannot span the plane affinely (it takes 3)");
+  }
   std::vector<int> all_nodes(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) all_nodes[static_cast<std::size_t>(i)] = i;
   if (affine_rank(nominal, all_nodes, tol) != kDim + 1) {
     return fail(StressCheck::kNominalSpans, "rank [P(r) 1] < 3: the nominal points are collinear");
   }
   const double scale = omega.cwiseAbs().maxCoeff();
+  if (n == kDim + 1) {
+    // Three points spanning the plane have no affine dependency: the only stress is Omega = 0
+    // (rank n - d - 1 = 0), and every node must be a leader.
+    if (!(scale == 0.0)) return fail(StressCheck::kPsdRank, "with 3 nodes the only equilibrium stress is 0");
+    if (!leaders.empty() && leaders.size() != static_cast<std::size_t>(n))
+      return fail(StressCheck::kLeadersSpan, "with 3 nodes every node must be a leader");
+    return {};
+  }
   if (!(scale > 0.0) || !std::isfinite(scale)) {
     return fail(StressCheck::kPsdRank, "Omega is zero or not finite");
   }

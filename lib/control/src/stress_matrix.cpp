@@ -51,9 +51,10 @@ Eigen::MatrixXd augmented_configuration(const Eigen::Matrix2Xd& nominal) {
 
 Eigen::MatrixXd affine_dependency_basis(const Eigen::Matrix2Xd& nominal) {
   const auto n = nominal.cols();
-  if (n < kDim + 2) {
-    throw std::invalid_argument("stress matrix: needs at least d + 2 = 4 nodes, got " +
-                                std::to_string(n));
+  if (n < kDim + 1) {
+    throw std::invalid_argument(
+        "stress matrix check 'nominal_spans' failed: " + std::to_string(n) +
+        " nodes cannot span the plane affinely (it takes d + 1 = 3: the leader and 2 agents)");
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(augmented_configuration(nominal), Eigen::ComputeFullU);
   const Eigen::VectorXd& sigma = svd.singularValues();
@@ -194,7 +195,9 @@ StressDesign design_stress(const Eigen::Matrix2Xd& nominal, const UndirectedGrap
       if (i != j && !graph.has_edge(i, j)) omega(i, j) = 0.0;  // exact zeros, they are ~1e-16
     }
   }
-  omega /= Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega, Eigen::EigenvaluesOnly).eigenvalues()(n - 1);
+  // With n = d + 1 nodes the only equilibrium stress is 0 (every node a leader): nothing to scale.
+  if (k > 0)
+    omega /= Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega, Eigen::EigenvaluesOnly).eigenvalues()(n - 1);
   require_valid_stress_matrix(omega, nominal, graph, {});
   return {omega, method};
 }

@@ -9,6 +9,7 @@
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
+#include "formbench/methods/method_registry.hpp"
 #include "formbench/scene/scene_io.hpp"
 
 namespace formbench {
@@ -153,6 +154,27 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
 
   e.trial = parse_trial_settings(r);
   r.finish();
+
+  // Every method must suit every environment (FS's shape and AF's stress design depend on the
+  // team size): build each pair once, so a mismatch is an input error before any run is written.
+  for (std::size_t i = 0; i < e.methods.size(); ++i) {
+    const MethodConfig& m = e.methods[i];
+    for (const Scene& s : e.environments) {
+      Rng scratch(0);
+      const std::string observed = m.observes_true_cost ? e.true_costs.front() : std::string();
+      try {
+        (void)make_method(m, MethodContext{s, e.trial, observed, scratch});
+      } catch (const std::invalid_argument& error) {
+        const YAML::Node& croot = root;
+        SourceLocation at{file.string(), 0, 0};
+        if (croot["methods"].IsSequence() && i < croot["methods"].size())
+          at = source_location(file.string(), croot["methods"][i].Mark());
+        throw InputError(at, "methods[" + std::to_string(i) + "]",
+                         "method '" + m.name + "' cannot run in environment '" + s.name + "' (" +
+                             s.source_file + "): " + error.what());
+      }
+    }
+  }
 
   // Run ids <env>__<method>__<cost>__t<k> become file names (plus ".json.tmp.<pid>.<n>" while
   // written): the longest must fit NAME_MAX (255) with room to spare.

@@ -1,10 +1,12 @@
 #include "shape_method.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "builtin_method_kinds.hpp"
 #include "formbench/core/fields.hpp"
+#include "formbench/scene/formation_layout.hpp"
 
 namespace formbench {
 
@@ -21,6 +23,14 @@ UndirectedGraph affine_graph(AffineGraphKind kind) {
     }
   }
   return UndirectedGraph::complete(5);
+}
+
+UndirectedGraph affine_graph(AffineGraphKind kind, const FormationShapeConfig& shape, int agents) {
+  if (shape.kind == ShapeKind::kBox) return affine_graph(kind);
+  if (kind != AffineGraphKind::kComplete)
+    throw std::invalid_argument("the affine graph '" + std::string(enum_name(kind)) +
+                                "' is a graph of the box; shape '" + enum_name(shape.kind) + "' takes graph complete");
+  return UndirectedGraph::complete(agents + 1);
 }
 
 namespace {
@@ -50,11 +60,17 @@ struct ShapeSummary final : MethodSummary {
   }
 };
 
+/// `shape` is read only when given, so configs without it resolve (and digest) as before.
+void read_shape(FieldReader& fields, ShapeParameters& p) {
+  if (fields.has("shape")) fields.field("shape", p.shape);
+}
+
 std::shared_ptr<MethodParameters> parse_fs(YamlReader& r) {
   auto p = std::make_shared<ShapeParameters>();
   p->kind = ShapeParameters::Controller::kLyapunov;
   FieldReader fields(r);
   fields.field("box", p->box);
+  read_shape(fields, *p);
   fields.field("controller", p->controller);
   fields.field("barrier_certificate", p->certificate);
   return p;
@@ -65,16 +81,25 @@ std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
   p->kind = ShapeParameters::Controller::kAffine;
   FieldReader fields(r);
   fields.field("box", p->box);
+  read_shape(fields, *p);
   YamlReader a = r.child("affine", true);
   FieldReader affine(a);
   p->affine.serialize(affine);
   validate_at(p->affine, a);
-  // An invalid stress design is a config error now, not a silent bad controller later.
-  try {
-    AffineFormationController probe(box_nominal_configuration(p->box), affine_graph(p->affine.graph),
-                                    p->affine.control);
-  } catch (const std::invalid_argument& e) {
-    a.fail("graph", std::string("invalid affine formation design: ") + e.what());
+  // An invalid stress design is a config error now, not a silent bad controller later. The box
+  // fixes the team (4 agents) and is checked here; a ring or grid depends on the team size and
+  // is checked (section 4.3 of docs/design/affine_formation.md) for each environment when an
+  // experiment is loaded, and again when a trial builds the method.
+  if (p->shape.kind == ShapeKind::kBox) {
+    try {
+      AffineFormationController probe(box_nominal_configuration(p->box), affine_graph(p->affine.graph),
+                                      p->affine.control);
+    } catch (const std::invalid_argument& e) {
+      a.fail("graph", std::string("invalid affine formation design: ") + e.what());
+    }
+  } else if (p->affine.graph != AffineGraphKind::kComplete) {
+    a.fail("graph", std::string("graph '") + enum_name(p->affine.graph) + "' is a graph of the box; shape '" +
+                        enum_name(p->shape.kind) + "' takes graph complete");
   }
   a.finish();
   fields.field("barrier_certificate", p->certificate);
@@ -95,23 +120,42 @@ MethodKind af_method_kind() {
   return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape};
 }
 
+namespace {
+/// The shape's slot offsets for the scene's team, refusing a team the shape or AF cannot hold.
+Eigen::Matrix2Xd team_offsets(const ShapeParameters& params, const Scene& scene) {
+  const int m = scene.num_agents();
+  if (params.kind == ShapeParameters::Controller::kAffine && m < 2)
+    throw std::invalid_argument(
+        "affine formation control needs at least 2 agents: the leader and its agents must span the plane "
+        "affinely (Zhao's assumption A1, docs/design/affine_formation.md section 3); the scene has " +
+        std::to_string(m));
+  Eigen::Matrix2Xd offsets = shape_offsets(params.shape, params.box, m);
+  const double separation = min_layout_separation_m(offsets);
+  const CertificateSettings& c = params.certificate;
+  if (params.shape.kind != ShapeKind::kBox && c.enabled && separation < c.certificate.safety_radius_m) {
+    char reason[256];
+    std::snprintf(reason, sizeof reason,
+                  "the %s of %d agents puts slots %.3g m apart, closer than the barrier certificate's "
+                  "safety radius %.3g m (use a larger ring_radius_m, or the grid)",
+                  enum_name(params.shape.kind), m, separation, c.certificate.safety_radius_m);
+    throw std::invalid_argument(reason);
+  }
+  return offsets;
+}
+}  // namespace
+
 ShapeMethod::ShapeMethod(const ShapeParameters& params, const Scene& scene, const RobotariumConstants& constants)
     : params_(params),
       scene_(scene),
       dt_s_(constants.dt_s),
-      box_(heading_box(params), 0.0),
+      box_(heading_box(params), team_offsets(params, scene), 0.0),
       certificate_(params.certificate, params.faults, scene) {
   const int m = scene.num_agents();
   if (params.kind == ShapeParameters::Controller::kLyapunov) {
-    if (m != kBoxCorners)
-      throw std::invalid_argument("the box shape needs exactly 4 agents, the scene has " + std::to_string(m));
     lyapunov_.emplace(m, params.controller);
   } else {
-    if (m != kBoxCorners)
-      throw std::invalid_argument("the affine box design needs exactly 4 agents, the scene has " +
-                                  std::to_string(m));
-    affine_.emplace(box_nominal_configuration(params.box), affine_graph(params.affine.graph),
-                    params.affine.control);
+    affine_.emplace(shape_nominal_configuration(params.shape, params.box, m),
+                    affine_graph(params.affine.graph, params.shape, m), params.affine.control);
   }
   look_agents_.resize(2, m);
   slots_.resize(2, m);
@@ -124,20 +168,24 @@ void ShapeMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     throw std::runtime_error("fault injection: exception thrown at step " + std::to_string(in.step));
   look_agents_ = in.lookahead->block(0, 1, 2, m);
   const Vec2 leader = in.lookahead->col(0);
-  box_.update_heading(in.leader_velocity, dt_s_);
-  slots_ = box_.slots(leader);
-  if (lyapunov_) {
-    lyapunov_->compute(look_agents_, slots_, leader, leader, in.leader_velocity, u_);
-  } else {
-    const double heading = box_.heading_rad();
-    double rate = 0.0;
-    if (steps_ > 0) rate = std::remainder(heading - previous_heading_, 2.0 * M_PI) / dt_s_;
-    previous_heading_ = heading;
-    affine_->compute(look_agents_, leader, in.leader_velocity, heading, rate, u_);
+  {
+    PhaseTimer timer(in.profile, &StepProfile::controller_s);
+    box_.update_heading(in.leader_velocity, dt_s_);
+    box_.slots_into(leader, slots_);
+    if (lyapunov_) {
+      lyapunov_->compute(look_agents_, slots_, leader, leader, in.leader_velocity, u_);
+    } else {
+      const double heading = box_.heading_rad();
+      double rate = 0.0;
+      if (steps_ > 0) rate = std::remainder(heading - previous_heading_, 2.0 * M_PI) / dt_s_;
+      previous_heading_ = heading;
+      affine_->compute(look_agents_, leader, in.leader_velocity, heading, rate, u_);
+    }
+    formation_error_sum_ += (look_agents_ - slots_).colwise().norm().mean();
   }
-  formation_error_sum_ += (look_agents_ - slots_).colwise().norm().mean();
   ++steps_;
   si.block(0, 1, 2, m) = u_;
+  PhaseTimer timer(in.profile, &StepProfile::certificate_s);
   certificate_.apply(in.step, *in.lookahead, si);
 }
 

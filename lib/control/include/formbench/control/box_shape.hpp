@@ -63,6 +63,8 @@ class BoxShape {
  public:
   /// `initial_heading_rad`: the leader's start heading (used only for kLeaderHeading).
   explicit BoxShape(BoxShapeConfig config, double initial_heading_rad = 0.0);
+  /// The same heading rules around other slot offsets (2 x M, formation_shape.hpp).
+  BoxShape(BoxShapeConfig config, Eigen::Matrix2Xd offsets, double initial_heading_rad);
 
   /// Advance the heading with the leader's velocity over dt_s (> 0); no-op when world-fixed.
   void update_heading(const Vec2& leader_velocity, double dt_s);
@@ -71,14 +73,17 @@ class BoxShape {
   /// The box's current heading [rad]; always 0 when world-fixed.
   double heading_rad() const { return heading_rad_; }
 
-  /// World slots around the leader, 2 x 4, FL FR RR RL.
-  Eigen::Matrix<double, 2, kBoxCorners> slots(const Vec2& leader) const;
+  /// World slots around the leader, 2 x M (for the box 2 x 4, FL FR RR RL).
+  Eigen::Matrix2Xd slots(const Vec2& leader) const;
+  /// The same into `out` (resized to 2 x M); allocation-free once it has that size.
+  void slots_into(const Vec2& leader, Eigen::Matrix2Xd& out) const;
+  int num_slots() const { return static_cast<int>(offsets_.cols()); }
 
   const BoxShapeConfig& config() const { return config_; }
 
  private:
   BoxShapeConfig config_;
-  Eigen::Matrix<double, 2, kBoxCorners> offsets_;
+  Eigen::Matrix2Xd offsets_;
   double heading_rad_ = 0.0;
 };
 

@@ -23,7 +23,7 @@ namespace formbench {
 Eigen::MatrixXd augmented_configuration(const Eigen::Matrix2Xd& nominal);
 
 /// Orthonormal basis of null(Pbar^T), n x (n - 3). Throws std::invalid_argument when the nominal
-/// configuration does not affinely span the plane (collinear points) or n < 4.
+/// configuration does not affinely span the plane (collinear points, or n < 3); empty for n = 3.
 Eigen::MatrixXd affine_dependency_basis(const Eigen::Matrix2Xd& nominal);
 
 /// Omega = scale (I - Pbar Pbar^+): the complete-graph stress (scale > 0).

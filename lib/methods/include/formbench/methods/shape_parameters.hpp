@@ -1,8 +1,9 @@
 #pragma once
-// The settings of the shape kinds (fs, af; configs/methods/fs.yaml, af.yaml): the box, its
-// controller (Lyapunov for fs, affine formation control for af) and the barrier certificate.
+// The settings of the shape kinds (fs, af; configs/methods/fs.yaml, af.yaml): the box (or another
+// shape for other team sizes), its controller (Lyapunov for fs, affine formation control for af) and the barrier certificate.
 #include "formbench/control/affine_formation_controller.hpp"
 #include "formbench/control/box_shape.hpp"
+#include "formbench/control/formation_shape.hpp"
 #include "formbench/control/lyapunov_formation_controller.hpp"
 #include "formbench/control/undirected_graph.hpp"
 #include "formbench/methods/certificate_settings.hpp"
@@ -17,8 +18,12 @@ inline std::span<const EnumChoice<AffineGraphKind>> enum_choices(AffineGraphKind
                                                              {AffineGraphKind::kWheel, "wheel"}};
   return kChoices;
 }
-/// The 5-node graph (L, FL, FR, RR, RL) of an affine design.
+/// The 5-node graph (L, FL, FR, RR, RL) of an affine design on the box.
 UndirectedGraph affine_graph(AffineGraphKind kind);
+/// The graph of an affine design on `shape` for `agents` agents: affine_graph(kind) for the box,
+/// the complete graph on agents + 1 nodes otherwise (the other kinds are box graphs; a shape of
+/// another kind with them is refused when the config is read).
+UndirectedGraph affine_graph(AffineGraphKind kind, const FormationShapeConfig& shape, int agents);
 
 /// YAML section `affine`.
 struct AffineSettings {
@@ -36,6 +41,7 @@ struct ShapeParameters : MethodParameters {
   enum class Controller { kLyapunov, kAffine };
   Controller kind = Controller::kLyapunov;
   BoxShapeConfig box;
+  FormationShapeConfig shape;           ///< YAML `shape`, read only when given (default: the box)
   LyapunovControllerConfig controller;  ///< fs
   AffineSettings affine;                ///< af
   CertificateSettings certificate{.enabled = true};
