@@ -19,7 +19,7 @@ void register_bench_command(CLI::App& app, Action& action) {
   bench->add_option("--json", json_file, "write every figure to this JSON file");
   bench->add_option("--repeats", repeats, "repeat each measurement R times (default 5, 3 with --quick)");
   bench->add_option("--root", root, "repository root (default: found from the current folder)");
-  bench->add_option("--only", only, "run only these sections: methods allocations certificate planner experiment");
+  bench->add_option("--only", only, "run only these sections: methods allocations certificate planner scaling experiment");
   bench->callback([&action] {
     action = [] {
       BenchOptions o;

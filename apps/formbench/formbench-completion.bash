@@ -20,7 +20,7 @@ _formbench_flags() {
     env | "env validate" | "env show") echo "--help -h" ;;
     tables) echo "--help -h --wait" ;;
     merge) echo "--help -h --out --wait" ;;
-    "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --name --description --out" ;;
+    "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --grid-spacing --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait" ;;
     compare) echo "--help -h --tolerance" ;;
@@ -46,7 +46,7 @@ _formbench_flag_value() {
     "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json") _formbench_complete file "$cur" ;;
     "run:--out" | "merge:--out" | "bench:--root") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
-    "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner experiment" -- "$cur") ;;
+    "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner scaling experiment" -- "$cur") ;;
     # Free values (numbers, names, key.path=value): nothing to offer.
     "env generate:--"* | trial:--seed | trial:--steps | trial:--set | run:--jobs | run:-j | run:--set | \
       run:--shard | compare:--tolerance | bench:--repeats) COMPREPLY=() ;;

@@ -11,6 +11,7 @@ add_library(formbench_bench
   src/planner_timing.cpp
   src/experiment_timing.cpp
   src/step_allocations.cpp
+  src/scaling_timing.cpp
   src/targets.cpp
   src/benchmark_suite.cpp
   src/benchmark_report.cpp)

@@ -13,8 +13,13 @@ nlohmann::json summary(double median) {
 }
 
 nlohmann::json results(double fs_rate, double n50_us, double ratio, double speedup, bool identical,
-                       long allocations, double peak_mb) {
+                       long allocations, double peak_mb, double large_team_factor = 1.1) {
   nlohmann::json r;
+  r["scaling"] = {{"sizes",
+                   {{{"agents", 50},
+                     {"cases",
+                      {{{"label", "FP-AW"}, {"steps_per_s", summary(1000 * large_team_factor)}, {"dominant", "planner"}},
+                       {{"label", "FS"}, {"steps_per_s", summary(3000 * large_team_factor)}, {"dominant", "certificate"}}}}}}}};
   r["machine"] = {{"load_average_1min", 0.5}};
   r["methods"] = {{"cases", {{{"kind", "fs"}, {"steps_per_s", summary(0.9 * fs_rate)}}}},
                   {"fs_step_kernel", {{"steps_per_s", summary(fs_rate)}}}};
@@ -45,7 +50,7 @@ std::map<std::string, nlohmann::json> met_by_id(const nlohmann::json& targets) {
 
 TEST_CASE("targets are met on the good side of every threshold", "[bench]") {
   const auto met = met_by_id(evaluate_targets(results(120000, 1400, 150, 1.95, true, 0, 150)));
-  REQUIRE(met.size() == 6);
+  REQUIRE(met.size() == 8);
   for (const auto& [id, value] : met) {
     INFO(id);
     CHECK(value == true);
@@ -53,7 +58,7 @@ TEST_CASE("targets are met on the good side of every threshold", "[bench]") {
 }
 
 TEST_CASE("targets are not met on the bad side of every threshold", "[bench]") {
-  const auto met = met_by_id(evaluate_targets(results(100000, 1600, 90, 1.8, true, 3, 250)));
+  const auto met = met_by_id(evaluate_targets(results(100000, 1600, 90, 1.8, true, 3, 250, 0.9)));
   for (const auto& [id, value] : met) {
     INFO(id);
     CHECK(value == false);

@@ -116,6 +116,37 @@ std::string format_bench_report(const nlohmann::json& r) {
         << ", active sets examined by the exact solver: " << s["exact_active_sets_examined"].get<int>() << "\n";
   }
 
+  if (r.contains("scaling")) {
+    const auto& s = r["scaling"];
+    out << "\nScaling: ClosedLoopTrial::step, one thread, " << s["steps"].get<int>()
+        << " steps on generated scenes (seed " << s["scene_seed"].get<int>() << "; " << s["entities_rule"].get<std::string>()
+        << "; FS and AF on the box for N = 4, the grid otherwise)\n";
+    std::vector<std::string> header{"N agents", "threats/obstacles"};
+    for (const auto& c : s["sizes"][0]["cases"]) header.push_back(c["label"].get<std::string>() + " steps/s");
+    TextTable t(header);
+    for (const auto& size : s["sizes"]) {
+      std::vector<std::string> row{std::to_string(size["agents"].get<int>()),
+                                   std::to_string(size["threats"].get<int>()) + "/" + std::to_string(size["obstacles"].get<int>())};
+      for (const auto& c : size["cases"]) row.push_back(spread(c["steps_per_s"], 0));
+      t.add(row);
+    }
+    std::vector<std::string> fits{"exponent b of t ~ N^b", ""};
+    for (const auto& f : s["fits"]) fits.push_back(format_fixed(f["exponent"].get<double>(), 2));
+    t.add(fits);
+    out << t.str();
+    out << "\n  Profile: share of the step (planner / certificate / controller / costs / sim / rest), largest first\n";
+    TextTable p({"N agents", "method", "us/step", "planner", "certificate", "controller", "costs", "sim", "rest", "largest"});
+    for (const auto& size : s["sizes"])
+      for (const auto& c : size["cases"]) {
+        const auto& sh = c["profile_shares"];
+        auto pct = [&](const char* k) { return format_fixed(100 * sh[k].get<double>(), 0) + "%"; };
+        p.add({std::to_string(size["agents"].get<int>()), c["label"].get<std::string>(),
+               format_fixed(c["us_per_step"].get<double>(), 1), pct("planner"), pct("certificate"), pct("controller"),
+               pct("costs"), pct("sim"), pct("rest"), c["dominant"].get<std::string>()});
+      }
+    out << p.str();
+  }
+
   if (r.contains("experiment")) {
     const auto& s = r["experiment"];
     out << "\nExperiment " << s["config"].get<std::string>() << " (" << s["runs"].get<int>() << " runs, "

@@ -11,6 +11,7 @@
 #include "formbench/methods/shape_parameters.hpp"
 #include "formbench/bench/planner_timing.hpp"
 #include "formbench/bench/sample_summary.hpp"
+#include "formbench/bench/scaling_timing.hpp"
 #include "formbench/bench/step_allocations.hpp"
 #include "formbench/bench/targets.hpp"
 #include "formbench/core/input_error.hpp"
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string>& known_bench_sections() {
   static const std::vector<std::string> kSections = {"methods", "allocations", "certificate", "planner",
-                                                     "experiment"};
+                                                     "scaling", "experiment"};
   return kSections;
 }
 
@@ -39,7 +40,7 @@ void BenchOptions::validate() const {
   for (const std::string& s : sections)
     if (std::find(known.begin(), known.end(), s) == known.end())
       throw std::invalid_argument("bench: unknown section '" + s +
-                                  "' (known: methods, allocations, certificate, planner, experiment)");
+                                  "' (known: methods, allocations, certificate, planner, scaling, experiment)");
 }
 
 BenchPlan make_bench_plan(const BenchOptions& o) {
@@ -53,6 +54,7 @@ BenchPlan make_bench_plan(const BenchOptions& o) {
     p.exact_fit_calls = 500;
     p.ipopt_fit_calls = 10;
     p.allocation_measured_steps = 500;
+    p.scaling_steps = 200;
     p.experiment_config = "configs/smoke.yaml";
   }
   if (o.repeats > 0) p.repeats = o.repeats;
@@ -71,6 +73,8 @@ nlohmann::json to_json(const BenchPlan& p) {
           {"fit_samples", p.fit_samples},
           {"exact_fit_calls", p.exact_fit_calls},
           {"ipopt_fit_calls", p.ipopt_fit_calls},
+          {"scaling_agents", p.scaling_agents},
+          {"scaling_steps", p.scaling_steps},
           {"experiment_config", p.experiment_config.string()},
           {"sections", p.sections}};
 }
@@ -220,6 +224,8 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
           {"fit_samples", p.fit_samples},
           {"exact_fit_calls", p.exact_fit_calls},
           {"ipopt_fit_calls", p.ipopt_fit_calls},
+          {"scaling_agents", p.scaling_agents},
+          {"scaling_steps", p.scaling_steps},
           {"exact_fit_us", to_json(e)},
           {"ipopt_fit_us", to_json(i)},
           {"ipopt_over_exact", to_json(q)},
@@ -308,6 +314,8 @@ nlohmann::json run_benchmarks(const BenchOptions& options, std::ostream& progres
         p, scene, dynamic_cast<const ShapeParameters&>(*fs_case->config.parameters).certificate.certificate,
         options.seed, progress);
   if (wants(p, "planner")) results["planner"] = bench_planner(p, scene, cases.front(), settings, options.seed, progress);
+  if (wants(p, "scaling"))
+    results["scaling"] = bench_scaling(root, p.scaling_agents, p.scaling_steps, p.repeats, settings, options.seed, progress);
   if (wants(p, "experiment")) results["experiment"] = bench_experiment(p, root, progress);
   results["targets"] = evaluate_targets(results);
   return results;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <tuple>
 
 namespace formbench {
 namespace {
@@ -97,6 +98,24 @@ nlohmann::json evaluate_targets(const nlohmann::json& r) {
   }
   out.push_back(alloc);
   out.push_back(memory);
+
+  // The large team (scaling section): FP-AW and FS at N = 50 agents.
+  for (const auto& [id, label, threshold] :
+       {std::tuple{"fp_aw_n50", "FP-AW", kTargetLargeTeamFpAwStepsPerS}, std::tuple{"fs_n50", "FS", kTargetLargeTeamFsStepsPerS}}) {
+    nlohmann::json t = target(id, std::string(label) + " step at N = 50 agents >= " + format("%.0f", threshold) +
+                                      " steps/s on one core");
+    if (r.contains("scaling"))
+      for (const auto& size : r["scaling"]["sizes"])
+        if (size["agents"] == kTargetLargeTeamAgents)
+          for (const auto& c : size["cases"])
+            if (c["label"] == label) {
+              const double rate = median_of(c["steps_per_s"]);
+              t["measured"] = format("%.0f steps/s", rate);
+              t["met"] = rate >= threshold;
+              t["note"] = "largest share: " + c["dominant"].get<std::string>();
+            }
+    out.push_back(t);
+  }
   return out;
 }
 

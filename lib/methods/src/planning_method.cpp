@@ -224,6 +224,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
   const Vec2 leader = in.poses->col(0).head<2>();
 
   if (in.step % params_.planner.replan_every_steps == 0) {
+    PhaseTimer timer(in.profile, &StepProfile::planner_s);
     planner_.prepare(agents_, ctx);  // per-plan neighbour sets, so f(x_t) and the plan share them
     planner_.basis().values(agents_, ctx, basis_now_);
     if (in.step == params_.faults.nan_basis_at_step) basis_now_[0] = NAN;
@@ -249,8 +250,9 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     // Theorem 1 diagnostic at the plan.
     planner_.basis().values_and_gradients(plan_, ctx, basis_now_, gradients_);
     const double sigma = smallest_singular_value(gradients_, svd_);
-    const auto& sv = svd_.singularValues();
-    const double largest = sv.size() ? sv[0] : 0.0;
+    // With 2M < N gradients (1 or 2 agents and 5 bases) there is no SVD: sigma_min is 0.
+    const bool decomposed = gradients_.rows() >= gradients_.cols();
+    const double largest = decomposed && svd_.singularValues().size() ? svd_.singularValues()[0] : 0.0;
     if (!(sigma > kRankDeficientRelative * std::max(largest, 1e-300))) ++rank_deficient_steps_;
     sigma_min_sum_ += sigma;
     ++plans_;
@@ -260,8 +262,12 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     basis_at_plan_ = basis_now_;  // f(plan), from values_and_gradients above
     observed_value_ = observed_now;
   }
-  controller_.compute(look_agents_, plan_, leader, leader, in.leader_velocity, u_);
+  {
+    PhaseTimer timer(in.profile, &StepProfile::controller_s);
+    controller_.compute(look_agents_, plan_, leader, leader, in.leader_velocity, u_);
+  }
   si.block(0, 1, 2, m) = u_;
+  PhaseTimer timer(in.profile, &StepProfile::certificate_s);
   certificate_.apply(in.step, *in.lookahead, si);
 }
 

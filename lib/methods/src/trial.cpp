@@ -100,26 +100,41 @@ ClosedLoopTrial::ClosedLoopTrial(const Scene& scene, const MethodConfig& method,
 }
 
 void ClosedLoopTrial::step() {
+  StepProfile* profile = input_.profile;
+  PhaseTimer whole(profile, &StepProfile::total_s);
   const RobotariumConstants& rc = settings_.robotarium;
   const Eigen::Matrix3Xd& poses = sim_.poses();
-  lookahead_points(poses, rc.projection_distance_m, look_);
+  {
+    PhaseTimer timer(profile, &StepProfile::sim_s);
+    lookahead_points(poses, rc.projection_distance_m, look_);
+  }
   context_.payload = poses.col(0).head<2>();
-  const TrueCostTerms terms = evaluate_true_costs(poses.block(0, 1, 2, scene_.num_agents()), context_,
-                                                  settings_.true_costs, costs_);
-  for (std::size_t i = 0; i < costs_.size(); ++i) sums_[i] += costs_[i];
-  crossings_ += terms.obstacle_crossings;
+  {
+    PhaseTimer timer(profile, &StepProfile::costs_s);
+    const TrueCostTerms terms = evaluate_true_costs(poses.block(0, 1, 2, scene_.num_agents()), context_,
+                                                    settings_.true_costs, costs_);
+    for (std::size_t i = 0; i < costs_.size(); ++i) sums_[i] += costs_[i];
+    crossings_ += terms.obstacle_crossings;
+  }
 
   input_.step = step_;
   input_.time_s = step_ * rc.dt_s;
-  input_.leader_velocity = leader_.velocity(look_.col(0));
+  {
+    PhaseTimer timer(profile, &StepProfile::sim_s);
+    input_.leader_velocity = leader_.velocity(look_.col(0));
+  }
   si_.setZero();
   si_.col(0) = input_.leader_velocity;
   method_->step(input_, si_);
   if (!si_.allFinite()) throw std::runtime_error("non-finite velocity command at step " + std::to_string(step_));
-  si_to_unicycle(poses, si_, rc.projection_distance_m, rc.angular_velocity_limit_rad_s, vw_);
-  sim_.step(vw_);
+  {
+    PhaseTimer timer(profile, &StepProfile::sim_s);
+    si_to_unicycle(poses, si_, rc.projection_distance_m, rc.angular_velocity_limit_rad_s, vw_);
+    sim_.step(vw_);
+  }
   if (!sim_.poses().allFinite()) throw std::runtime_error("non-finite pose at step " + std::to_string(step_));
   ++step_;
+  if (profile) ++profile->steps;
 }
 
 TrialResult run_trial(const Scene& scene, const MethodConfig& method, const TrialSettings& settings,

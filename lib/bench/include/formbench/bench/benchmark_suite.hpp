@@ -8,6 +8,8 @@
 //                the counting allocator is linked, otherwise recorded as not measured
 //   certificate  barrier-certificate QP per call at N = 5, 10, 20, 50, warm and cold
 //   planner      one Adam planning call and one weight fit per solver (and their ratio)
+//   scaling      steps/s of every method for teams of 4 to 50 agents on generated scenes, the
+//                growth exponent and the profile of a step (scaling_timing.hpp)
 //   experiment   configs/paper.yaml (configs/smoke.yaml with --quick) with --jobs 1 and 2:
 //                wall times, speed-up, byte-identical outputs, peak resident memory
 // Everything is written to one JSON document; targets.hpp judges it against the targets.
@@ -45,6 +47,8 @@ struct BenchPlan {
   int fit_samples = 200;
   int exact_fit_calls = 2000;
   int ipopt_fit_calls = 50;
+  std::vector<int> scaling_agents{4, 8, 16, 32, 50};
+  int scaling_steps = 600;
   std::filesystem::path experiment_config = "configs/paper.yaml";  ///< relative to the root
   std::vector<std::string> sections;
 };

@@ -19,6 +19,9 @@ inline constexpr int kTargetCertificateRobots = 50;
 inline constexpr double kTargetExactOverIpopt = 100.0;
 inline constexpr double kTargetJobs2Speedup = 1.9;
 inline constexpr double kTargetPeakMemoryMb = 200.0;
+inline constexpr int kTargetLargeTeamAgents = 50;          ///< issue 15: the large team
+inline constexpr double kTargetLargeTeamFpAwStepsPerS = 1000.0;
+inline constexpr double kTargetLargeTeamFsStepsPerS = 3000.0;
 
 /// An array of {"id", "target", "measured", "met" (true, false or null), "note"}.
 nlohmann::json evaluate_targets(const nlohmann::json& results);

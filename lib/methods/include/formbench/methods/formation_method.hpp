@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "formbench/costs/cost_context.hpp"
+#include "formbench/methods/step_profile.hpp"
 
 namespace formbench {
 
@@ -21,6 +22,7 @@ struct MethodStepInput {
   const Eigen::Matrix2Xd* lookahead = nullptr;  ///< 2 x N look-ahead points (what is controlled)
   Vec2 leader_velocity = Vec2::Zero();          ///< the waypoint controller's command
   const CostContext* context = nullptr;         ///< payload = the leader's centre
+  StepProfile* profile = nullptr;               ///< time the phases here when set (step_profile.hpp)
 };
 
 /// What a method reports at the end of a trial: typed until the run record is written.

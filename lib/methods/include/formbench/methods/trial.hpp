@@ -39,6 +39,9 @@ class ClosedLoopTrial {
   /// Does not allocate once the method's own buffers are warm.
   void step();
 
+  /// Time the phases of every following step into `profile` (nullptr: stop timing).
+  void set_profile(StepProfile* profile) { input_.profile = profile; }
+
   int steps_done() const { return step_; }
   const Eigen::Matrix3Xd& poses() const { return sim_.poses(); }
   /// This step's true costs of the state before it moved (registry order).
