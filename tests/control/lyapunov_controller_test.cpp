@@ -349,4 +349,26 @@ TEST_CASE("Lyapunov controller rejects bad configuration and inputs", "[control]
                     Catch::Contains("entities"));
 }
 
+TEST_CASE("the factored edge solve of a large team equals the dense pseudo-inverse product",
+          "[control][lyapunov][scale]") {
+  Rng rng(15);
+  for (int agents : {4, 5, 8, 20, 50}) {
+    for (bool agent_edges : {true, false}) {
+      const auto edges = build_formation_edges(agents, 1, {agent_edges, false});
+      const LeastSquaresEdgeSolver solver(agent_incidence(edges, agents));
+      INFO("agents " << agents << ", agent-agent edges " << agent_edges);
+      CHECK(solver.factored() == (agents >= kFactoredSolveMinAgents));
+      for (int trial = 0; trial < 10; ++trial) {
+        Eigen::Matrix2Xd w(2, static_cast<Eigen::Index>(edges.size()));
+        for (Eigen::Index k = 0; k < w.size(); ++k) w.data()[k] = rng.uniform(-1.0, 1.0);
+        Eigen::Matrix2Xd fast(2, agents), dense(2, agents);
+        solver.solve(w, fast);
+        solver.solve_dense(w, dense);
+        CHECK((fast - dense).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, dense.cwiseAbs().maxCoeff()));
+      }
+    }
+  }
+}
+
 }  // namespace formbench
+

@@ -24,6 +24,12 @@ double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta, const Neighb
                          Vec2* d_x) {
   const Vec2 r = x - q;
   const double d2 = r.squaredNorm();
+  if (neighbours.kind != NeighbourKind::within_radius) {
+    // w = 1 and w' = 0 for every other kind: the same numbers as below without the distance.
+    const double e = std::exp(-zeta * d2);
+    if constexpr (with_gradient) *d_x = (-2.0 * zeta * e) * r;
+    return e;
+  }
   const double distance = std::sqrt(d2);
   const NeighbourWeight w = neighbour_weight(neighbours, distance);
   if (w.weight == 0.0 && w.derivative_per_m == 0.0) {
@@ -120,7 +126,8 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
   friend EvaluatedBasis<ProtectionBasis>;
 
  public:
-  explicit ProtectionBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
+  explicit ProtectionBasis(const BasisSpec& spec)
+      : spec_(spec), planned_(spec.neighbours), weighted_(spec.neighbours.kind == NeighbourKind::within_radius) {}
   std::string name() const override { return "protection"; }
   void prepare(const AgentsRef& x, const CostContext& context) override {
     if (!planned_.active()) return;
@@ -174,6 +181,16 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
       Vec2 g_i = Vec2::Zero();
       for (const Vec2& threat : context.threat_positions()) {
         const Vec2 to_threat = threat - agent;
+        if (!weighted_) {  // w = 1, w' = 0: the same numbers as below without the distance
+          if constexpr (with_gradient) {
+            Vec2 d_a, d_b;
+            sum += line_of_sight_with_gradient(to_threat, to_payload, spec_.los_epsilon_m, d_a, d_b);
+            g_i -= d_a + d_b;
+          } else {
+            sum += line_of_sight(to_threat, to_payload, spec_.los_epsilon_m);
+          }
+          continue;
+        }
         const double distance = to_threat.norm();
         const NeighbourWeight w = neighbour_weight(spec_.neighbours, distance);
         if (w.weight == 0.0 && w.derivative_per_m == 0.0) continue;
@@ -213,6 +230,7 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
 
   BasisSpec spec_;
   PlannedNeighbours planned_;
+  bool weighted_;  ///< neighbours within_radius: a distance weight w(|s - x|) on each term
 };
 
 // Extension beyond the paper (docs/notes/readings.md): per threat, a smooth min over the agents.
