@@ -2,7 +2,6 @@
 # functions (value + analytic gradient), each chosen by name from a registry.
 add_library(formbench_costs
   src/cost_context.cpp
-  src/line_of_sight.cpp
   src/neighbour_weight.cpp
   src/min_cost_assignment.cpp
   src/neighbour_selection.cpp
