@@ -1,6 +1,7 @@
 // End-to-end behaviour of the experiment runner on a small config: determinism across --jobs,
 // resume, sharding + merge, and the refusal to mix configs in one folder.
 #include <catch2/catch.hpp>
+#include <sstream>
 #include <filesystem>
 
 #include "formbench/core/atomic_file.hpp"
@@ -46,6 +47,16 @@ void require_same_results(const fs::path& a, const fs::path& b) {
   }
   CHECK(files > 0);
   for (const char* t : {"tables.csv", "tables.json", "tables.md"}) CHECK(read_file(a / t) == read_file(b / t));
+  // runs.csv too, but for its last column, wall_s (the one thing that differs between two runs).
+  auto without_wall_time = [](const std::string& csv) {
+    std::istringstream in(csv);
+    std::string out;
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  REQUIRE(fs::is_regular_file(a / "runs.csv"));
+  CHECK(read_file(a / "runs.csv").rfind("id,environment,method,true_cost,trial,seed,status,reason,", 0) == 0);
+  CHECK(without_wall_time(read_file(a / "runs.csv")) == without_wall_time(read_file(b / "runs.csv")));
 }
 }  // namespace
 

@@ -156,7 +156,7 @@ class OneAgainstOthers : public ClaimKind {
       const double q = mean_rank(t, other, p);
       o.holds = o.holds && (lowest ? r < q : r > q);
     }
-    o.rule = m + " has " + (o.holds ? "the " : "not the ") + (lowest ? "lowest" : "highest") +
+    o.rule = m + (o.holds ? " has the " : " does not have the ") + (lowest ? "lowest" : "highest") +
              " mean rank (" + ranks_of(t, p.methods, p, o) + "; " + ranks_of(t, p.others, p, o) + ")";
     return o;
   }
