@@ -99,7 +99,7 @@ TEST_CASE("a run writes only inside its output folder with one file per run id",
   const fs::path out = small_run(root);
   const auto manifest = nlohmann::json::parse(slurp(out / "manifest.json"));
   std::set<std::string> expected = {"out"};
-  for (const char* f : {"manifest.json", "runs", "timing", "tables.csv", "tables.json", "tables.md"})
+  for (const char* f : {"manifest.json", "runs", "timing", "tables.csv", "tables.json", "tables.md", "runs.csv"})
     expected.insert(std::string("out/") + f);
   for (const auto& r : manifest.at("runs")) {
     const std::string id = r.at("id");
