@@ -73,7 +73,8 @@ def safety(folder):
     for path in glob.glob(os.path.join(folder, "runs", "*.json")):
         with open(path) as f:
             record = json.load(f)
-        counts.setdefault(record["method"], []).append(record.get("safety", {}).get("collision", 0))
+        if record.get("status") == "ok":  # a failed run has no counts (tables.csv counts failures)
+            counts.setdefault(record["method"], []).append(record["safety"]["collision"])
     return {m: sum(v) / len(v) for m, v in counts.items()}
 
 
@@ -82,7 +83,7 @@ def totals(folder):
     t1, t2 = {}, {}
     with open(os.path.join(folder, "tables.csv")) as f:
         for row in csv.DictReader(f):
-            if row["environment"] != "TOTAL":
+            if row["environment"] != "TOTAL" or row["relative"] == "":
                 continue
             if row["true_cost"] == "protection":
                 t1[row["method"]] = float(row["relative"])
@@ -111,7 +112,8 @@ def main():
     for label, coordinate, sets in selected:
         entry = {"row": label, "coordinate": coordinate, "overrides": sets, "sets": {}}
         for set_name, config in SETS.items():
-            folder = os.path.join(args.out, set_name, slug(label))
+            # A quick look with --trials gets folders of its own (a folder holds one config).
+            folder = os.path.join(args.out, set_name, slug(label) + (f"-trials{args.trials}" if args.trials else ""))
             cmd = [binary, "run", os.path.join(ROOT, config), "--quiet", "--out", folder, "--cache", cache]
             if args.jobs:
                 cmd.append(f"--jobs={args.jobs}")
@@ -148,11 +150,13 @@ def main():
 
 def claim_cell(claim):
     """'holds 0.81 [0.74, 0.86] r:holds' from one claim of claims.json (docs/results.md)."""
+    def number(x):
+        return "undefined" if x is None else f"{x:.2f}"  # claims.json writes null when undefined
     interval = claim["interval"]
     sure = "" if claim.get("confident", True) else "?"
     rank = claim.get("rank_opinion", {}).get("verdict", "-")
-    return (f"{claim['verdict']}{sure} {claim['value']:.2f} [{interval['low']:.2f}, "
-            f"{interval['high']:.2f}] r:{rank}")
+    return (f"{claim['verdict']}{sure} {number(claim['value'])} [{number(interval['low'])}, "
+            f"{number(interval['high'])}] r:{rank}")
 
 
 def write_markdown(summary, elapsed, args):
@@ -172,7 +176,8 @@ def write_markdown(summary, elapsed, args):
             claims = {c["id"]: c for c in s["claims"]["claims"]}
             cells = [claim_cell(claims[k]) if k in claims else "-" for k in ("a", "b", "c", "d")]
             t1 = s["protection_total"]
-            ratio = t1["FP-AW"] / min(t1["FS"], t1["AF"])
+            best_shape = min(t1.get("FS", 0.0), t1.get("AF", 0.0))
+            ratio = t1.get("FP-AW", float("nan")) / best_shape if best_shape > 0 else float("nan")
             col = s["collisions_per_run"]
             lines.append(f"| {entry['row']} | " + " | ".join(cells) +
                          f" | {ratio:.2f} | {col.get('FP-AW', 0):.0f} / {col.get('FP', 0):.0f} |")

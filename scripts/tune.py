@@ -108,13 +108,19 @@ def evaluate(folder, sets, args):
     means = {}
     with open(os.path.join(folder, "tables.csv")) as f:
         for row in csv.DictReader(f):
-            if row["true_cost"] != "ALL" and row["environment"] != "TOTAL":
+            if row["true_cost"] != "ALL" and row["environment"] != "TOTAL" and row["mean"] != "":
                 means[(row["method"], row["environment"], row["true_cost"])] = float(row["mean"])
-    collisions = {}
+    collisions, failed = {}, []
     for path in glob.glob(os.path.join(folder, "runs", "*.json")):
         with open(path) as f:
             record = json.load(f)
-        collisions.setdefault(record["method"], []).append(record.get("safety", {}).get("collision", 0))
+        if record.get("status") != "ok":
+            failed.append(record["id"])  # a failed run has no counts: it must not look safe
+            continue
+        collisions.setdefault(record["method"], []).append(record["safety"]["collision"])
+    if failed:
+        sys.exit(f"tune.py: {len(failed)} run(s) failed in {folder} (e.g. {failed[0]}): the protocol "
+                 "compares complete tables only")
     return means, {m: sum(v) / len(v) for m, v in collisions.items()}
 
 
@@ -151,7 +157,9 @@ def main():
             for label, keys in candidates:
                 sets = overrides(index, keys)
                 # A point's folder is named by its overrides, so a rerun finds it again.
-                point = hashlib.sha1("\n".join(sets).encode()).hexdigest()[:12]
+                # (--trials joins the name unless it is the default 5 of results/tuning.)
+                named = sets + ([f"trials={args.trials}"] if args.trials != 5 else [])
+                point = hashlib.sha1("\n".join(named).encode()).hexdigest()[:12]
                 folder = os.path.join(args.out, "runs", point)
                 means, collisions = evaluate(folder, sets, args)
                 if literal_collisions is None:

@@ -153,13 +153,14 @@ TEST_CASE("obstacle readings: within_radius drops far pairs continuously, neares
   for (const char* name : {"obstacle", "obstacle_within_radius", "obstacle_nearest"}) CHECK(none.at(name) == 0.0);
 }
 
-TEST_CASE("obstacle_radius_m must exceed the distance floor", "[true_costs]") {
+TEST_CASE("obstacle_radius_m must be a finite distance > 0", "[true_costs]") {
   TrueCostConfig config;
-  config.obstacle_radius_m = 0.05;
+  config.obstacle_radius_m = 0.0;
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_radius_m"));
   config.obstacle_radius_m = std::nan("");
   CHECK_THROWS(config.validate());
-  config.obstacle_radius_m = 0.3;
+  // A radius inside the floor is allowed (every term is then 0): older configs stay valid.
+  config.obstacle_radius_m = 0.05;
   CHECK_NOTHROW(config.validate());
 }
 

@@ -1,6 +1,7 @@
 // End-to-end behaviour of the experiment runner on a small config: determinism across --jobs,
 // resume, sharding + merge, and the refusal to mix configs in one folder.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <atomic>
 #include <sstream>
 #include <filesystem>
@@ -183,5 +184,14 @@ TEST_CASE("the run cache gives byte-identical records and reruns only the runs w
   // The digest covers the seed, the steps and the observed cost.
   const std::vector<RunSpec> specs = enumerate_runs(e);
   CHECK(run_input_digest(e, specs[0]) != run_input_digest(e, specs[1]));
+  // Two runs that differ only in the observed true cost (FP-AW's protection and obstacle runs).
+  const auto same_but_cost = std::find_if(specs.begin() + 1, specs.end(), [&](const RunSpec& s) {
+    return s.method == specs[0].method && s.environment == specs[0].environment &&
+           s.trial == specs[0].trial && s.true_cost != specs[0].true_cost;
+  });
+  REQUIRE(same_but_cost != specs.end());
+  RunSpec relabelled = *same_but_cost;
+  relabelled.seed = specs[0].seed;  // the seed alone must not be what tells them apart
+  CHECK(run_input_digest(e, specs[0]) != run_input_digest(e, relabelled));
   CHECK(run_input_digest(e, specs[0]) != run_input_digest(small_experiment({"steps=61"}), specs[0]));
 }

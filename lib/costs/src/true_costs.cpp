@@ -66,10 +66,9 @@ void TrueCostConfig::validate() const {
         "obstacle_distance_floor_m must be a finite distance > 0 (1/d needs a floor), got " +
         std::to_string(obstacle_distance_floor_m));
   }
-  if (!std::isfinite(obstacle_radius_m) || obstacle_radius_m <= obstacle_distance_floor_m) {
-    throw std::invalid_argument(
-        "obstacle_radius_m must be a finite distance above obstacle_distance_floor_m, got " +
-        std::to_string(obstacle_radius_m));
+  if (!std::isfinite(obstacle_radius_m) || obstacle_radius_m <= 0.0) {
+    throw std::invalid_argument("obstacle_radius_m must be a finite distance > 0, got " +
+                                std::to_string(obstacle_radius_m));
   }
   if (!std::isfinite(los_epsilon_m) || los_epsilon_m < 0.0) {
     throw std::invalid_argument("los_epsilon_m must be a finite length >= 0, got " +

@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/methods/trial_result.hpp"
@@ -16,16 +18,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The build's identity: the commit, and for a dirty tree the executable itself.
+/// The build's identity: the commit, and for a dirty tree the executable itself. Empty when it
+/// cannot be told (no commit stamped, or an unreadable executable): such a build never caches.
 std::string build_identity() {
   std::string id = formbench_git_commit();
-  if (id.find("dirty") == std::string::npos) return id;
+  if (id.empty() || id.find("unknown") != std::string::npos) return "";
+  if (id.find("dirty") == std::string::npos) return formbench_version() + " " + id;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return id + " unknown-executable";
+  if (ec) return "";
   const auto size = fs::file_size(exe, ec);
+  if (ec) return "";
   const auto time = fs::last_write_time(exe, ec).time_since_epoch().count();
-  return id + " " + exe.string() + " " + std::to_string(size) + " " + std::to_string(time);
+  if (ec) return "";
+  return formbench_version() + " " + id + " " + exe.string() + " " + std::to_string(size) + " " +
+         std::to_string(time);
 }
 
 }  // namespace
@@ -48,6 +55,11 @@ std::string run_input_digest(const Experiment& e, const RunSpec& spec) {
 }
 
 RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::path& cache_dir) {
+  if (build_identity().empty())
+    throw InputError({cache_dir.string()}, "--cache",
+                     "this build cannot be told apart from others (no git commit stamped, or its "
+                     "executable is unreadable), so its runs are not cached; build from a git "
+                     "checkout or run without --cache");
   std::error_code ec;
   fs::create_directories(cache_dir, ec);
   if (ec) throw OutputError(cache_dir, "cannot create the run cache folder", ec.value());
@@ -63,8 +75,14 @@ RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::
       }
     }
     nlohmann::json record = run(spec);
-    if (record.value("status", std::string()) == to_string(RunStatus::kOk))
-      write_file_atomically(file, record.dump() + "\n");
+    if (record.value("status", std::string()) == to_string(RunStatus::kOk)) {
+      try {
+        write_file_atomically(file, record.dump() + "\n");
+      } catch (const std::exception& error) {
+        // A full or read-only cache must not turn a good run into a failed one.
+        std::fprintf(stderr, "formbench: warning: run %s not cached: %s\n", spec.id.c_str(), error.what());
+      }
+    }
     return record;
   };
 }

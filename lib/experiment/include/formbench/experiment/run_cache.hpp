@@ -12,13 +12,16 @@
 namespace formbench {
 
 /// 16-hex-digit digest of one run's inputs: its scene, method config, the experiment's trial and
-/// scoring settings, steps, seed, observed true cost and the formbench build (commit; for a build
-/// of a dirty tree also the executable's size and modification time, so a rebuild never reuses).
+/// scoring settings, steps, seed, observed true cost and the formbench build (version and commit;
+/// for a build of a dirty tree also the executable's size and modification time, so a rebuild
+/// never reuses). The compiler and its flags are not in it: keep one cache per build folder.
 std::string run_input_digest(const Experiment& experiment, const RunSpec& spec);
 
 /// Wraps `run`: a run whose digest has an ok record in `cache_dir` returns that record (with this
 /// spec's id fields); any other runs and, when ok, is stored there (atomically). Failed runs are
-/// never stored, so a transient failure is retried. `cache_dir` is created when missing.
+/// never stored, so a transient failure is retried; a cache that cannot be written is warned about
+/// and skipped. `cache_dir` is created when missing. Throws InputError for a build without a
+/// commit stamp (it could not be told apart from another build).
 RunFunction cached_run_function(const Experiment& experiment, RunFunction run,
                                 const std::filesystem::path& cache_dir);
 
