@@ -1,4 +1,6 @@
 # AF: affine formation control (Zhao 2018) on the box, barrier certificate (docs/design/affine_formation.md).
+# The literal readings, as before the tuning protocol (docs/fidelity.md); configs/methods/ holds
+# the chosen ones. Used by configs/paper-literal.yaml and as the start of scripts/tune.py.
 name: AF
 kind: af
 description: affine formation control with leaders L, FL, FR and followers RR, RL, barrier certificate

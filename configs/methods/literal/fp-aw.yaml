@@ -1,4 +1,6 @@
 # FP-AW: formation planning with adaptive weights (paper, Methods; Algorithm 1).
+# The literal readings, as before the tuning protocol (docs/fidelity.md); configs/methods/ holds
+# the chosen ones. Used by configs/paper-literal.yaml and as the start of scripts/tune.py.
 # Defaults and how they were chosen: docs/deviations.md and docs/reproduction.md.
 name: FP-AW
 kind: fp-aw

@@ -1,4 +1,6 @@
 # FP: the FP-AW planner with weights drawn once per trial uniformly on the simplex.
+# The literal readings, as before the tuning protocol (docs/fidelity.md); configs/methods/ holds
+# the chosen ones. Used by configs/paper-literal.yaml and as the start of scripts/tune.py.
 name: FP
 kind: fp
 description: surrogate of five basis functions with random static weights, planned with Adam, Lyapunov controller

@@ -1,4 +1,6 @@
 # FS: fixed box (agents at the corners, the leader in the middle), Lyapunov controller + barrier certificate.
+# The literal readings, as before the tuning protocol (docs/fidelity.md); configs/methods/ holds
+# the chosen ones. Used by configs/paper-literal.yaml and as the start of scripts/tune.py.
 name: FS
 kind: fs
 description: box shape, Lyapunov formation controller, barrier certificate with walls and obstacle rows
