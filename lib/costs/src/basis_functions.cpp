@@ -18,10 +18,12 @@ using GradientRef = Eigen::Ref<Eigen::Matrix2Xd>;
 // The payload is a single entity, always a neighbour.
 constexpr NeighbourSpec kEveryone{};
 
-// w(|x - q|) exp(-zeta |x - q|^2) and, when asked, its gradient with respect to x.
+// w(|x - q|) exp(-zeta |x - q|^2) and, when asked, its gradient with respect to x. Always
+// inlined: the planner calls it for every pair in every Adam iteration (the call was ~10% of
+// an FP-AW step); inlining does not change a bit of the result.
 template <bool with_gradient>
-double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta, const NeighbourSpec& neighbours,
-                         Vec2* d_x) {
+[[gnu::always_inline]] inline double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta,
+                                                       const NeighbourSpec& neighbours, Vec2* d_x) {
   const Vec2 r = x - q;
   const double d2 = r.squaredNorm();
   if (neighbours.kind != NeighbourKind::within_radius) {
@@ -49,8 +51,9 @@ double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta, const Neighb
 // and the buffer its cost matrix is built in. Empty for the other kinds.
 class PlannedNeighbours {
  public:
-  explicit PlannedNeighbours(const NeighbourSpec& spec) : kind_(spec.kind) {
-    if (chosen_per_plan(spec.kind)) selection_.emplace(spec);
+  explicit PlannedNeighbours(const BasisSpec& spec) : basis_(spec.name), kind_(spec.neighbours.kind) {
+    const NeighbourSpec& neighbours = spec.neighbours;
+    if (chosen_per_plan(neighbours.kind)) selection_.emplace(neighbours);
   }
   bool active() const { return selection_.has_value(); }
   // The cost matrix to fill (M x E), sized here.
@@ -60,14 +63,13 @@ class PlannedNeighbours {
   }
   void choose() { selection_->update(cost_); }
   // The pairs, after checking they were chosen for this many agents and entities.
-  std::span<const NeighbourPair> pairs(const std::string& basis, Eigen::Index agents,
-                                       Eigen::Index entities) const {
+  std::span<const NeighbourPair> pairs(Eigen::Index agents, Eigen::Index entities) const {
     if (!selection_->ready()) {
-      throw std::logic_error("basis '" + basis + "' with neighbours '" +
+      throw std::logic_error("basis '" + basis_ + "' with neighbours '" +
                              to_string(kind_) + "' was evaluated before prepare()");
     }
     if (selection_->agents() != agents || selection_->entities() != entities) {
-      throw std::logic_error("basis '" + basis + "' was prepared for " +
+      throw std::logic_error("basis '" + basis_ + "' was prepared for " +
                              std::to_string(selection_->agents()) + " agents and " +
                              std::to_string(selection_->entities()) +
                              " entities but evaluated with " + std::to_string(agents) + " and " +
@@ -77,6 +79,7 @@ class PlannedNeighbours {
   }
 
  private:
+  std::string basis_;  ///< for the messages (not name(), a virtual call building a string per use)
   NeighbourKind kind_;
   std::optional<NeighbourSelection> selection_;
   Eigen::MatrixXd cost_;
@@ -141,7 +144,7 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
 
  public:
   explicit ProtectionBasis(const BasisSpec& spec)
-      : spec_(spec), planned_(spec.neighbours), weighted_(spec.neighbours.kind == NeighbourKind::within_radius) {}
+      : spec_(spec), planned_(spec), weighted_(spec.neighbours.kind == NeighbourKind::within_radius) {}
   std::string name() const override { return "protection"; }
   void prepare(const AgentsRef& x, const CostContext& context) override {
     if (!planned_.active()) return;
@@ -230,7 +233,7 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
                           GradientRef* grad) const {
     const auto threats = context.threat_positions();
     return sum_over_pairs<with_gradient>(
-        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(threats.size())), grad,
+        planned_.pairs(x.cols(), static_cast<Eigen::Index>(threats.size())), grad,
         [&](const NeighbourPair& pair, Vec2* g) {
           return term<with_gradient>(x.col(pair.agent), threats[static_cast<size_t>(pair.entity)],
                                      context.payload, g);
@@ -296,7 +299,7 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
   friend EvaluatedBasis<ObstacleBasis>;
 
  public:
-  explicit ObstacleBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
+  explicit ObstacleBasis(const BasisSpec& spec) : spec_(spec), planned_(spec) {}
   std::string name() const override { return "obstacle"; }
   void prepare(const AgentsRef& x, const CostContext& context) override {
     if (!planned_.active()) return;
@@ -333,7 +336,7 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
                           GradientRef* grad) const {
     const auto obstacles = context.obstacle_positions();
     return sum_over_pairs<with_gradient>(
-        planned_.pairs(name(), x.cols(), static_cast<Eigen::Index>(obstacles.size())), grad,
+        planned_.pairs(x.cols(), static_cast<Eigen::Index>(obstacles.size())), grad,
         [&](const NeighbourPair& pair, Vec2* d_x) {
           return weighted_gaussian<with_gradient>(x.col(pair.agent),
                                                   obstacles[static_cast<size_t>(pair.entity)],
@@ -349,7 +352,7 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
   friend EvaluatedBasis<AgentAvoidanceBasis>;
 
  public:
-  explicit AgentAvoidanceBasis(const BasisSpec& spec) : spec_(spec), planned_(spec.neighbours) {}
+  explicit AgentAvoidanceBasis(const BasisSpec& spec) : spec_(spec), planned_(spec) {}
   std::string name() const override { return "agent_avoidance"; }
   void prepare(const AgentsRef& x, const CostContext&) override {
     if (!planned_.active()) return;
@@ -368,7 +371,7 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
     double sum = 0.0;
     if (planned_.active()) {
       // The chosen ordered pairs (i, i'), each once; a term depends on both agents.
-      for (const NeighbourPair& pair : planned_.pairs(name(), x.cols(), x.cols())) {
+      for (const NeighbourPair& pair : planned_.pairs(x.cols(), x.cols())) {
         Vec2 d_x;
         sum += weighted_gaussian<with_gradient>(x.col(pair.agent), x.col(pair.entity),
                                                 spec_.zeta_per_m2, kEveryone, &d_x);

@@ -44,13 +44,21 @@ void Adam::step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::Vec
   beta2_power_ *= config_.beta2;
   const double first_correction = 1.0 / (1.0 - beta1_power_);
   const double second_correction = 1.0 / (1.0 - beta2_power_);
+  // x, the moments and the gradient are distinct vectors, which the compiler cannot see through
+  // Eigen::Ref: it reloaded the constants for every element. Same arithmetic, in locals.
+  const double beta1 = config_.beta1, beta2 = config_.beta2;
+  const double rate = config_.learning_rate, epsilon = config_.epsilon;
+  double* __restrict m = first_moment_.data();
+  double* __restrict v = second_moment_.data();
+  double* __restrict xs = x.data();
+  const double* __restrict gs = gradient.data();
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double g = gradient(i);
-    first_moment_(i) = config_.beta1 * first_moment_(i) + (1.0 - config_.beta1) * g;
-    second_moment_(i) = config_.beta2 * second_moment_(i) + (1.0 - config_.beta2) * g * g;
-    const double m_hat = first_moment_(i) * first_correction;
-    const double v_hat = second_moment_(i) * second_correction;
-    x(i) -= config_.learning_rate * m_hat / (std::sqrt(v_hat) + config_.epsilon);
+    const double g = gs[i];
+    m[i] = beta1 * m[i] + (1.0 - beta1) * g;
+    v[i] = beta2 * v[i] + (1.0 - beta2) * g * g;
+    const double m_hat = m[i] * first_correction;
+    const double v_hat = v[i] * second_correction;
+    xs[i] -= rate * m_hat / (std::sqrt(v_hat) + epsilon);
   }
 }
 

@@ -31,7 +31,8 @@ inline double line_of_sight(const Vec2& a, const Vec2& b, double epsilon_m = 0.0
 
 /// los_eps(a, b) and its partial derivatives d los / d a and d los / d b. Requires epsilon_m > 0
 /// or both a and b nonzero; at an exactly zero denominator it returns 0 with zero derivatives.
-inline double line_of_sight_with_gradient(const Vec2& a, const Vec2& b, double epsilon_m, Vec2& d_a,
+/// (Always inlined: GCC's -O2 heuristics kept it a call, ~7% of an FP-AW step.)
+[[gnu::always_inline]] inline double line_of_sight_with_gradient(const Vec2& a, const Vec2& b, double epsilon_m, Vec2& d_a,
                                           Vec2& d_b) {
   const double eps2 = epsilon_m * epsilon_m;
   const double na2 = a.squaredNorm() + eps2;

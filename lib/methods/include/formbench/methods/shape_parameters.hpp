@@ -44,7 +44,12 @@ struct ShapeParameters : MethodParameters {
   FormationShapeConfig shape;           ///< YAML `shape`, read only when given (default: the box)
   LyapunovControllerConfig controller;  ///< fs
   AffineSettings affine;                ///< af
-  CertificateSettings certificate{.enabled = true};
+  // On, the other fields at their defaults (a designated initialiser would have to list them all).
+  CertificateSettings certificate = [] {
+    CertificateSettings on;
+    on.enabled = true;
+    return on;
+  }();
 };
 
 }  // namespace formbench
