@@ -23,7 +23,7 @@ if(FORMBENCH_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
-include(cmake/BuildSpeed.cmake)  # FORMBENCH_DEBUG_INFO, FORMBENCH_PCH
+include(cmake/BuildSpeed.cmake)  # FORMBENCH_DEBUG_INFO, FORMBENCH_UNITY, FORMBENCH_PCH
 
 # Version and git commit of manifests and --version, stamped on every build.
 include(cmake/BuildStamp.cmake)

@@ -21,6 +21,19 @@ if(DEFINED formbench_debug_flag)
   endforeach()
 endif()
 
+# Unity build: each target's sources compiled as one translation unit, so Eigen's, Catch2's and
+# nlohmann-json's templates are instantiated and optimised once per target instead of once per
+# file (a cold build took about half the CPU time; docs/performance.md, "Build time"). Off by
+# default, since an edit then recompiles the whole target; scripts/setup.sh (./scripts/test,
+# ./scripts/reproduce) turns it on. Names at file scope must then be unique within a target:
+# two files of one library or test executable cannot both define the same helper in an
+# anonymous namespace. Sources with their own compile options or definitions stay separate.
+option(FORMBENCH_UNITY "Compile each target's sources as one translation unit" OFF)
+if(FORMBENCH_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)  # the whole target: fewest instantiations
+endif()
+
 # Precompiled headers: Eigen, nlohmann-json and yaml-cpp take seconds to parse in every source
 # file, Catch2 in every test. One header per group is compiled once and reused by every target
 # (REUSE_FROM; all targets share the same flags). ccache cannot cache a compile that reads a

@@ -37,11 +37,15 @@ else
   FORMBENCH_BUILD_DIR="$FORMBENCH_ROOT/build"
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
-# Line tables only (-g1): file:line in backtraces and sanitizer reports at a fraction of the
-# build time of full debug info (cmake/BuildSpeed.cmake); a build configured by hand keeps -g.
+# What makes a cold build fast (cmake/BuildSpeed.cmake; a build configured by hand keeps -g and
+# one object per file): line tables only (-g1), which keep file:line in backtraces and sanitizer
+# reports; a unity build; and Ninja when it is installed (it compiles the objects of a target
+# while the libraries it links are still being built, which Make does not).
 if [[ ! -f "$FORMBENCH_BUILD_DIR/CMakeCache.txt" ]]; then
-  cmake -S "$FORMBENCH_ROOT" -B "$FORMBENCH_BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-        -DFORMBENCH_DEBUG_INFO=lines -DFORMBENCH_SANITIZE="$FORMBENCH_SANITIZE" >/dev/null
+  generator=()
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  cmake -S "$FORMBENCH_ROOT" -B "$FORMBENCH_BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DFORMBENCH_DEBUG_INFO=lines -DFORMBENCH_UNITY=ON -DFORMBENCH_SANITIZE="$FORMBENCH_SANITIZE" >/dev/null
 fi
 cmake --build "$FORMBENCH_BUILD_DIR" -j "$jobs"
 export FORMBENCH_BUILD_DIR

@@ -5,6 +5,7 @@ add_library(formbench_catch_main STATIC catch_main.cpp)
 # matter (the tests' own code and the libraries keep the build type's flags).
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(formbench_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(formbench_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})  # source_dir.hpp
 target_compile_definitions(formbench_catch_main PUBLIC
   FORMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FORMBENCH_BINARY="$<TARGET_FILE:formbench>")

@@ -20,7 +20,7 @@ namespace {
 
 // smoke.yaml at 3 trials x 2000 steps: 18 runs, several seconds at --jobs 1, so the other
 // commands below start while it is still writing.
-constexpr int kRuns = 18;
+constexpr int kLockedRuns = 18;
 
 std::vector<std::string> slow_run(const fs::path& out, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"run", (source_dir() / "configs/smoke.yaml").string(), "-q", "-j", "1",
@@ -87,12 +87,12 @@ TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder; 
   const CliResult first_done = first.wait();
   INFO(describe(first_done));
   CHECK(first_done.exit_code == 0);
-  CHECK(first_done.err.find(std::to_string(kRuns) + " run(s) done, 0 already finished") != std::string::npos);
+  CHECK(first_done.err.find(std::to_string(kLockedRuns) + " run(s) done, 0 already finished") != std::string::npos);
   const CliResult queued = waiting.wait();
   INFO(describe(queued));
   CHECK(queued.exit_code == 0);
   CHECK(queued.err.find("formbench: waiting for " + holder) != std::string::npos);
-  CHECK(queued.err.find("0 run(s) done, " + std::to_string(kRuns) + " already finished") != std::string::npos);
+  CHECK(queued.err.find("0 run(s) done, " + std::to_string(kLockedRuns) + " already finished") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "formbench.lock"));
 
   // With the folder free, merge and tables take and release the lock like run.
@@ -141,9 +141,9 @@ TEST_CASE("the lock of a run killed with SIGKILL is taken over by the next run, 
   CHECK(resumed.err.find("formbench: note: took over the stale lock " + (out / "formbench.lock").string() +
                          " of pid " + std::to_string(lock.at("pid").get<long>()) + " on host " + host_name()) !=
         std::string::npos);
-  CHECK(resumed.err.find(std::to_string(kRuns - kept) + " run(s) done, " + std::to_string(kept) +
+  CHECK(resumed.err.find(std::to_string(kLockedRuns - kept) + " run(s) done, " + std::to_string(kept) +
                          " already finished") != std::string::npos);
-  CHECK(finished_records(out) == kRuns);
+  CHECK(finished_records(out) == kLockedRuns);
   CHECK_FALSE(fs::exists(out / "formbench.lock"));
 }
 

@@ -19,7 +19,7 @@ namespace {
 
 // smoke.yaml scaled up: 6 x 8 = 48 runs of 600 steps, about 1 s at --jobs 1 (RelWithDebInfo),
 // so a kill can land between, or in the middle of, many separate record writes.
-constexpr int kRuns = 48;
+constexpr int kInterruptedRuns = 48;
 
 std::vector<std::string> run_command(const fs::path& out, int jobs) {
   // --out, not --set output=: the output path is then not part of the config digest, so
@@ -48,8 +48,8 @@ void require_same_results(const fs::path& a, const fs::path& reference) {
     CHECK(slurp(a / "runs" / e.path().filename()) == slurp(e.path()));
     ++n;
   }
-  CHECK(n == kRuns);
-  CHECK(finished_records(a) == kRuns);
+  CHECK(n == kInterruptedRuns);
+  CHECK(finished_records(a) == kInterruptedRuns);
 }
 
 /// Whole-or-absent: every record file left by a killed run parses and says it is finished.
@@ -109,9 +109,9 @@ TEST_CASE("SIGKILL at any moment then a rerun gives the uninterrupted results", 
       {"after 40 ms (loading the config, writing the manifest)", 40ms},
       {"as soon as manifest.json exists", 0ms, -1, true},
       {"after the first record", 0ms, 1},
-      {"after a third of the records, 2 jobs", 0ms, kRuns / 3, false, 2},
-      {"after two thirds of the records", 0ms, 2 * kRuns / 3},
-      {"after the last record (writing the tables)", 0ms, kRuns, false, 2},
+      {"after a third of the records, 2 jobs", 0ms, kInterruptedRuns / 3, false, 2},
+      {"after two thirds of the records", 0ms, 2 * kInterruptedRuns / 3},
+      {"after the last record (writing the tables)", 0ms, kInterruptedRuns, false, 2},
   };
   int killed = 0, tmp_left = 0;
   for (const auto& k : points) {
@@ -127,7 +127,7 @@ TEST_CASE("SIGKILL at any moment then a rerun gives the uninterrupted results", 
       CHECK(r.exit_code == 0);  // it finished just before the kill
     }
     check_records_whole(out);
-    if (finished_records(out) < kRuns) CHECK_FALSE(fs::exists(out / "tables.csv"));
+    if (finished_records(out) < kInterruptedRuns) CHECK_FALSE(fs::exists(out / "tables.csv"));
     tmp_left += temp_files(out);
   }
   // At least the kills before the last record must have hit a running process.
@@ -148,7 +148,7 @@ TEST_CASE("leftover temp files and truncated records from a crash are not truste
   std::vector<fs::path> records;
   for (const auto& e : fs::directory_iterator(out / "runs")) records.push_back(e.path());
   std::sort(records.begin(), records.end());
-  REQUIRE(records.size() == static_cast<std::size_t>(kRuns));
+  REQUIRE(records.size() == static_cast<std::size_t>(kInterruptedRuns));
   const std::string whole = slurp(records[1]);
 
   // What a kill during write_file_atomically leaves: a partial temp file (never renamed) ...
@@ -197,7 +197,7 @@ TEST_CASE("SIGINT stops after the runs in flight and exits 130 and the rerun com
   complete_run(ref, 2);
   constexpr int kJobs = 2;
   CliProcess p(run_command(out, kJobs), root / "captures");
-  REQUIRE(wait_for({"a third of the records", 0ms, kRuns / 3}, p, out));
+  REQUIRE(wait_for({"a third of the records", 0ms, kInterruptedRuns / 3}, p, out));
   const int at_signal = finished_records(out);
   p.send(SIGINT);
   const CliResult r = p.wait();
@@ -212,13 +212,13 @@ TEST_CASE("SIGINT stops after the runs in flight and exits 130 and the rerun com
   CHECK(after <= at_signal + kJobs + 1);
   CHECK(r.err.find("formbench run: " + std::to_string(after) + " run(s) done, 0 already finished") !=
         std::string::npos);
-  CHECK(r.err.find(std::to_string(kRuns - after) + " run(s) not started") != std::string::npos);
+  CHECK(r.err.find(std::to_string(kInterruptedRuns - after) + " run(s) not started") != std::string::npos);
   CHECK(temp_files(out) == 0);
   CHECK_FALSE(fs::exists(out / "tables.csv"));
   check_records_whole(out);
 
   const CliResult resumed = complete_run(out, 1);
-  CHECK(resumed.err.find(std::to_string(kRuns - after) + " run(s) done, " + std::to_string(after) +
+  CHECK(resumed.err.find(std::to_string(kInterruptedRuns - after) + " run(s) done, " + std::to_string(after) +
                          " already finished") != std::string::npos);
   require_same_results(out, ref);
 }

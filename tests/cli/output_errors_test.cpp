@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kRuns = 12;  // smoke.yaml
+constexpr int kSmokeRuns = 12;  // smoke.yaml
 
 std::vector<std::string> smoke_run(const fs::path& out, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"run", (source_dir() / "configs/smoke.yaml").string(), "-q", "-j", "1",
@@ -132,7 +132,7 @@ TEST_CASE("a full disk exits 4, keeps the finished records valid, and a rerun wi
   CHECK(full.err.find(": No space left on device\n") != std::string::npos);
   const int kept = valid_records(out);
   CHECK(kept >= 1);
-  CHECK(kept < kRuns);
+  CHECK(kept < kSmokeRuns);
   CHECK_FALSE(fs::exists(out / "tables.csv"));
   CHECK_FALSE(fs::exists(out / "formbench.lock"));
 
@@ -141,7 +141,7 @@ TEST_CASE("a full disk exits 4, keeps the finished records valid, and a rerun wi
   const CliResult resumed = run_cli(smoke_run(out));
   INFO(describe(resumed));
   CHECK(resumed.exit_code == 0);
-  CHECK(resumed.err.find(std::to_string(kRuns - kept) + " run(s) done, " + std::to_string(kept) +
+  CHECK(resumed.err.find(std::to_string(kSmokeRuns - kept) + " run(s) done, " + std::to_string(kept) +
                          " already finished, 0 failed") != std::string::npos);
   CHECK(slurp(out / "tables.csv") == slurp(reference / "tables.csv"));
   for (const auto& e : fs::directory_iterator(reference / "runs")) {

@@ -15,12 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSmoke = (source_dir() / "configs/smoke.yaml").string();
+const std::string kReplaySmoke = (source_dir() / "configs/smoke.yaml").string();
 const std::string kRun = "env1__FP-AW__obstacle__t0";
 
 /// A smoke run of 20 steps and 1 trial into `out` with `sets`.
-void small_run(const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"run", kSmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1",
+void replay_small_run(const fs::path& out, const std::vector<std::string>& sets) {
+  std::vector<std::string> args = {"run", kReplaySmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1",
                                    "--out", out.string()};
   for (const auto& s : sets) {
     args.push_back("--set");
@@ -48,8 +48,8 @@ nlohmann::json record(const fs::path& folder, const std::string& id) {
 
 TEST_CASE("trial --from replays every run of an overridden experiment bit for bit", "[cli][replay]") {
   const fs::path root = scratch_dir("replay-equal");
-  small_run(root / "plain", {});
-  small_run(root / "set", kOverrides);
+  replay_small_run(root / "plain", {});
+  replay_small_run(root / "set", kOverrides);
   // The overrides change the runs: a replay that ignored the manifest's config would differ.
   CHECK(record(root / "set", kRun).at("means") != record(root / "plain", kRun).at("means"));
   CHECK(record(root / "set", "env1__FS__all__t0").at("means") !=
@@ -69,7 +69,7 @@ TEST_CASE("trial --from replays every run of an overridden experiment bit for bi
 
 TEST_CASE("trial --from --trace writes the trace that trial --trace writes", "[cli][replay]") {
   const fs::path root = scratch_dir("replay-trace");
-  small_run(root / "plain", {});
+  replay_small_run(root / "plain", {});
   const std::string seed = std::to_string(record(root / "plain", kRun).at("seed").get<std::uint64_t>());
   const CliResult replay = run_cli({"trial", "--from", (root / "plain").string(), "--run", kRun, "--trace",
                                     (root / "replay.csv").string()});
@@ -77,7 +77,7 @@ TEST_CASE("trial --from --trace writes the trace that trial --trace writes", "[c
   REQUIRE(replay.exit_code == 0);
   const CliResult trial = run_cli({"trial", "--env", (source_dir() / "environments/env1.yaml").string(), "--method",
                                    (source_dir() / "configs/methods/fp-aw.yaml").string(), "--true-cost",
-                                   "obstacle", "--steps", "20", "--seed", seed, "--experiment", kSmoke,
+                                   "obstacle", "--steps", "20", "--seed", seed, "--experiment", kReplaySmoke,
                                    "--trace", (root / "trial.csv").string()});
   INFO(describe(trial));
   REQUIRE(trial.exit_code == 0);
@@ -88,7 +88,7 @@ TEST_CASE("trial --from --trace writes the trace that trial --trace writes", "[c
 
 TEST_CASE("trial --from exits 1 naming a mean that differs from the record by one ulp", "[cli][replay]") {
   const fs::path root = scratch_dir("replay-tampered");
-  small_run(root / "set", kOverrides);
+  replay_small_run(root / "set", kOverrides);
   fs::copy(root / "set", root / "copy", fs::copy_options::recursive);
   nlohmann::json rec = record(root / "copy", kRun);
   const double obstacle = rec.at("means").at("obstacle").get<double>();
@@ -108,7 +108,7 @@ TEST_CASE("trial --from exits 1 naming a mean that differs from the record by on
 
 TEST_CASE("trial --from: unknown run, missing folder, no manifest, edited manifest exit 2", "[cli][replay]") {
   const fs::path root = scratch_dir("replay-bad");
-  small_run(root / "set", kOverrides);
+  replay_small_run(root / "set", kOverrides);
   const std::string folder = (root / "set").string();
 
   const CliResult unknown = run_cli({"trial", "--from", folder, "--run", "env1__FP-AW__obstacle__t9"});

@@ -22,9 +22,9 @@
 namespace formbench {
 namespace {
 
-constexpr double kDt = 0.033;
+constexpr double kAffineDt = 0.033;
 
-Eigen::Matrix2Xd box_nominal() {
+Eigen::Matrix2Xd affine_box_nominal() {
   BoxShapeConfig config;
   config.half_length_m = 0.3;
   config.half_width_m = 0.25;
@@ -63,7 +63,7 @@ Eigen::Matrix2Xd perturbed_slots(const Eigen::Matrix2Xd& nominal, const Vec2& le
 }  // namespace
 
 TEST_CASE("AF box: leaders {L, FL, FR}, followers RR = 2 p_L - p_FL and RL = 2 p_L - p_FR", "[control][affine]") {
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   AffineFormationController controller(r, UndirectedGraph::complete(5), AffineFormationConfig{});
   CHECK(controller.leaders() == std::vector<int>{0, 1, 2});
   CHECK(controller.followers() == std::vector<int>{3, 4});
@@ -82,7 +82,7 @@ TEST_CASE("AF box: leaders {L, FL, FR}, followers RR = 2 p_L - p_FL and RL = 2 p
 }
 
 TEST_CASE("AF: a rigidly moving nominal box is an equilibrium (u = rigid-body velocity)", "[control][affine]") {
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   Rng rng(52);
   for (AffineLeaderFrame frame : {AffineLeaderFrame::kWorldFixed, AffineLeaderFrame::kLeaderHeading}) {
     AffineFormationConfig config;
@@ -111,7 +111,7 @@ TEST_CASE("AF: a rigidly moving nominal box is an equilibrium (u = rigid-body ve
 }
 
 TEST_CASE("AF closed loop without clip: formation error decays exactly as (1 - k_p dt)^n", "[control][affine]") {
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   for (double gain : {1.0, 2.0}) {
     AffineFormationConfig config;
     config.follower_gain_per_s = gain;
@@ -128,13 +128,13 @@ TEST_CASE("AF closed loop without clip: formation error decays exactly as (1 - k
       for (int step = 1; step <= 600; ++step) {
         const Vec2 v = leader.velocity();
         controller.compute(agents, leader.position, v, 0.0, 0.0, u);
-        agents += kDt * u;
-        leader.step(kDt);
+        agents += kAffineDt * u;
+        leader.step(kAffineDt);
         REQUIRE(controller.affine_error(agents, leader.position) ==
-                Approx(e0 * std::pow(1.0 - gain * kDt, step)).epsilon(1e-6).margin(1e-13));
+                Approx(e0 * std::pow(1.0 - gain * kAffineDt, step)).epsilon(1e-6).margin(1e-13));
         // Informed leaders: their slot error decays as (1 - k_l dt)^n.
         const double slot = (agents.leftCols(2) - (r.middleCols(1, 2).colwise() + leader.position)).colwise().norm().maxCoeff();
-        REQUIRE(slot == Approx(s0 * std::pow(1.0 - kDt, step)).epsilon(1e-6).margin(1e-13));
+        REQUIRE(slot == Approx(s0 * std::pow(1.0 - kAffineDt, step)).epsilon(1e-6).margin(1e-13));
       }
     }
   }
@@ -144,7 +144,7 @@ TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} ta
   // docs/design/affine_formation.md §7, row "(20), exact, |u| <= 0.2": e_aff 0.27, 3.6e-2,
   // 4.7e-3, 2.2e-4 at 1, 3, 5, 8 s (corners up to 0.3 m off); max e_slot after 15 s 1.4e-7.
   // While the clip is active the decay is slower; once it is not, e_aff falls as e^{-k_p t}.
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   AffineFormationController controller(r, UndirectedGraph::complete(5), AffineFormationConfig{});
   const std::array<double, 4> marks{1.0, 3.0, 5.0, 8.0};
   const std::array<double, 4> note{0.27, 3.6e-2, 4.7e-3, 2.2e-4};
@@ -159,15 +159,15 @@ TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} ta
     std::array<double, 4> e_at{};
     double max_speed = 0.0;
     double late_slot_error = 0.0;
-    const int steps = static_cast<int>(std::lround(25.0 / kDt));
+    const int steps = static_cast<int>(std::lround(25.0 / kAffineDt));
     for (int step = 1; step <= steps; ++step) {
       controller.compute(agents, leader.position, leader.velocity(), 0.0, 0.0, u);
       max_speed = std::max(max_speed, u.colwise().norm().maxCoeff());
-      agents += kDt * u;
-      leader.step(kDt);
-      const double t = step * kDt;
+      agents += kAffineDt * u;
+      leader.step(kAffineDt);
+      const double t = step * kAffineDt;
       for (std::size_t m = 0; m < marks.size(); ++m) {
-        if (std::abs(t - marks[m]) < kDt / 2) e_at[m] = controller.affine_error(agents, leader.position);
+        if (std::abs(t - marks[m]) < kAffineDt / 2) e_at[m] = controller.affine_error(agents, leader.position);
       }
       if (t >= 15.0) late_slot_error = std::max(late_slot_error, controller.slot_error(agents, leader.position, 0.0));
     }
@@ -187,7 +187,7 @@ TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} ta
 }
 
 TEST_CASE("AF with A = R(psi_L): the box turns with a leader on a circle", "[control][affine]") {
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   AffineFormationConfig config;
   config.leader_frame = AffineLeaderFrame::kLeaderHeading;
   AffineFormationController controller(r, UndirectedGraph::complete(5), config);
@@ -199,12 +199,12 @@ TEST_CASE("AF with A = R(psi_L): the box turns with a leader on a circle", "[con
   const double e_start = controller.slot_error(agents, leader_at(0.0), std::numbers::pi / 2);
   double late = 0.0;
   for (int step = 0; step < 700; ++step) {
-    const double t = step * kDt;
+    const double t = step * kAffineDt;
     const Vec2 v = radius * omega * Vec2(-std::sin(omega * t), std::cos(omega * t));
     const double heading = omega * t + std::numbers::pi / 2;
     controller.compute(agents, leader_at(t), v, heading, omega, u);
-    agents += kDt * u;
-    const double t_next = (step + 1) * kDt;
+    agents += kAffineDt * u;
+    const double t_next = (step + 1) * kAffineDt;
     if (t_next >= 15.0) {
       late = std::max(late, controller.slot_error(agents, leader_at(t_next), omega * t_next + std::numbers::pi / 2));
     }
@@ -229,15 +229,15 @@ TEST_CASE("AF generalises: a hexagon around the leader with two informed leaders
   const double e0 = controller.affine_error(agents, leader.position);
   for (int step = 1; step <= 300; ++step) {
     controller.compute(agents, leader.position, leader.velocity(), 0.0, 0.0, u);
-    agents += kDt * u;
-    leader.step(kDt);
+    agents += kAffineDt * u;
+    leader.step(kAffineDt);
     REQUIRE(controller.affine_error(agents, leader.position) ==
-            Approx(e0 * std::pow(1.0 - kDt, step)).epsilon(1e-6).margin(1e-13));
+            Approx(e0 * std::pow(1.0 - kAffineDt, step)).epsilon(1e-6).margin(1e-13));
   }
 }
 
 TEST_CASE("AF rejects invalid designs with the failing check named", "[control][affine]") {
-  const Eigen::Matrix2Xd r = box_nominal();
+  const Eigen::Matrix2Xd r = affine_box_nominal();
   CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::box_wheel(), AffineFormationConfig{}),
                     Catch::Contains("'psd_rank' failed"));
   AffineFormationConfig opposite;
@@ -281,9 +281,9 @@ TEST_CASE("AF compute() does not allocate", "[control][affine]") {
   }
   AffineFormationConfig config;
   config.leader_frame = AffineLeaderFrame::kLeaderHeading;
-  AffineFormationController controller(box_nominal(), UndirectedGraph::complete(5), config);
+  AffineFormationController controller(affine_box_nominal(), UndirectedGraph::complete(5), config);
   Rng rng(91);
-  const Eigen::Matrix2Xd agents = perturbed_slots(box_nominal(), Vec2::Zero(), rng, 0.3);
+  const Eigen::Matrix2Xd agents = perturbed_slots(affine_box_nominal(), Vec2::Zero(), rng, 0.3);
   Eigen::Matrix2Xd u(2, 4);
   AllocationCounter counter;
   for (int step = 0; step < 10; ++step) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "source_dir.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/experiment/bootstrap.hpp"
@@ -15,7 +16,6 @@ using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = FORMBENCH_SOURCE_DIR;
 
 /// An "all" run of `method` in `env` with the given means.
 RunOutcome run(const std::string& env, const std::string& method, int trial,

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <set>
 
+#include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/experiment_config.hpp"
@@ -13,7 +14,6 @@ using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = FORMBENCH_SOURCE_DIR;
 
 fs::path scratch() {
   const auto d = fs::temp_directory_path() / ("formbench-exp-" + std::to_string(::getpid()));

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -16,7 +17,6 @@ using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = FORMBENCH_SOURCE_DIR;
 
 struct Documented {
   std::set<std::string> fields, optional;

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <filesystem>
 
+#include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -16,7 +17,6 @@ using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = FORMBENCH_SOURCE_DIR;
 
 fs::path fresh_dir(const std::string& name) {
   const auto d = fs::temp_directory_path() / ("formbench-out-" + std::to_string(::getpid())) / name;

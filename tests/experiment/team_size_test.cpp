@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -19,9 +20,8 @@ using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kSource = FORMBENCH_SOURCE_DIR;
 
-fs::path fresh_dir(const std::string& name) {
+fs::path fresh_team_dir(const std::string& name) {
   const auto d = fs::temp_directory_path() / ("formbench-team-" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
@@ -65,7 +65,7 @@ fs::path experiment_file(const fs::path& dir, const std::vector<int>& agents,
 
 const std::string kGrid = "shape: {kind: grid}\n";
 
-RunExperimentResult run_into(const Experiment& e, const fs::path& out, int jobs) {
+RunExperimentResult run_team_into(const Experiment& e, const fs::path& out, int jobs) {
   RunExperimentOptions o;
   o.jobs = jobs;
   o.output = out;
@@ -93,12 +93,12 @@ TEST_CASE("the generator places teams of 1 to 50 agents or says why not", "[scen
 
 TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW; the certificate keeps FS and AF collision-free; "
           "records are identical across --jobs", "[experiment][team]") {
-  const fs::path dir = fresh_dir("teams");
+  const fs::path dir = fresh_team_dir("teams");
   const std::vector<std::string> methods = {
       method_file(dir, "fs.yaml", kGrid).filename().string(), method_file(dir, "af.yaml", kGrid).filename().string(),
       method_file(dir, "fp.yaml", "").filename().string(), method_file(dir, "fp-aw.yaml", "").filename().string()};
   const Experiment e = load_experiment(experiment_file(dir, {2, 8, 20, 50}, methods, 200), {});
-  const auto one = run_into(e, dir / "jobs1", 1);
+  const auto one = run_team_into(e, dir / "jobs1", 1);
   REQUIRE(one.complete);
   CHECK(one.failed_runs == 0);
   int shape_runs = 0;
@@ -114,7 +114,7 @@ TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW; the certificate keeps FS a
     }
   }
   CHECK(shape_runs == 8);
-  const auto two = run_into(e, dir / "jobs2", 2);
+  const auto two = run_team_into(e, dir / "jobs2", 2);
   REQUIRE(two.complete);
   for (const auto& entry : fs::directory_iterator(dir / "jobs1" / "runs")) {
     INFO(entry.path().filename().string());
@@ -124,13 +124,13 @@ TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW; the certificate keeps FS a
 }
 
 TEST_CASE("a single agent runs FS, FP and FP-AW; AF refuses it at load with the reason", "[experiment][team]") {
-  const fs::path dir = fresh_dir("single");
+  const fs::path dir = fresh_team_dir("single");
   const std::string fs_grid = method_file(dir, "fs.yaml", kGrid).filename().string();
   const std::string af_grid = method_file(dir, "af.yaml", kGrid).filename().string();
   const std::string fp = method_file(dir, "fp.yaml", "").filename().string();
   const std::string fp_aw = method_file(dir, "fp-aw.yaml", "").filename().string();
   const Experiment e = load_experiment(experiment_file(dir, {1}, {fs_grid, fp, fp_aw}, 200), {});
-  const auto result = run_into(e, dir / "out", 1);
+  const auto result = run_team_into(e, dir / "out", 1);
   REQUIRE(result.complete);
   CHECK(result.failed_runs == 0);
   const nlohmann::json fs_record = nlohmann::json::parse(read_file(dir / "out/runs/team1__FS__all__t0.json"));
@@ -143,7 +143,7 @@ TEST_CASE("a single agent runs FS, FP and FP-AW; AF refuses it at load with the 
 }
 
 TEST_CASE("the box shape refuses a team that is not 4 agents, at load, naming the fix", "[experiment][team]") {
-  const fs::path dir = fresh_dir("box");
+  const fs::path dir = fresh_team_dir("box");
   const std::string fs_box = method_file(dir, "fs.yaml", "").filename().string();
   const fs::path file = experiment_file(dir, {8}, {fs_box}, 10);
   CHECK_THROWS_WITH(load_experiment(file, {}), Catch::Contains("the box shape needs exactly 4 agents") &&

@@ -51,7 +51,7 @@ class FollowMethod final : public FormationMethod {
   long steps_ = 0;
 };
 
-const bool registered = register_method_kind(
+const bool follow_registered = register_method_kind(
     {"follow", "test-only: agents copy the leader's velocity", false,
      [](YamlReader& r) -> std::shared_ptr<MethodParameters> {
        auto p = std::make_shared<FollowParameters>();

@@ -11,7 +11,7 @@ double spread(const formbench::TrueCostInput& in) {
   return sum / static_cast<double>(in.agents.cols());
 }
 
-const bool registered = formbench::register_true_cost(
+const bool spread_registered = formbench::register_true_cost(
     {"spread", "m", "test-only: mean agent-payload distance", {}, true, &spread});
 
 }  // namespace

@@ -11,8 +11,6 @@ namespace formbench {
 
 namespace {
 
-constexpr int kDim = 2;
-
 StressCheckResult fail(StressCheck check, const std::string& detail) {
   return {check, std::string("stress matrix check '") + to_string(check) + "' failed: " + detail};
 }
@@ -82,17 +80,17 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
                     ", the nominal configuration has " + std::to_string(nominal.cols()) +
                     " points and the graph " + std::to_string(graph.num_nodes()) + " nodes");
   }
-  if (n < kDim + 1) {
+  if (n < kFormationDimension + 1) {
     return fail(StressCheck::kNominalSpans, std::to_string(n) +
                                                 " nodes cannot span the plane affinely (it takes 3)");
   }
   std::vector<int> all_nodes(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) all_nodes[static_cast<std::size_t>(i)] = i;
-  if (affine_rank(nominal, all_nodes, tol) != kDim + 1) {
+  if (affine_rank(nominal, all_nodes, tol) != kFormationDimension + 1) {
     return fail(StressCheck::kNominalSpans, "rank [P(r) 1] < 3: the nominal points are collinear");
   }
   const double scale = omega.cwiseAbs().maxCoeff();
-  if (n == kDim + 1) {
+  if (n == kFormationDimension + 1) {
     // Three points spanning the plane have no affine dependency: the only stress is Omega = 0
     // (rank n - d - 1 = 0), and every node must be a leader.
     if (!(scale == 0.0)) return fail(StressCheck::kPsdRank, "with 3 nodes the only equilibrium stress is 0");
@@ -134,7 +132,7 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
   const auto zeros = std::count_if(lambda.data(), lambda.data() + n,
                                    [&](double l) { return std::abs(l) <= tol * lambda_max; });
   const bool negative = lambda(0) < -tol * lambda_max;
-  if (negative || zeros != kDim + 1) {
+  if (negative || zeros != kFormationDimension + 1) {
     return fail(StressCheck::kPsdRank,
                 "eigenvalues {" + spectrum.str() + "}: need 3 zeros and " + std::to_string(n - 3) +
                     " positive ones (positive semidefinite with rank n - d - 1)");
@@ -147,7 +145,7 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
                                                  std::to_string(n) + ")");
     }
   }
-  if (leaders.size() < kDim + 1 || affine_rank(nominal, leaders, tol) != kDim + 1) {
+  if (leaders.size() < kFormationDimension + 1 || affine_rank(nominal, leaders, tol) != kFormationDimension + 1) {
     return fail(StressCheck::kLeadersSpan,
                 "the leaders' nominal positions do not affinely span the plane (need >= 3 "
                 "non-collinear leaders)");

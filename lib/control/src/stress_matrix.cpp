@@ -11,8 +11,6 @@ namespace formbench {
 
 namespace {
 
-constexpr int kDim = 2;
-
 // Symmetric k x k matrix from its weighted half-vectorisation y: y_aa = C_aa and
 // y_ab = sqrt(2) C_ab (a < b), so that |y| = |C|_F.
 Eigen::MatrixXd matrix_from_weighted_vech(const Eigen::VectorXd& y, int k) {
@@ -43,27 +41,27 @@ Eigen::MatrixXd combine(const std::vector<Eigen::MatrixXd>& basis, const Eigen::
 }  // namespace
 
 Eigen::MatrixXd augmented_configuration(const Eigen::Matrix2Xd& nominal) {
-  Eigen::MatrixXd pbar(nominal.cols(), kDim + 1);
-  pbar.leftCols(kDim) = nominal.transpose();
-  pbar.col(kDim).setOnes();
+  Eigen::MatrixXd pbar(nominal.cols(), kFormationDimension + 1);
+  pbar.leftCols(kFormationDimension) = nominal.transpose();
+  pbar.col(kFormationDimension).setOnes();
   return pbar;
 }
 
 Eigen::MatrixXd affine_dependency_basis(const Eigen::Matrix2Xd& nominal) {
   const auto n = nominal.cols();
-  if (n < kDim + 1) {
+  if (n < kFormationDimension + 1) {
     throw std::invalid_argument(
         "stress matrix check 'nominal_spans' failed: " + std::to_string(n) +
         " nodes cannot span the plane affinely (it takes d + 1 = 3: the leader and 2 agents)");
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(augmented_configuration(nominal), Eigen::ComputeFullU);
   const Eigen::VectorXd& sigma = svd.singularValues();
-  if (!(sigma(kDim) > kStressRelativeTolerance * sigma(0))) {
+  if (!(sigma(kFormationDimension) > kStressRelativeTolerance * sigma(0))) {
     throw std::invalid_argument(
         "stress matrix check 'nominal_spans' failed: the nominal configuration does not affinely "
         "span the plane (its points are collinear or coincide)");
   }
-  return svd.matrixU().rightCols(n - kDim - 1);
+  return svd.matrixU().rightCols(n - kFormationDimension - 1);
 }
 
 Eigen::MatrixXd complete_graph_stress(const Eigen::Matrix2Xd& nominal, double scale) {

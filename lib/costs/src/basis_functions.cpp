@@ -426,7 +426,7 @@ class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis>
   BasisSpec spec_;
 };
 
-std::string known_names() {
+std::string known_basis_names() {
   std::string text;
   for (const std::string& name : basis_function_names()) text += (text.empty() ? "" : ", ") + name;
   return text;
@@ -478,7 +478,7 @@ std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec) {
   const auto& names = basis_function_names();
   if (std::find(names.begin(), names.end(), spec.name) == names.end()) {
     throw std::invalid_argument("unknown basis function '" + spec.name + "'; known: " +
-                                known_names());
+                                known_basis_names());
   }
   spec.validate();
   if (spec.name == "proximity") return std::make_unique<ProximityBasis>();

@@ -42,7 +42,7 @@ std::vector<TrueCostDefinition>& registry() {
   return entries;
 }
 
-std::string known_names() {
+std::string known_true_cost_names() {
   std::string text;
   for (const std::string& name : true_cost_names()) text += (text.empty() ? "" : ", ") + name;
   return text;
@@ -142,7 +142,7 @@ int true_cost_index(const std::string& name) {
 
 const TrueCostDefinition& true_cost(const std::string& name) {
   const int i = true_cost_index(name);
-  if (i < 0) throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_names());
+  if (i < 0) throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_true_cost_names());
   return registry()[static_cast<std::size_t>(i)];
 }
 

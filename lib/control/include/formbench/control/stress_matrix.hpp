@@ -19,6 +19,9 @@
 
 namespace formbench {
 
+/// The formation's dimension d: the plane. Affine spans need d + 1 = 3 points.
+inline constexpr int kFormationDimension = 2;
+
 /// Pbar = [P(r) 1_n], n x 3, from the nominal positions (2 x n).
 Eigen::MatrixXd augmented_configuration(const Eigen::Matrix2Xd& nominal);
 
