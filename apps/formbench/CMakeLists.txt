@@ -9,5 +9,8 @@ target_link_libraries(formbench_cli PUBLIC formbench::scene formbench::sim formb
                       formbench::bench CLI11::CLI11)
 
 add_executable(formbench main.cpp)
+# main.cpp includes only run_cli.hpp: reading the precompiled Eigen/json header would cost more
+# than the file itself.
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(formbench PRIVATE formbench_cli)
 install(TARGETS formbench)  # into P/bin; cmake/Install.cmake has the rest of the layout

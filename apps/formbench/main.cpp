@@ -1,4 +1,4 @@
 // formbench: batch experiment runner for multi-robot formation planning.
-#include "commands.hpp"
+#include "run_cli.hpp"
 
 int main(int argc, char** argv) { return formbench::cli::run_cli(argc, argv); }

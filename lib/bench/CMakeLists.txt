@@ -10,9 +10,11 @@ formbench_library(bench
 # What machine_info() reports about the build (the figures mean little without it).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" formbench_bench_build_type)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${formbench_bench_build_type}}" formbench_bench_flags)
-set_source_files_properties(src/machine_info.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FORMBENCH_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";FORMBENCH_BENCH_CXX_FLAGS=\"${formbench_bench_flags}\";FORMBENCH_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
-set_source_files_properties(src/benchmark_suite.cpp PROPERTIES COMPILE_DEFINITIONS
+# On the whole target, not on the two files that read them: a source with definitions of its
+# own is left out of the unity build (cmake/BuildSpeed.cmake).
+target_compile_definitions(formbench_bench PRIVATE
+  "FORMBENCH_BENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"" "FORMBENCH_BENCH_CXX_FLAGS=\"${formbench_bench_flags}\""
+  "FORMBENCH_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\""
   "FORMBENCH_BENCH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 
 # The counting allocator (formbench::allocation_hooks, lib/core) replaces malloc in the
