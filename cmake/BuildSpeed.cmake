@@ -40,7 +40,10 @@ endif()
 # precompiled header unless its sloppiness settings say so, so with a ccache launcher the default
 # is OFF: warm cache hits beat precompiled headers. Off for the fuzz build (clang refuses a header
 # precompiled without the libraries' -fsanitize=fuzzer-no-link).
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR FORMBENCH_FUZZ)
+# A unity build parses the headers once per target anyway, and there loading the 177 MB header
+# in each translation unit cost more than it saved (a cold build took 426 s of CPU with it and
+# 397 s without, docs/performance.md), so it is off by default there too.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR FORMBENCH_FUZZ OR FORMBENCH_UNITY)
   set(formbench_pch_default OFF)
 else()
   set(formbench_pch_default ON)
