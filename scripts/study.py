@@ -182,7 +182,9 @@ def write_markdown(summary, elapsed, args):
             lines.append(f"| {entry['row']} | " + " | ".join(cells) +
                          f" | {ratio:.2f} | {col.get('FP-AW', 0):.0f} / {col.get('FP', 0):.0f} |")
         lines.append("")
-    lines += [f"Wall time {elapsed:.0f} s with --jobs {args.jobs or 'all cores'} (shared run cache).", ""]
+    lines += [f"Wall time of the call that wrote this table: {elapsed:.0f} s with --jobs {args.jobs or 'all cores'} "
+              "(runs already in the shared run cache are read, not simulated; a cold study's time is in "
+              "docs/fidelity.md).", ""]
     with open(os.path.join(args.out, "robustness.md"), "w") as f:
         f.write("\n".join(lines))
 
