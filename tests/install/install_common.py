@@ -75,3 +75,20 @@ def finish():
         print(f"{len(failures)} check(s) failed", flush=True)
         sys.exit(1)
     print("all checks passed", flush=True)
+
+
+def remove_unless_failed(work, keep):
+    """Remove a test's folder `work` unless `keep` or a check failed (then say where it is)."""
+    if failures or keep:
+        print(f"inputs and outputs kept in {work}")
+    else:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def exit_code(passed_message):
+    """Report the failures so far; 1 if there were any, else print `passed_message` and 0."""
+    if failures:
+        print(f"{len(failures)} check(s) failed")
+        return 1
+    print(passed_message)
+    return 0

@@ -27,7 +27,7 @@ import time
 
 # The failure-collecting check() of the install tests.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "install"))
-from install_common import PNG_SIGNATURE, check, failures  # noqa: E402
+from install_common import PNG_SIGNATURE, check, exit_code, failures, remove_unless_failed  # noqa: E402
 
 MIN_PNG_BYTES = 10 * 1024
 STEPS = 200
@@ -341,15 +341,8 @@ def main():
         for k in range(1, 10):
             check(not os.path.exists(out(f"bad{k}.png")), f"bad input still wrote bad{k}.png")
     finally:
-        if failures or args.keep:
-            print(f"inputs and outputs kept in {work}")
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all plot script checks passed")
-    return 0
+        remove_unless_failed(work, args.keep)
+    return exit_code("all plot script checks passed")
 
 
 if __name__ == "__main__":

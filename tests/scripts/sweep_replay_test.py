@@ -13,12 +13,12 @@ Usage: sweep_replay_test.py --formbench BIN --source REPO [--keep]
 import argparse
 import csv
 import os
-import shutil
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_scripts_test import check, check_input_error, check_png, check_script_ok, failures, run  # noqa: E402
+from plot_scripts_test import check, check_input_error, check_png, check_script_ok, run  # noqa: E402
+from install_common import exit_code, remove_unless_failed  # noqa: E402
 
 ITERATIONS = "methods.FP-AW.planner.adam.iterations"
 ZETA = "methods.FP-AW.planner.basis[obstacle].zeta_per_m2"
@@ -148,15 +148,8 @@ def main():
             check_input_error(proc, name, f"{name} with {what}")
         check(not os.path.exists(os.path.join(out, "bad.png")), "bad input still wrote bad.png")
     finally:
-        if failures or args.keep:
-            print(f"inputs and outputs kept in {work}")
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all sweep and replay checks passed")
-    return 0
+        remove_unless_failed(work, args.keep)
+    return exit_code("all sweep and replay checks passed")
 
 
 if __name__ == "__main__":
