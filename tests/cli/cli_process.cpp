@@ -139,6 +139,23 @@ int finished_records(const fs::path& output_folder) {
   return n;
 }
 
+std::vector<std::string> with_sets(std::vector<std::string> args, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+std::string smoke_config() { return (source_dir() / "configs/smoke.yaml").string(); }
+
+std::vector<std::string> small_smoke_run_args(const std::filesystem::path& out,
+                                              const std::vector<std::string>& sets) {
+  return with_sets({"run", smoke_config(), "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1",
+                    "--out", out.string()},
+                   sets);
+}
+
 std::string describe(const CliResult& r) {
   std::ostringstream os;
   os << "command: " << r.command << "\nexit code: " << r.exit_code << ", signal: " << r.signal

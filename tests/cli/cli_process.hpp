@@ -62,6 +62,16 @@ std::vector<std::pair<std::string, std::string>> snapshot(const std::filesystem:
 /// Number of finished run records (runs/*.json, temp files excluded) in an output folder.
 int finished_records(const std::filesystem::path& output_folder);
 
+/// `args` followed by "--set S" for each S of `sets`.
+std::vector<std::string> with_sets(std::vector<std::string> args, const std::vector<std::string>& sets);
+
+/// configs/smoke.yaml of the source tree.
+std::string smoke_config();
+
+/// The arguments of a small smoke run (20 steps, 1 trial, 2 jobs, quiet) into `out`, with `sets`.
+std::vector<std::string> small_smoke_run_args(const std::filesystem::path& out,
+                                              const std::vector<std::string>& sets);
+
 /// "cmd: ...\nexit: ...\nstderr: ..." for INFO() when a check fails.
 std::string describe(const CliResult& r);
 

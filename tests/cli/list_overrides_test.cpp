@@ -15,15 +15,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSmoke = (source_dir() / "configs/smoke.yaml").string();
+const std::string kSmoke = smoke_config();
 
 /// Runs `args` with a --set per element of `sets`; the command must succeed.
-CliResult run_with_sets(std::vector<std::string> args, const std::vector<std::string>& sets) {
-  for (const auto& s : sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  const CliResult r = run_cli(args);
+CliResult run_with_sets(const std::vector<std::string>& args, const std::vector<std::string>& sets) {
+  const CliResult r = run_cli(with_sets(args, sets));
   INFO(describe(r));
   REQUIRE(r.exit_code == 0);
   return r;
@@ -40,9 +36,7 @@ nlohmann::json trial_means(const std::vector<std::string>& sets) {
 
 /// A small smoke run (20 steps, 1 trial) into `out` with `sets`; returns its manifest.
 nlohmann::json small_run(const fs::path& out, const std::vector<std::string>& sets) {
-  run_with_sets({"run", kSmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1", "--out",
-                 out.string()},
-                sets);
+  run_with_sets(small_smoke_run_args(out, {}), sets);
   return nlohmann::json::parse(slurp(out / "manifest.json"));
 }
 

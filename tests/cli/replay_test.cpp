@@ -15,18 +15,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kReplaySmoke = (source_dir() / "configs/smoke.yaml").string();
 const std::string kRun = "env1__FP-AW__obstacle__t0";
 
 /// A smoke run of 20 steps and 1 trial into `out` with `sets`.
 void replay_small_run(const fs::path& out, const std::vector<std::string>& sets) {
-  std::vector<std::string> args = {"run", kReplaySmoke, "-q", "-j", "2", "--set", "steps=20", "--set", "trials=1",
-                                   "--out", out.string()};
-  for (const auto& s : sets) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  const CliResult r = run_cli(args);
+  const CliResult r = run_cli(small_smoke_run_args(out, sets));
   INFO(describe(r));
   REQUIRE(r.exit_code == 0);
 }
@@ -77,7 +70,7 @@ TEST_CASE("trial --from --trace writes the trace that trial --trace writes", "[c
   REQUIRE(replay.exit_code == 0);
   const CliResult trial = run_cli({"trial", "--env", (source_dir() / "environments/env1.yaml").string(), "--method",
                                    (source_dir() / "configs/methods/fp-aw.yaml").string(), "--true-cost",
-                                   "obstacle", "--steps", "20", "--seed", seed, "--experiment", kReplaySmoke,
+                                   "obstacle", "--steps", "20", "--seed", seed, "--experiment", smoke_config(),
                                    "--trace", (root / "trial.csv").string()});
   INFO(describe(trial));
   REQUIRE(trial.exit_code == 0);

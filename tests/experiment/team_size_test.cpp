@@ -28,15 +28,8 @@ fs::path fresh_team_dir(const std::string& name) {
   return d;
 }
 
-int entities_for(int agents) { return scaled_entity_count(agents); }
-
 Scene team_scene(int agents, std::uint64_t seed) {
-  SceneGeneratorOptions o;
-  o.seed = seed;
-  o.agents = agents;
-  o.threats = o.obstacles = entities_for(agents);
-  o.name = "team" + std::to_string(agents);
-  return generate_scene(o);
+  return generate_scene(scaled_team_options(agents, seed, "team"));
 }
 
 /// A copy of a shipped method config with `extra` YAML lines appended, written into `dir`.
@@ -79,7 +72,7 @@ TEST_CASE("the generator places teams of 1 to 50 agents or says why not", "[scen
     const Scene s = team_scene(n, 40 + n);
     REQUIRE_NOTHROW(validate_scene(s));
     CHECK(s.num_agents() == n);
-    CHECK(static_cast<int>(s.threats.size()) == entities_for(n));
+    CHECK(static_cast<int>(s.threats.size()) == scaled_entity_count(n));
     CHECK(s.generator["grid_spacing_m"] == 0.2);
   }
   SceneGeneratorOptions too_many;

@@ -18,12 +18,7 @@ constexpr std::uint64_t kScalingSceneSeed = 15;
 }  // namespace
 
 Scene scaling_scene(int agents) {
-  SceneGeneratorOptions o;
-  o.seed = kScalingSceneSeed;
-  o.agents = agents;
-  o.threats = o.obstacles = scaled_entity_count(agents);
-  o.name = "scaling" + std::to_string(agents);
-  return generate_scene(o);
+  return generate_scene(scaled_team_options(agents, kScalingSceneSeed, "scaling"));
 }
 
 std::vector<MethodCase> scaling_method_cases(const std::filesystem::path& root, int agents) {

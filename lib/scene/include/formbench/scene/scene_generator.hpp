@@ -3,6 +3,7 @@
 // corners of a box around it (4 agents) or on a grid around it (any other team size), waypoints inside the arena, threats and obstacles kept a
 // clearance away from the leader's closed waypoint path. Same options, same scene.
 #include <cstdint>
+#include <string>
 
 #include "formbench/scene/scene.hpp"
 
@@ -29,6 +30,17 @@ struct SceneGeneratorOptions {
 /// agents. Fewer than the agents: a 50-agent grid covers half the arena, and entities keep
 /// clear of the leader's start and path.
 inline int scaled_entity_count(int agents) { return 3 + (agents > 8 ? (agents - 8) / 8 : 0); }
+
+/// Generator options of such a scene: `agents` agents, scaled_entity_count(agents) threats and
+/// obstacles, named `prefix` followed by the team size.
+inline SceneGeneratorOptions scaled_team_options(int agents, std::uint64_t seed, const std::string& prefix) {
+  SceneGeneratorOptions o;
+  o.seed = seed;
+  o.agents = agents;
+  o.threats = o.obstacles = scaled_entity_count(agents);
+  o.name = prefix + std::to_string(agents);
+  return o;
+}
 
 /// Throws std::invalid_argument saying why when the options are impossible (counts out of range,
 /// a team that does not fit the arena, no room found for the threats or obstacles).
