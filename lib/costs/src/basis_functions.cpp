@@ -19,8 +19,8 @@ using GradientRef = Eigen::Ref<Eigen::Matrix2Xd>;
 constexpr NeighbourSpec kEveryone{};
 
 // w(|x - q|) exp(-zeta |x - q|^2) and, when asked, its gradient with respect to x. Always
-// inlined: the planner calls it for every pair in every Adam iteration (the call was ~10% of
-// an FP-AW step); inlining does not change a bit of the result.
+// inlined: the planner calls it for every pair in every Adam iteration (the call was ~7% of
+// an FP-AW step under perf); inlining does not change a bit of the result.
 template <bool with_gradient>
 [[gnu::always_inline]] inline double weighted_gaussian(const Vec2& x, const Vec2& q, double zeta,
                                                        const NeighbourSpec& neighbours, Vec2* d_x) {
@@ -52,8 +52,7 @@ template <bool with_gradient>
 class PlannedNeighbours {
  public:
   explicit PlannedNeighbours(const BasisSpec& spec) : basis_(spec.name), kind_(spec.neighbours.kind) {
-    const NeighbourSpec& neighbours = spec.neighbours;
-    if (chosen_per_plan(neighbours.kind)) selection_.emplace(neighbours);
+    if (chosen_per_plan(kind_)) selection_.emplace(spec.neighbours);
   }
   bool active() const { return selection_.has_value(); }
   // The cost matrix to fill (M x E), sized here.
