@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "formbench/costs/basis_function.hpp"
+#include "formbench/costs/gaussian_sums.hpp"
 #include "formbench/costs/neighbour_selection.hpp"
 
 namespace formbench {
@@ -83,6 +84,11 @@ class PlannedNeighbours {
   std::optional<NeighbourSelection> selection_;
   Eigen::MatrixXd cost_;
 };
+
+// Whether a Gaussian basis with these neighbours sums with GaussianSums for this many agents.
+bool sums_in_lanes(const NeighbourSpec& neighbours, Eigen::Index agents) {
+  return neighbours.kind == NeighbourKind::all && agents >= kGaussianLanesMinAgents;
+}
 
 // Distances |q_j - x_i| into cost (M x E) of agent i and entity j.
 template <typename Entity>
@@ -315,6 +321,8 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
     if (planned_.active()) return evaluate_planned<with_gradient>(x, context, grad);
+    if (sums_in_lanes(spec_.neighbours, x.cols()))
+      return sums_.agent_entities(x, context.obstacle_positions(), spec_.zeta_per_m2, grad);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
@@ -345,6 +353,7 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
 
   BasisSpec spec_;
   PlannedNeighbours planned_;
+  mutable GaussianSums sums_;  ///< scratch of the lane sums; a basis serves one trial at a time
 };
 
 class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
@@ -383,6 +392,7 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
     }
     // The ordered double sum of eq. (surr_agent_avoidance_cost) visits each pair twice; the
     // weight is symmetric, so we visit i < i' once with factor 2.
+    if (sums_in_lanes(spec_.neighbours, x.cols())) return sums_.agent_pairs(x, spec_.zeta_per_m2, 2.0, grad);
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
       for (Eigen::Index k = i + 1; k < x.cols(); ++k) {
@@ -400,6 +410,7 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
 
   BasisSpec spec_;
   PlannedNeighbours planned_;
+  mutable GaussianSums sums_;
 };
 
 class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis> {
@@ -412,6 +423,8 @@ class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis>
  private:
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
+    if (sums_in_lanes(kEveryone, x.cols()))
+      return sums_.agent_entities(x, std::span<const Vec2>(&context.payload, 1), spec_.zeta_per_m2, grad);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       Vec2 d_x;
@@ -423,6 +436,7 @@ class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis>
   }
 
   BasisSpec spec_;
+  mutable GaussianSums sums_;
 };
 
 std::string known_basis_names() {

@@ -85,11 +85,12 @@ class BasisFunction {
   /// the number of agents or entities grows.
   virtual void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& /*x*/,
                        const CostContext& /*context*/) {}
-  /// f(x) for the 2 x M agents' positions x [m]. Does not allocate.
+  /// f(x) for the 2 x M agents' positions x [m]. Does not allocate, except once when a Gaussian
+  /// basis first sees a team of kGaussianLanesMinAgents or more (its lane scratch, sized to M).
   virtual double value(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
                        const CostContext& context) const = 0;
   /// f(x), and df/dx written into grad (2 x M, sized by the caller; overwritten, not added to).
-  /// Does not allocate.
+  /// Allocates as value() does.
   virtual double value_and_gradient(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
                                     const CostContext& context,
                                     Eigen::Ref<Eigen::Matrix2Xd> grad) const = 0;

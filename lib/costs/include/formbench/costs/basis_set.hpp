@@ -27,11 +27,11 @@ class BasisSet {
   /// (BasisFunction::prepare; a no-op for the neighbour kinds all and within_radius).
   void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context);
 
-  /// f(x) into values (length N, sized by the caller). Does not allocate.
+  /// f(x) into values (length N, sized by the caller). Allocates only as BasisFunction::value.
   void values(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context,
               Eigen::Ref<Eigen::VectorXd> values) const;
   /// f(x) into values (length N) and A into gradients (2M x N), both sized by the caller.
-  /// Does not allocate.
+  /// Allocates only as BasisFunction::value.
   void values_and_gradients(const Eigen::Ref<const Eigen::Matrix2Xd>& x, const CostContext& context,
                             Eigen::Ref<Eigen::VectorXd> values,
                             Eigen::Ref<Eigen::MatrixXd> gradients) const;
