@@ -129,6 +129,29 @@ TEST_CASE("lane Gaussian sums equal the dense pair-by-pair sums up to rounding",
   CHECK(worst_gradient < 1e-13);
 }
 
+TEST_CASE("the AVX2 and the baseline kernels give the same bits", "[basis][lanes]") {
+  if (!GaussianSums::avx2_available()) {
+    WARN("no AVX2 on this CPU or build: only the baseline kernels run");
+    return;
+  }
+  GaussianSums avx2, baseline(LaneInstructions::baseline);
+  REQUIRE(avx2.uses_avx2());
+  REQUIRE_FALSE(baseline.uses_avx2());
+  Rng rng(derive_seed(15, {"costs", "gaussian-sums-targets"}));
+  for (int agents = 1; agents <= 50; ++agents) {
+    const Eigen::Matrix2Xd x = random_team(rng, agents);
+    const std::vector<Vec2> entities{random_team(rng, 1).col(0), random_team(rng, 1).col(0)};
+    const double zeta = rng.uniform(5.0, 60.0);
+    Eigen::Matrix2Xd g1(2, agents), g2(2, agents);
+    Eigen::Ref<Eigen::Matrix2Xd> r1(g1), r2(g2);
+    INFO(agents << " agents");
+    CHECK(avx2.agent_pairs(x, zeta, 2.0, &r1) == baseline.agent_pairs(x, zeta, 2.0, &r2));
+    CHECK(g1 == g2);
+    CHECK(avx2.agent_entities(x, entities, zeta, &r1) == baseline.agent_entities(x, entities, zeta, &r2));
+    CHECK(g1 == g2);
+  }
+}
+
 TEST_CASE("lane sums do not depend on the padding or on an earlier larger team", "[basis][lanes]") {
   Rng rng(derive_seed(15, {"costs", "gaussian-sums-padding"}));
   const Eigen::Matrix2Xd big = random_team(rng, 50);

@@ -46,23 +46,22 @@ void GaussianSums::write_gradient(Eigen::Ref<Eigen::Matrix2Xd>& grad) const {
 
 namespace {
 
-// The kernels, compiled twice by GCC (function multi-versioning): for AVX2, where a Double4 is one
-// register, and for the baseline x86-64 target, where it is two; the loader picks one for the
-// CPU. No FMA in either, so both give the same bits. Clang 14 rejects Double4 helpers inside a
-// clone, so its builds (the fuzz build) use the baseline code alone: slower, the same results.
-#if defined(__x86_64__) && defined(__ELF__) && !defined(__clang__)
-#define FORMBENCH_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+// The kernels are compiled twice (the wrappers below): for AVX2, where a Double4 is one
+// register, and for the baseline x86-64 target, where it is two. No FMA in either, so both give
+// the same bits (tests/costs/gaussian_sums_test.cpp compares them).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FORMBENCH_AVX2_LANES 1
 #else
-#define FORMBENCH_LANE_CLONES
+#define FORMBENCH_AVX2_LANES 0
 #endif
 
 // factor * sum_{i < k} exp(-zeta |x_i - x_k|^2), in blocks of four agents k (one lane each)
 // against every agent i before them and then the pairs inside the block. The gradient goes to
 // the block's lanes in registers and to i's lane accumulators (4 doubles per agent in ax, ay,
 // summed at the end), so no store is re-read while it is in flight.
-FORMBENCH_LANE_CLONES double pair_sum(const double* xs, const double* ys, double* gx, double* gy,
-                                      double* ax, double* ay, Eigen::Index m, double zeta,
-                                      double factor, bool with_gradient) {
+[[gnu::always_inline]] inline double pair_sum(const double* xs, const double* ys, double* gx,
+                                               double* gy, double* ax, double* ay, Eigen::Index m,
+                                               double zeta, double factor, bool with_gradient) {
   const Double4 minus_zeta = splat4(-zeta);
   // d/dx_i of factor exp(-zeta |x_i - x_k|^2) is slope e r with r = x_i - x_k; x_k gets -slope e r.
   const Double4 slope = splat4(-2.0 * zeta * factor);
@@ -108,9 +107,9 @@ FORMBENCH_LANE_CLONES double pair_sum(const double* xs, const double* ys, double
 
 // sum_i sum_j exp(-zeta |x_i - q_j|^2), four agents at a time against every entity, their
 // gradient in registers.
-FORMBENCH_LANE_CLONES double entity_sum(const double* xs, const double* ys, double* gx, double* gy,
-                                        Eigen::Index m, const Vec2* entities, std::size_t count,
-                                        double zeta, bool with_gradient) {
+[[gnu::always_inline]] inline double entity_sum(const double* xs, const double* ys, double* gx,
+                                                 double* gy, Eigen::Index m, const Vec2* entities,
+                                                 std::size_t count, double zeta, bool with_gradient) {
   const Double4 minus_zeta = splat4(-zeta);
   const Double4 slope = splat4(-2.0 * zeta);
   Double4 sum = splat4(0.0);
@@ -138,13 +137,51 @@ FORMBENCH_LANE_CLONES double entity_sum(const double* xs, const double* ys, doub
   return sum4(sum);
 }
 
+
+#define FORMBENCH_PAIR_ARGS                                                                        \
+  const double *xs, const double *ys, double *gx, double *gy, double *ax, double *ay,             \
+      Eigen::Index m, double zeta, double factor, bool with_gradient
+#define FORMBENCH_ENTITY_ARGS                                                                      \
+  const double *xs, const double *ys, double *gx, double *gy, Eigen::Index m,                     \
+      const Vec2 *entities, std::size_t count, double zeta, bool with_gradient
+
+double pair_sum_baseline(FORMBENCH_PAIR_ARGS) {
+  return pair_sum(xs, ys, gx, gy, ax, ay, m, zeta, factor, with_gradient);
+}
+double entity_sum_baseline(FORMBENCH_ENTITY_ARGS) {
+  return entity_sum(xs, ys, gx, gy, m, entities, count, zeta, with_gradient);
+}
+#if FORMBENCH_AVX2_LANES
+__attribute__((target("avx2"))) double pair_sum_avx2(FORMBENCH_PAIR_ARGS) {
+  return pair_sum(xs, ys, gx, gy, ax, ay, m, zeta, factor, with_gradient);
+}
+__attribute__((target("avx2"))) double entity_sum_avx2(FORMBENCH_ENTITY_ARGS) {
+  return entity_sum(xs, ys, gx, gy, m, entities, count, zeta, with_gradient);
+}
+#endif
+
 }  // namespace
+
+bool GaussianSums::avx2_available() {
+#if FORMBENCH_AVX2_LANES
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+GaussianSums::GaussianSums(LaneInstructions instructions)
+    : avx2_(instructions == LaneInstructions::best_available && avx2_available()) {}
 
 double GaussianSums::agent_pairs(const Eigen::Ref<const Eigen::Matrix2Xd>& x, double zeta,
                                  double factor, Eigen::Ref<Eigen::Matrix2Xd>* grad) {
   load(x, grad != nullptr);
-  const double total = pair_sum(xs_.data(), ys_.data(), gx_.data(), gy_.data(), ax_.data(),
-                                ay_.data(), x.cols(), zeta, factor, grad != nullptr);
+  auto* sum = pair_sum_baseline;
+#if FORMBENCH_AVX2_LANES
+  if (avx2_) sum = pair_sum_avx2;
+#endif
+  const double total = sum(xs_.data(), ys_.data(), gx_.data(), gy_.data(), ax_.data(), ay_.data(),
+                           x.cols(), zeta, factor, grad != nullptr);
   if (grad != nullptr) write_gradient(*grad);
   return total;
 }
@@ -153,8 +190,12 @@ double GaussianSums::agent_entities(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
                                     std::span<const Vec2> entities, double zeta,
                                     Eigen::Ref<Eigen::Matrix2Xd>* grad) {
   load(x, grad != nullptr);
-  const double total = entity_sum(xs_.data(), ys_.data(), gx_.data(), gy_.data(), x.cols(),
-                                  entities.data(), entities.size(), zeta, grad != nullptr);
+  auto* sum = entity_sum_baseline;
+#if FORMBENCH_AVX2_LANES
+  if (avx2_) sum = entity_sum_avx2;
+#endif
+  const double total = sum(xs_.data(), ys_.data(), gx_.data(), gy_.data(), x.cols(),
+                           entities.data(), entities.size(), zeta, grad != nullptr);
   if (grad != nullptr) write_gradient(*grad);
   return total;
 }

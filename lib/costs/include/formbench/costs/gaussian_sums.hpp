@@ -21,8 +21,17 @@ namespace formbench {
 /// team of 4) they keep the pair-by-pair loops, so the paper's results stay bit for bit.
 inline constexpr int kGaussianLanesMinAgents = 5;
 
+/// Which compiled kernels GaussianSums runs. Both give the same bits; best_available takes AVX2
+/// where the CPU has it.
+enum class LaneInstructions { best_available, baseline };
+
 class GaussianSums {
  public:
+  explicit GaussianSums(LaneInstructions instructions = LaneInstructions::best_available);
+  /// Whether this build and CPU run the AVX2 kernels.
+  static bool avx2_available();
+  bool uses_avx2() const { return avx2_; }
+
   /// factor * sum_{i < k} exp(-zeta |x_i - x_k|^2) over the columns of x (2 x M). When grad is
   /// not null, its gradient (2 x M, sized by the caller) is written into *grad.
   double agent_pairs(const Eigen::Ref<const Eigen::Matrix2Xd>& x, double zeta, double factor,
@@ -39,6 +48,7 @@ class GaussianSums {
   void load(const Eigen::Ref<const Eigen::Matrix2Xd>& x, bool with_gradient);
   void write_gradient(Eigen::Ref<Eigen::Matrix2Xd>& grad) const;
 
+  bool avx2_;
   std::vector<double> xs_, ys_, gx_, gy_, ax_, ay_;
 };
 
