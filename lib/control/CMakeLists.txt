@@ -5,4 +5,5 @@ formbench_library(control
           src/lyapunov_formation_controller.cpp src/box_shape.cpp src/formation_shape.cpp
           src/undirected_graph.cpp
           src/stress_matrix.cpp src/stress_check.cpp src/affine_formation_controller.cpp
+          src/eigen_decompositions.cpp
   DEPENDS formbench::scene Eigen3::Eigen)

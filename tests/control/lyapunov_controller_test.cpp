@@ -7,6 +7,7 @@
 
 #include "formbench/core/allocation_counter.hpp"
 #include "formbench/control/box_shape.hpp"
+#include "formbench/control/eigen_decompositions.hpp"
 #include "formbench/control/lyapunov_formation_controller.hpp"
 #include "formbench/core/random.hpp"
 
@@ -42,12 +43,10 @@ Eigen::Matrix2Xd edge_errors(const LyapunovFormationController& controller, cons
 
 // Projector onto range(B1^T) (E x E), from an SVD, independent of the controller's factorisation.
 Eigen::MatrixXd range_projector(const Eigen::MatrixXd& b1) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(b1.transpose(), Eigen::ComputeFullU);
+  const LeftSingular svd = left_singular(b1.transpose());
   int rank = 0;
-  for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) {
-    rank += svd.singularValues()(i) > 1e-10 ? 1 : 0;
-  }
-  const Eigen::MatrixXd u = svd.matrixU().leftCols(rank);
+  for (Eigen::Index i = 0; i < svd.values.size(); ++i) rank += svd.values(i) > 1e-10 ? 1 : 0;
+  const Eigen::MatrixXd u = svd.u.leftCols(rank);
   return u * u.transpose();
 }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "formbench/control/box_shape.hpp"
+#include "formbench/control/eigen_decompositions.hpp"
 #include "formbench/control/stress_check.hpp"
 #include "formbench/control/stress_matrix.hpp"
 #include "formbench/core/random.hpp"
@@ -35,7 +36,7 @@ Eigen::MatrixXd note_stress() {  // docs/design/affine_formation.md §5.2: 5 (I 
 }
 
 Eigen::VectorXd sorted_eigenvalues(const Eigen::MatrixXd& m) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m, Eigen::EigenvaluesOnly).eigenvalues();
+  return symmetric_eigenvalues(m);
 }
 
 Eigen::MatrixXd block(const Eigen::MatrixXd& m, const std::vector<int>& rows, const std::vector<int>& cols) {
