@@ -17,10 +17,6 @@ option(FORMBENCH_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(FORMBENCH_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
-# GCC and Clang note that a 32-byte vector passed by value has another ABI with AVX; the lane
-# helpers (lib/costs/include/formbench/costs/lane_exp.hpp) are inlined and never cross an ABI
-# boundary.
-add_compile_options(-Wno-psabi)
 if(FORMBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_function.hpp"
 #include "formbench/costs/gaussian_sums.hpp"
@@ -79,8 +80,8 @@ TEST_CASE("exp4 is within 1 ulp of std::exp and 0 below -708", "[basis][lanes]")
                      : kind == 1 ? rng.uniform(-708.0, 709.0)
                      : kind == 2 ? rng.uniform(-1e-6, 1e-6)
                                  : rng.uniform(-1.0, 1.0);
-    const Double4 v = exp4(Double4{x, -x * 0.5, x * 0.25, 0.0});
-    const double lanes[4] = {x, -x * 0.5, x * 0.25, 0.0};
+    const double lanes[4] = {x, -x * 0.5, x * 0.25, x * 0.75};
+    const Double4 v = exp4(Double4{lanes[0], lanes[1], lanes[2], lanes[3]});
     for (int l = 0; l < kLanes; ++l) worst = std::max(worst, ulps(v[l], std::exp(lanes[l])));
   }
   std::printf("[lanes] exp4 vs std::exp: max error %.2f ulp over 1,000,000 arguments\n", worst);
@@ -91,6 +92,12 @@ TEST_CASE("exp4 is within 1 ulp of std::exp and 0 below -708", "[basis][lanes]")
   CHECK(zero[2] == 0.0);
   CHECK(zero[3] == 0.0);
   CHECK(exp4(splat4(-708.0))[0] > 0.0);
+  // A NaN stays NaN (a non-finite position must show in the bases' values); -inf gives 0.
+  const Double4 special = exp4(Double4{NAN, -INFINITY, -1.0, NAN});
+  CHECK(std::isnan(special[0]));
+  CHECK(special[1] == 0.0);
+  CHECK(special[2] == std::exp(-1.0));
+  CHECK(std::isnan(special[3]));
 }
 
 TEST_CASE("lane Gaussian sums equal the dense pair-by-pair sums up to rounding", "[basis][lanes]") {
@@ -174,28 +181,87 @@ TEST_CASE("the Gaussian bases of a large team sum in lanes, a team of 4 pair by 
   Rng rng(derive_seed(15, {"costs", "gaussian-bases"}));
   const std::vector<Vec2> threats{Vec2(1.0, 0.5)};
   const std::vector<Vec2> obstacles{Vec2(0.3, -0.2), Vec2(-0.8, 0.4), Vec2(1.2, -0.7)};
+  const double zeta = 25.0;
   for (int agents : {4, 50}) {
     const Eigen::Matrix2Xd x = random_team(rng, agents);
     const CostContext context{Vec2(0.05, -0.1), &threats, &obstacles};
+    const std::vector<Vec2> payload{context.payload};
     for (const char* name : {"obstacle", "agent_avoidance", "payload_avoidance"}) {
       BasisSpec spec;
       spec.name = name;
-      spec.zeta_per_m2 = 25.0;
+      spec.zeta_per_m2 = zeta;
       const auto f = make_basis_function(spec);
-      Eigen::Matrix2Xd grad(2, agents);
+      Eigen::Matrix2Xd grad(2, agents), lane_grad(2, agents);
+      Eigen::Ref<Eigen::Matrix2Xd> lane_ref(lane_grad);
       const double value = f->value_and_gradient(x, context, grad);
+      // The lane sum, and the pair-by-pair loop of the bases written out (agent by agent, in
+      // the bases' order, w = 1).
       GaussianSums sums;
-      double lanes = 0.0;
-      if (spec.name == "agent_avoidance") lanes = sums.agent_pairs(x, 25.0, 2.0, nullptr);
-      if (spec.name == "obstacle") lanes = sums.agent_entities(x, obstacles, 25.0, nullptr);
-      if (spec.name == "payload_avoidance") lanes = sums.agent_entities(x, {&context.payload, 1}, 25.0, nullptr);
+      double lanes = 0.0, loop = 0.0;
+      Eigen::Matrix2Xd loop_grad = Eigen::Matrix2Xd::Zero(2, agents);
+      const std::string basis = name;
+      if (basis == "agent_avoidance") {
+        lanes = sums.agent_pairs(x, zeta, 2.0, &lane_ref);
+        for (Eigen::Index i = 0; i < agents; ++i)
+          for (Eigen::Index k = i + 1; k < agents; ++k) {
+            const Vec2 r = x.col(i) - x.col(k);
+            const double e = std::exp(-zeta * r.squaredNorm());
+            const Vec2 d = (-2.0 * zeta * e) * r;
+            loop += 2.0 * e;
+            loop_grad.col(i) += 2.0 * d;
+            loop_grad.col(k) -= 2.0 * d;
+          }
+      } else {
+        const std::vector<Vec2>& entities = basis == "obstacle" ? obstacles : payload;
+        lanes = sums.agent_entities(x, entities, zeta, &lane_ref);
+        for (Eigen::Index i = 0; i < agents; ++i) {
+          Vec2 g = Vec2::Zero();
+          for (const Vec2& q : entities) {
+            const Vec2 r = x.col(i) - q;
+            const double e = std::exp(-zeta * r.squaredNorm());
+            loop += e;
+            g += (-2.0 * zeta * e) * r;
+          }
+          loop_grad.col(i) = g;
+        }
+      }
       INFO(name << " with " << agents << " agents");
       if (agents >= kGaussianLanesMinAgents) {
         CHECK(value == lanes);
+        CHECK(grad == lane_grad);
       } else {
-        // The pair-by-pair loop: close to the lane sum but, in general, not its rounding.
-        CHECK(std::abs(value - lanes) <= 1e-14 * (1.0 + value));
+        CHECK(value == loop);
+        CHECK(grad == loop_grad);
       }
+      // Either way the two agree to rounding.
+      CHECK(std::abs(lanes - loop) <= 1e-14 * (1.0 + loop));
     }
+  }
+}
+
+TEST_CASE("the lane sums allocate only when the team grows", "[basis][lanes][allocation]") {
+  if (!allocation_counter_linked()) {
+    WARN("allocation counting is off in this build (sanitizer)");
+    return;
+  }
+  Rng rng(derive_seed(15, {"costs", "gaussian-allocation"}));
+  const std::vector<Vec2> threats{Vec2(1.0, 0.5)};
+  const std::vector<Vec2> obstacles{Vec2(0.3, -0.2), Vec2(-0.8, 0.4)};
+  const CostContext context{Vec2(0.05, -0.1), &threats, &obstacles};
+  const Eigen::Matrix2Xd big = random_team(rng, 50);
+  for (const char* name : {"obstacle", "agent_avoidance", "payload_avoidance"}) {
+    BasisSpec spec;
+    spec.name = name;
+    const auto f = make_basis_function(spec);
+    Eigen::Matrix2Xd grad(2, 50);
+    f->value_and_gradient(big, context, grad);  // sizes the scratch for 50
+    const AllocationCounter counter;
+    double sum = f->value(big, context) + f->value_and_gradient(big, context, grad);
+    Eigen::Ref<Eigen::Matrix2Xd> smaller(grad.leftCols(20));
+    sum += f->value_and_gradient(big.leftCols(20), context, smaller);
+    const std::size_t allocations = counter.calls();  // before INFO, whose message allocates
+    INFO(name);
+    CHECK(allocations == 0);
+    CHECK(std::isfinite(sum));
   }
 }

@@ -16,3 +16,8 @@ add_test(NAME sweep_replay
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_replay_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(sweep_replay PROPERTIES LABELS scripts TIMEOUT 180)
+# scripts/rounding_spread.py: the moved scene copies and the per-binary figures.
+add_test(NAME rounding_spread
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/rounding_spread_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(rounding_spread PROPERTIES LABELS scripts TIMEOUT 180)

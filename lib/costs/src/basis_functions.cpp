@@ -375,6 +375,10 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
  private:
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext&, GradientRef* grad) const {
+    // The ordered double sum of eq. (surr_agent_avoidance_cost) visits each pair twice; the
+    // weight is symmetric, so we visit i < i' once with factor 2.
+    if (!planned_.active() && sums_in_lanes(spec_.neighbours, x.cols()))
+      return sums_.agent_pairs(x, spec_.zeta_per_m2, 2.0, grad);
     if constexpr (with_gradient) grad->setZero();
     double sum = 0.0;
     if (planned_.active()) {
@@ -390,9 +394,6 @@ class AgentAvoidanceBasis final : public EvaluatedBasis<AgentAvoidanceBasis> {
       }
       return sum;
     }
-    // The ordered double sum of eq. (surr_agent_avoidance_cost) visits each pair twice; the
-    // weight is symmetric, so we visit i < i' once with factor 2.
-    if (sums_in_lanes(spec_.neighbours, x.cols())) return sums_.agent_pairs(x, spec_.zeta_per_m2, 2.0, grad);
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
       for (Eigen::Index k = i + 1; k < x.cols(); ++k) {

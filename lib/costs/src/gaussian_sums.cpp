@@ -1,6 +1,7 @@
 #include "formbench/costs/gaussian_sums.hpp"
 
 #include <algorithm>
+#include <cassert>
 
 #include "formbench/costs/lane_exp.hpp"
 
@@ -38,6 +39,7 @@ void GaussianSums::load(const Eigen::Ref<const Eigen::Matrix2Xd>& x, bool with_g
 }
 
 void GaussianSums::write_gradient(Eigen::Ref<Eigen::Matrix2Xd>& grad) const {
+  assert(grad.rows() == 2 && static_cast<std::size_t>(grad.cols()) + kLanes <= gx_.size());
   for (Eigen::Index i = 0; i < grad.cols(); ++i) {
     grad(0, i) = gx_[static_cast<std::size_t>(i)];
     grad(1, i) = gy_[static_cast<std::size_t>(i)];
@@ -137,7 +139,6 @@ namespace {
   return sum4(sum);
 }
 
-
 #define FORMBENCH_PAIR_ARGS                                                                        \
   const double *xs, const double *ys, double *gx, double *gy, double *ax, double *ay,             \
       Eigen::Index m, double zeta, double factor, bool with_gradient
@@ -159,6 +160,8 @@ __attribute__((target("avx2"))) double entity_sum_avx2(FORMBENCH_ENTITY_ARGS) {
   return entity_sum(xs, ys, gx, gy, m, entities, count, zeta, with_gradient);
 }
 #endif
+#undef FORMBENCH_PAIR_ARGS
+#undef FORMBENCH_ENTITY_ARGS
 
 }  // namespace
 

@@ -85,8 +85,10 @@ class BasisFunction {
   /// the number of agents or entities grows.
   virtual void prepare(const Eigen::Ref<const Eigen::Matrix2Xd>& /*x*/,
                        const CostContext& /*context*/) {}
-  /// f(x) for the 2 x M agents' positions x [m]. Does not allocate, except once when a Gaussian
-  /// basis first sees a team of kGaussianLanesMinAgents or more (its lane scratch, sized to M).
+  /// f(x) for the 2 x M agents' positions x [m]. Does not allocate, except when a Gaussian basis
+  /// sees a team of kGaussianLanesMinAgents or more that is larger than every earlier one (its
+  /// lane scratch, gaussian_sums.hpp). Not safe to call concurrently on one object: the Gaussian
+  /// bases write that scratch (each trial builds its own bases).
   virtual double value(const Eigen::Ref<const Eigen::Matrix2Xd>& x,
                        const CostContext& context) const = 0;
   /// f(x), and df/dx written into grad (2 x M, sized by the caller; overwritten, not added to).

@@ -6,7 +6,7 @@
 // FP-AW step (docs/performance.md, "Large teams").
 //
 // They compute the same function as the pair-by-pair loops with std::exp; only the rounding
-// differs (exp4 is within 2 ulp, and the terms are added in another order):
+// differs (exp4's, lane_exp.hpp, and the order in which the terms are added):
 // tests/costs/gaussian_sums_test.cpp bounds the difference on random teams of 5 to 50 agents.
 #include <span>
 #include <vector>
@@ -18,8 +18,13 @@
 namespace formbench {
 
 /// From this many agents on, the Gaussian bases sum with GaussianSums. Below it (the paper's
-/// team of 4) they keep the pair-by-pair loops, so the paper's results stay bit for bit.
-inline constexpr int kGaussianLanesMinAgents = 5;
+/// team of 4) they keep the pair-by-pair loops, so the paper's results stay bit for bit. A
+/// build configured with -DFORMBENCH_GAUSSIAN_LANES_MIN_AGENTS=51 uses the loops up to 50
+/// agents: the comparison of docs/performance.md ("Large teams").
+#ifndef FORMBENCH_GAUSSIAN_LANES_MIN_AGENTS
+#define FORMBENCH_GAUSSIAN_LANES_MIN_AGENTS 5
+#endif
+inline constexpr int kGaussianLanesMinAgents = FORMBENCH_GAUSSIAN_LANES_MIN_AGENTS;
 
 /// Which compiled kernels GaussianSums runs. Both give the same bits; best_available takes AVX2
 /// where the CPU has it.
@@ -42,9 +47,9 @@ class GaussianSums {
                         double zeta, Eigen::Ref<Eigen::Matrix2Xd>* grad);
 
  private:
-  // The agents' coordinates and gradient in separate arrays (one lane per agent), padded by one
-  // lane whose terms are masked to 0, and four lane accumulators per agent (ax_, ay_) for the
-  // pair sums. Allocates only when the team grows.
+  // The agents' coordinates and gradient in separate arrays (one lane per agent), padded by four
+  // entries whose terms are masked to 0, and four lane accumulators per agent (ax_, ay_) for the
+  // pair sums. Allocates only when the team is larger than every earlier one.
   void load(const Eigen::Ref<const Eigen::Matrix2Xd>& x, bool with_gradient);
   void write_gradient(Eigen::Ref<Eigen::Matrix2Xd>& grad) const;
 

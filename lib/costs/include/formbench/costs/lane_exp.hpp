@@ -1,15 +1,19 @@
 #pragma once
 // exp of four doubles at once (GCC/Clang vector extensions), for the Gaussian sums of large
 // teams (gaussian_sums.hpp): glibc's exp is a scalar call, and it was a third of an FP-AW step at
-// 50 agents. Every lane is computed by the same IEEE operations, with no FMA, so a result does
-// not depend on the lane, the machine or whether a Double4 is one AVX2 register or two SSE2 ones.
+// 50 agents. Every lane is computed by the same IEEE operations, with no FMA (none is enabled by
+// this project's flags: a build with -mfma or -march=native would contract multiply-adds, here
+// as everywhere else), so a result does not depend on the lane, the machine or whether a Double4
+// is one AVX2 register or two SSE2 ones. The file also holds the other lane helpers (splat4,
+// load4, store4, sum4).
 //
 // Method (as fdlibm's exp): x = k ln2 + r with k = round(x / ln2) and |r| <= ln2 / 2, ln2 split
 // into a 32-bit head (k ln2_hi is exact) and a tail; exp(r) by its Taylor polynomial of degree 13
 // (remainder below 4e-18 relative) in Estrin's scheme; 2^k built in the exponent bits. Accuracy:
 // within 1 ulp of std::exp on [-708, 709] (tests/costs/gaussian_sums_test.cpp); below -708 it
-// returns 0, where exp is below 3.4e-308. Arguments above 709 or NaN are outside its domain (the
-// Gaussians only pass -zeta d^2 <= 0).
+// returns 0, where exp is below 3.4e-308, and NaN for NaN (so a non-finite position still shows
+// in the bases' values). Arguments above 709 are outside its domain (the Gaussians only pass
+// -zeta d^2 <= 0).
 //
 // Every helper taking or returning a Double4 must be inlined: one compiled on its own gets the
 // baseline target, whose Double4 calling convention differs from an AVX2 caller's.
@@ -43,7 +47,8 @@ inline constexpr int kLanes = 4;
   constexpr double kLn2Lo = 1.90821492927058770002e-10;
   constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
   constexpr std::int64_t kShiftBits = 0x4338000000000000;
-  const Int4 in_range = x >= splat4(-708.0);  // all ones where exp(x) is a normal double
+  // All ones where exp(x) is a normal double, or x is NaN (which then comes out NaN).
+  const Int4 in_range = ~(x < splat4(-708.0));
   const Double4 clamped = (Double4)(((Int4)x & in_range) | ((Int4)splat4(-708.0) & ~in_range));
   const Double4 shifted = clamped * splat4(kLog2e) + splat4(kShift);
   const Double4 k = shifted - splat4(kShift);
