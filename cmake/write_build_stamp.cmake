@@ -1,8 +1,11 @@
 # cmake -DSOURCE_DIR=<checkout> -DVERSION=<x.y.z> -DOUTPUT=<file.cpp> -P write_build_stamp.cmake
-# Writes OUTPUT, a C++ source defining formbench_version() and formbench_git_commit(): the commit
-# is `git rev-parse --short=12 HEAD` of SOURCE_DIR, with "-dirty" when a tracked file differs
-# from it (what `git describe --dirty` calls dirty: untracked files do not count), or "unknown"
-# outside a git checkout. OUTPUT is left untouched when its text would not change, so that the
+# Writes OUTPUT, a C++ source defining formbench_version(), formbench_git_commit() and
+# formbench_code_digest(): the commit is `git rev-parse --short=12 HEAD` of SOURCE_DIR, with
+# "-dirty" when a tracked file differs from it (what `git describe --dirty` calls dirty: untracked
+# files do not count), or "unknown" outside a git checkout; the code digest is 16 hex digits of
+# the SHA-256 of `git ls-tree -r HEAD` over the folders that build the binary (lib, apps, cmake,
+# CMakeLists.txt), the same for two commits that differ only in docs, tests, configs or results
+# (so the run cache survives them), and empty outside git. OUTPUT is left untouched when its text would not change, so that the
 # build recompiles nothing at an unchanged commit (BuildStamp.cmake runs this on every build).
 foreach(var SOURCE_DIR VERSION OUTPUT)
   if(NOT DEFINED ${var})
@@ -11,6 +14,7 @@ foreach(var SOURCE_DIR VERSION OUTPUT)
 endforeach()
 
 set(commit unknown)
+set(code_digest "")
 find_program(FORMBENCH_GIT git)
 if(FORMBENCH_GIT)
   execute_process(COMMAND ${FORMBENCH_GIT} rev-parse --show-toplevel --short=12 HEAD
@@ -33,6 +37,13 @@ if(FORMBENCH_GIT)
         if(NOT changes STREQUAL "")
           string(APPEND commit "-dirty")
         endif()
+        execute_process(COMMAND ${FORMBENCH_GIT} ls-tree -r HEAD -- lib apps cmake CMakeLists.txt
+                        WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc
+                        OUTPUT_VARIABLE tree ERROR_QUIET)
+        if(rc EQUAL 0)
+          string(SHA256 code_digest "${tree}")
+          string(SUBSTRING "${code_digest}" 0 16 code_digest)
+        endif()
       endif()
     endif()
   endif()
@@ -44,6 +55,7 @@ set(text "// Written by cmake/write_build_stamp.cmake on every build; edits are 
 namespace formbench {
 std::string formbench_version() { return \"${VERSION}\"; }
 std::string formbench_git_commit() { return \"${commit}\"; }
+std::string formbench_code_digest() { return \"${code_digest}\"; }
 }  // namespace formbench
 ")
 set(old "")

@@ -7,6 +7,8 @@ cmake/BuildStamp.cmake exactly as lib/experiment does (formbench_add_build_stamp
 generator of the real build. Across commits, edits and rebuilds, its binary must name HEAD, with
 "-dirty" while a tracked file differs, without re-running CMake's configure step, recompiling
 only the stamp when the commit moved and nothing at all when it did not; "unknown" outside git.
+The stamp's code digest stays across a commit that changes no build file and moves with one
+that does (the run cache keys on it).
 Part 2, the wiring of the real build: `formbench --version` and the manifest of a run name the
 version and commit of the stamp source this build generated.
 (build_stamp_clone, opt-in, does part 1 on a clone of formbench itself: a full build.)
@@ -40,6 +42,7 @@ PROBE_HEADER = """#pragma once
 namespace formbench {
 std::string formbench_version();
 std::string formbench_git_commit();
+std::string formbench_code_digest();
 }  // namespace formbench
 """
 
@@ -71,6 +74,12 @@ class Probe:
         print(f"    {what}: {printed!r}, compiled {len(compiled)}, reconfigured {reconfigured}", flush=True)
         return printed, compiled, reconfigured
 
+    def code_digest(self):
+        """formbench_code_digest() as the stamp source defines it."""
+        with open(self.stamp) as f:
+            found = re.search(r'formbench_code_digest\(\) \{ return "([^"]*)"', f.read())
+        return found.group(1) if found else None
+
     def mtimes(self):
         return os.stat(self.stamp).st_mtime_ns, os.stat(self.binary).st_mtime_ns
 
@@ -90,6 +99,9 @@ def check_mechanism(source, generator, tmp):
     probe = Probe(repo, generator)
     printed, _, _ = probe.rebuild("first build")
     check(printed == f"9.8.7 ({head_a})", f"first build prints {printed!r}, want 9.8.7 ({head_a})")
+    digest_a = probe.code_digest()
+    check(digest_a is not None and re.fullmatch(r"[0-9a-f]{16}", digest_a),
+          f"the stamp's code digest is {digest_a!r}, want 16 hex digits")
 
     before = probe.mtimes()
     printed, compiled, reconfigured = probe.rebuild("rebuild, nothing changed")
@@ -116,6 +128,16 @@ def check_mechanism(source, generator, tmp):
     check(printed == f"9.8.7 ({head_b})", f"after a new commit it prints {printed!r}, want 9.8.7 ({head_b})")
     check(len(compiled) == 1 and "build_stamp" in compiled[0], f"the rebuild after a commit compiled {compiled}")
     check(not reconfigured, "the rebuild after a commit re-ran CMake's configure step")
+    check(probe.code_digest() == digest_a,
+          f"a commit of notes.txt alone moved the code digest: {digest_a} -> {probe.code_digest()}")
+
+    # A commit that changes the build (here CMakeLists.txt) moves the code digest.
+    with open(os.path.join(repo, "CMakeLists.txt"), "a") as f:
+        f.write("# a change to the build\n")
+    git(repo, "commit", "-q", "-am", "third")
+    probe.rebuild("after a commit of CMakeLists.txt")
+    check(probe.code_digest() not in (None, digest_a),
+          f"a commit of CMakeLists.txt kept the code digest {digest_a}")
 
     # The same sources without their .git, inside another repository (this one): not its commit.
     export = os.path.join(repo, "export")
@@ -123,8 +145,10 @@ def check_mechanism(source, generator, tmp):
     for name in ("CMakeLists.txt", "main.cpp", "include"):
         src = os.path.join(repo, name)
         (shutil.copytree if os.path.isdir(src) else shutil.copy)(src, os.path.join(export, name))
-    printed, _, _ = Probe(export, generator).rebuild("copy without .git")
+    exported = Probe(export, generator)
+    printed, _, _ = exported.rebuild("copy without .git")
     check(printed == "9.8.7 (unknown)", f"a copy outside git prints {printed!r}")
+    check(exported.code_digest() == "", f"a copy outside git has the code digest {exported.code_digest()!r}")
 
 
 def check_real_build(build, source, formbench, tmp):

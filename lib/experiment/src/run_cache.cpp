@@ -18,12 +18,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The build's identity: the commit, and for a dirty tree the executable itself. Empty when it
-/// cannot be told (no commit stamped, or an unreadable executable): such a build never caches.
+/// The build's identity: the digest of the committed sources it was built from (so commits that
+/// change no code keep the cache), and for a dirty tree the commit and the executable itself.
+/// Empty when it cannot be told (no commit stamped, or an unreadable executable): such a build
+/// never caches.
 std::string build_identity() {
   std::string id = formbench_git_commit();
   if (id.empty() || id.find("unknown") != std::string::npos) return "";
-  if (id.find("dirty") == std::string::npos) return formbench_version() + " " + id;
+  if (id.find("dirty") == std::string::npos) {
+    const std::string code = formbench_code_digest();
+    return code.empty() ? "" : formbench_version() + " code " + code;
+  }
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (ec) return "";

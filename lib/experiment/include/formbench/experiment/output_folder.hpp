@@ -97,5 +97,9 @@ Tables merge_folders(const std::vector<std::filesystem::path>& shards,
 /// Tool identity recorded in manifests.
 std::string formbench_version();
 std::string formbench_git_commit();
+/// 16 hex digits naming the committed sources that build the binary (lib, apps, cmake,
+/// CMakeLists.txt at HEAD; cmake/write_build_stamp.cmake): unchanged by a commit that touches only
+/// docs, tests, configs or results. Empty outside a git checkout.
+std::string formbench_code_digest();
 
 }  // namespace formbench

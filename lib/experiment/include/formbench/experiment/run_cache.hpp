@@ -12,9 +12,9 @@
 namespace formbench {
 
 /// 16-hex-digit digest of one run's inputs: its scene, method config, the experiment's trial and
-/// scoring settings, steps, seed, observed true cost and the formbench build (version and commit;
-/// for a build of a dirty tree also the executable's size and modification time, so a rebuild
-/// never reuses). The compiler and its flags are not in it: keep one cache per build folder.
+/// scoring settings, steps, seed, observed true cost and the formbench build (version and the
+/// digest of the committed code, formbench_code_digest; for a build of a dirty tree the commit
+/// and the executable's size and modification time instead, so a rebuild never reuses). The compiler and its flags are not in it: keep one cache per build folder.
 std::string run_input_digest(const Experiment& experiment, const RunSpec& spec);
 
 /// Wraps `run`: a run whose digest has an ok record in `cache_dir` returns that record (with this
