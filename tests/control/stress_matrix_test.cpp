@@ -35,10 +35,6 @@ Eigen::MatrixXd note_stress() {  // docs/design/affine_formation.md §5.2: 5 (I 
   return omega;
 }
 
-Eigen::VectorXd sorted_eigenvalues(const Eigen::MatrixXd& m) {
-  return symmetric_eigenvalues(m);
-}
-
 Eigen::MatrixXd block(const Eigen::MatrixXd& m, const std::vector<int>& rows, const std::vector<int>& cols) {
   Eigen::MatrixXd out(rows.size(), cols.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -82,13 +78,13 @@ TEST_CASE("the §4.3 check list on the box with K5 and leaders {L, FL, FR}", "[c
   CHECK((omega - omega.transpose()).cwiseAbs().maxCoeff() < 1e-15);
   CHECK((omega * augmented_configuration(r)).cwiseAbs().maxCoeff() < 1e-14);
   // 4. eigenvalues {0, 0, 0, 1, 1}: PSD with rank n - d - 1 = 2
-  const Eigen::VectorXd lambda = sorted_eigenvalues(omega);
+  const Eigen::VectorXd lambda = symmetric_eigenvalues(omega);
   for (int i = 0; i < 3; ++i) CHECK(std::abs(lambda(i)) < 1e-14);
   CHECK(lambda(3) == Approx(1.0));
   CHECK(lambda(4) == Approx(1.0));
   // 5. leaders span  6. Omega_ff PD with eigenvalues {0.5, 2.5} / 5, gamma = 1.5 / 5
   const Eigen::MatrixXd omega_ff = block(omega, {kRR, kRL}, {kRR, kRL});
-  const Eigen::VectorXd ff = sorted_eigenvalues(omega_ff);
+  const Eigen::VectorXd ff = symmetric_eigenvalues(omega_ff);
   CHECK(ff(0) == Approx(0.1));
   CHECK(ff(1) == Approx(0.5));
   CHECK(omega(kRR, kRR) == Approx(0.3));
@@ -145,10 +141,10 @@ TEST_CASE("alternative box graphs of §5.2 pass every check", "[control][stress]
     }
     const Eigen::MatrixXd omega = stress_from_edge_weights(k5, weights);
     CHECK(check_stress_matrix(omega, r, k5, leaders).ok());
-    const Eigen::VectorXd lambda = sorted_eigenvalues(omega);
+    const Eigen::VectorXd lambda = symmetric_eigenvalues(omega);
     CHECK(lambda(3) == Approx(3.0));
     CHECK(lambda(4) == Approx(5.0));
-    const Eigen::VectorXd ff = sorted_eigenvalues(block(omega, {kRR, kRL}, {kRR, kRL}));
+    const Eigen::VectorXd ff = symmetric_eigenvalues(block(omega, {kRR, kRL}, {kRR, kRL}));
     CHECK(ff(0) == Approx(0.5));
     CHECK(ff(1) == Approx(1.5));
     CHECK((follower_target_map(omega, leaders) - expected_map).cwiseAbs().maxCoeff() < 1e-13);
@@ -189,7 +185,7 @@ TEST_CASE("the wheel graph is rejected with a clear message", "[control][stress]
   for (const auto& [i, j] : wheel.edges()) weights.push_back(i == kL ? 1.0 : -0.5);
   const Eigen::MatrixXd omega = stress_from_edge_weights(wheel, weights);
   CHECK((omega * augmented_configuration(r)).cwiseAbs().maxCoeff() < 1e-14);
-  const Eigen::VectorXd lambda = sorted_eigenvalues(omega);
+  const Eigen::VectorXd lambda = symmetric_eigenvalues(omega);
   CHECK(lambda(0) == Approx(-1.0));
   CHECK(lambda(4) == Approx(5.0));
   const StressCheckResult result = check_stress_matrix(omega, r, wheel, {kL, kFL, kFR});
@@ -205,12 +201,12 @@ TEST_CASE("leader sets: adjacent corners pass, L alone or opposite corners fail"
                                           std::vector<int>{kL, kRR, kRL}}) {
     CHECK(check_stress_matrix(omega, r, k5, leaders).ok());
     const std::vector<int> followers = follower_nodes(5, leaders);
-    const Eigen::VectorXd ff = sorted_eigenvalues(block(omega, followers, followers));
+    const Eigen::VectorXd ff = symmetric_eigenvalues(block(omega, followers, followers));
     CHECK(ff(0) == Approx(0.1));
     CHECK(ff(1) == Approx(0.5));
   }
   // L alone: Omega_ff eigenvalues {0, 0, 1, 5} / 5 (singular).
-  const Eigen::VectorXd alone = sorted_eigenvalues(block(omega, {1, 2, 3, 4}, {1, 2, 3, 4}));
+  const Eigen::VectorXd alone = symmetric_eigenvalues(block(omega, {1, 2, 3, 4}, {1, 2, 3, 4}));
   CHECK(std::abs(alone(1)) < 1e-14);
   CHECK(alone(2) == Approx(0.2));
   CHECK(alone(3) == Approx(1.0));
@@ -221,7 +217,7 @@ TEST_CASE("leader sets: adjacent corners pass, L alone or opposite corners fail"
     CHECK(result.failed == StressCheck::kLeadersSpan);
     CHECK_THAT(result.message, Catch::Contains("affinely span"));
     const std::vector<int> followers = follower_nodes(5, leaders);
-    const Eigen::VectorXd ff = sorted_eigenvalues(block(omega, followers, followers));
+    const Eigen::VectorXd ff = symmetric_eigenvalues(block(omega, followers, followers));
     CHECK(std::abs(ff(0)) < 1e-14);
     CHECK(ff(1) == Approx(0.6));
   }
@@ -275,7 +271,7 @@ TEST_CASE("sparse designs on random configurations are valid stresses", "[contro
     try {
       const StressDesign design = design_stress(r, graph);
       CHECK(check_stress_matrix(design.omega, r, graph, {}).ok());
-      CHECK(sorted_eigenvalues(design.omega)(n - 1) == Approx(1.0));
+      CHECK(symmetric_eigenvalues(design.omega)(n - 1) == Approx(1.0));
       switch (design.method) {
         case StressDesignMethod::kClosedForm:
           ++closed_form;
@@ -319,11 +315,11 @@ TEST_CASE("min-eigenvalue maximiser agrees with a grid search on 2-D subspaces",
     double grid_max = -1e300;
     for (int s = 0; s < 20000; ++s) {
       const double theta = 2.0 * std::numbers::pi * s / 20000.0;
-      grid_max = std::max(grid_max, sorted_eigenvalues(std::cos(theta) * n1 + std::sin(theta) * n2)(0));
+      grid_max = std::max(grid_max, symmetric_eigenvalues(std::cos(theta) * n1 + std::sin(theta) * n2)(0));
     }
     const MinEigenvalueMaximum best = maximise_min_eigenvalue({n1, n2}, Eigen::Vector2d(1.0, 1.0));
     CHECK(best.coefficients.norm() <= 1.0 + 1e-12);
-    CHECK(best.min_eigenvalue == Approx(sorted_eigenvalues(best.coefficients(0) * n1 + best.coefficients(1) * n2)(0)));
+    CHECK(best.min_eigenvalue == Approx(symmetric_eigenvalues(best.coefficients(0) * n1 + best.coefficients(1) * n2)(0)));
     if (grid_max > 0.0) {
       ++feasible;
       CHECK(best.min_eigenvalue <= grid_max + 1e-6);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "formbench/control/eigen_decompositions.hpp"
 #include "formbench/control/stress_matrix.hpp"
 
 namespace formbench {
@@ -122,8 +123,7 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
       }
     }
   }
-  const Eigen::VectorXd lambda =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd lambda = symmetric_eigenvalues(omega);
   const double lambda_max = lambda.cwiseAbs().maxCoeff();
   std::ostringstream spectrum;
   spectrum.precision(4);
@@ -153,8 +153,7 @@ StressCheckResult check_stress_matrix(const Eigen::MatrixXd& omega, const Eigen:
   const std::vector<int> followers = follower_nodes(static_cast<int>(n), leaders);
   if (followers.empty()) return {};
   const Eigen::MatrixXd omega_ff = sub_matrix(omega, followers, followers);
-  const Eigen::VectorXd ff_lambda =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega_ff, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::VectorXd ff_lambda = symmetric_eigenvalues(omega_ff);
   if (Eigen::LLT<Eigen::MatrixXd>(omega_ff).info() != Eigen::Success ||
       !(ff_lambda(0) > tol * lambda_max)) {
     return fail(StressCheck::kFollowerBlockPd,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "formbench/control/eigen_decompositions.hpp"
 #include "formbench/control/stress_check.hpp"
 
 namespace formbench {
@@ -27,10 +28,7 @@ Eigen::MatrixXd matrix_from_weighted_vech(const Eigen::VectorXd& y, int k) {
   return c;
 }
 
-double min_eigenvalue(const Eigen::MatrixXd& symmetric) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(symmetric, Eigen::EigenvaluesOnly)
-      .eigenvalues()(0);
-}
+double min_eigenvalue(const Eigen::MatrixXd& symmetric) { return symmetric_eigenvalues(symmetric)(0); }
 
 Eigen::MatrixXd combine(const std::vector<Eigen::MatrixXd>& basis, const Eigen::VectorXd& c) {
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(basis.front().rows(), basis.front().cols());
@@ -167,8 +165,8 @@ StressDesign design_stress(const Eigen::Matrix2Xd& nominal, const UndirectedGrap
     const Eigen::VectorXd coefficients = kernel.transpose() * identity;
     c = matrix_from_weighted_vech(kernel * coefficients, k);
     method = StressDesignMethod::kIdentityProjection;
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(c, Eigen::EigenvaluesOnly);
-    if (!(eig.eigenvalues()(0) > kStressRelativeTolerance * eig.eigenvalues()(k - 1))) {
+    const Eigen::VectorXd c_lambda = symmetric_eigenvalues(c);
+    if (!(c_lambda(0) > kStressRelativeTolerance * c_lambda(k - 1))) {
       std::vector<Eigen::MatrixXd> basis;
       for (int q = 0; q < free_dims; ++q) basis.push_back(matrix_from_weighted_vech(kernel.col(q), k));
       const MinEigenvalueMaximum best = maximise_min_eigenvalue(basis, coefficients);
@@ -195,7 +193,7 @@ StressDesign design_stress(const Eigen::Matrix2Xd& nominal, const UndirectedGrap
   }
   // With n = d + 1 nodes the only equilibrium stress is 0 (every node a leader): nothing to scale.
   if (k > 0)
-    omega /= Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(omega, Eigen::EigenvaluesOnly).eigenvalues()(n - 1);
+    omega /= symmetric_eigenvalues(omega)(n - 1);
   require_valid_stress_matrix(omega, nominal, graph, {});
   return {omega, method};
 }

@@ -1,9 +1,9 @@
 #pragma once
 // The symmetric eigenvalue problem and the SVD as plain functions: Eigen's solvers are class
 // templates that cost several seconds of compile time in every translation unit that uses them,
-// so callers outside lib/control (the tests' references) use these instead. In the unity build
-// (cmake/BuildSpeed.cmake) they share one instantiation with the library's own uses
-// (stress_matrix.cpp, stress_check.cpp).
+// so the library's eigenvalue checks (stress_matrix.cpp, stress_check.cpp) and the tests'
+// references call these instead (only the eigenvector step of stress_matrix.cpp's search uses
+// Eigen's solver directly; in the unity build it shares the same instantiation).
 #include <Eigen/Core>
 
 namespace formbench {
