@@ -10,17 +10,44 @@ target_compile_definitions(formbench_catch_main PUBLIC
   FORMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FORMBENCH_BINARY="$<TARGET_FILE:formbench>")
 
-# formbench_add_test(name SOURCES a.cpp b.cpp LIBS formbench::x [LABELS slow])
+# formbench_add_test(name SOURCES a.cpp b.cpp [LIBS formbench::x] [LABELS slow] [STANDALONE])
+# Adds a folder's Catch2 tests, as CTest entries named `name:<test case>`. They are compiled
+# into the one test executable formbench_tests (below): each test executable instantiates
+# Eigen's, Catch2's and nlohmann-json's templates again, so ten of them cost a cold build about
+# a quarter more CPU (docs/performance.md, "One test executable"). STANDALONE keeps an
+# executable of its own named `name`, for tests that must not share a process with the others.
+# Each source's file name is its Catch2 tag ([#file], from `-#`), so file names are unique
+# across tests/.
 function(formbench_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE formbench_catch_main ${T_LIBS})
-  add_dependencies(${name} formbench)
+  cmake_parse_arguments(T "STANDALONE" "" "SOURCES;LIBS;LABELS" ${ARGN})
   set(props)
   if(T_LABELS)
     set(props PROPERTIES LABELS "${T_LABELS}")
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" ${props})
+  if(T_STANDALONE)
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE formbench_catch_main ${T_LIBS})
+    add_dependencies(${name} formbench)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" ${props})
+    return()
+  endif()
+  set(sources)
+  set(tags)
+  foreach(source IN LISTS T_SOURCES)
+    get_filename_component(path "${source}" ABSOLUTE)
+    get_filename_component(stem "${source}" NAME_WE)
+    list(APPEND sources "${path}")
+    list(APPEND tags "[#${stem}]")
+  endforeach()
+  set_source_files_properties(${sources} DIRECTORY ${CMAKE_SOURCE_DIR}/tests
+                              PROPERTIES UNITY_GROUP "${FORMBENCH_TEST_UNITY_GROUP}")
+  list(JOIN tags "," spec)
+  set_property(GLOBAL APPEND PROPERTY formbench_test_sources ${sources})
+  set_property(GLOBAL APPEND PROPERTY formbench_test_libs ${T_LIBS})
+  set_property(GLOBAL APPEND PROPERTY formbench_test_groups ${name})
+  set_property(GLOBAL PROPERTY formbench_test_spec_${name} "${spec}")
+  set_property(GLOBAL PROPERTY formbench_test_props_${name} "${props}")
+  set_property(GLOBAL PROPERTY formbench_test_dir_${name} "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 
 # The tests that check a hot path allocates nothing link the counting allocator
@@ -31,8 +58,37 @@ if(FORMBENCH_SANITIZE)
   set(FORMBENCH_TEST_ALLOCATION_HOOKS)
 endif()
 
-foreach(unit core scene sim solvers costs planner control experiment bench cli scripts slurm extension)
+# formbench_tests compiles as two translation units in a unity build (cmake/BuildSpeed.cmake),
+# one per list, of about equal compile time, so both cores have one to the end of a cold build.
+set(formbench_test_units_a core scene sim solvers costs planner)
+set(formbench_test_units_b control experiment bench cli)
+foreach(unit IN LISTS formbench_test_units_a formbench_test_units_b)
+  if(unit IN_LIST formbench_test_units_a)
+    set(FORMBENCH_TEST_UNITY_GROUP a)
+  else()
+    set(FORMBENCH_TEST_UNITY_GROUP b)
+  endif()
   add_subdirectory(${unit})
+endforeach()
+foreach(unit scripts slurm extension)
+  add_subdirectory(${unit})
+endforeach()
+
+get_property(formbench_test_sources GLOBAL PROPERTY formbench_test_sources)
+get_property(formbench_test_libs GLOBAL PROPERTY formbench_test_libs)
+list(REMOVE_DUPLICATES formbench_test_libs)
+add_executable(formbench_tests ${formbench_test_sources})
+target_link_libraries(formbench_tests PRIVATE formbench_catch_main ${formbench_test_libs})
+target_compile_options(formbench_tests PRIVATE -Wno-psabi)  # gaussian_sums_test.cpp: see lib/costs/CMakeLists.txt
+set_target_properties(formbench_tests PROPERTIES UNITY_BUILD_MODE GROUP)
+add_dependencies(formbench_tests formbench)  # the cli tests start it
+get_property(formbench_test_groups GLOBAL PROPERTY formbench_test_groups)
+foreach(group IN LISTS formbench_test_groups)
+  get_property(spec GLOBAL PROPERTY formbench_test_spec_${group})
+  get_property(props GLOBAL PROPERTY formbench_test_props_${group})
+  get_property(dir GLOBAL PROPERTY formbench_test_dir_${group})
+  catch_discover_tests(formbench_tests TEST_SPEC "-#" "${spec}" TEST_PREFIX "${group}:"
+                       WORKING_DIRECTORY "${dir}" ${props})
 endforeach()
 add_subdirectory(docs)
 add_subdirectory(install)  # install, package, build stamp, completion, tutorial
@@ -47,4 +103,5 @@ if(FORMBENCH_PCH)
   get_property(formbench_test_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
   formbench_precompile_headers(formbench_test_pch DIRECTORIES ${formbench_test_dirs}
     HEADERS <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
+  target_precompile_headers(formbench_tests REUSE_FROM formbench_test_pch)
 endif()

@@ -36,7 +36,7 @@ CliResult complete_run(const fs::path& out, int jobs) {
 }
 
 /// The results of two folders are the same: tables and every run record, byte for byte.
-void require_same_results(const fs::path& a, const fs::path& reference) {
+void require_same_as_uninterrupted(const fs::path& a, const fs::path& reference) {
   for (const char* t : {"tables.csv", "tables.json", "tables.md"}) {
     INFO(t);
     REQUIRE(fs::is_regular_file(a / t));
@@ -137,7 +137,7 @@ TEST_CASE("SIGKILL at any moment then a rerun gives the uninterrupted results", 
 
   const CliResult final_run = complete_run(out, 1);
   CHECK(final_run.err.find("0 failed") != std::string::npos);
-  require_same_results(out, ref);
+  require_same_as_uninterrupted(out, ref);
 }
 
 TEST_CASE("leftover temp files and truncated records from a crash are not trusted", "[cli][interrupt]") {
@@ -164,7 +164,7 @@ TEST_CASE("leftover temp files and truncated records from a crash are not truste
   const CliResult r = complete_run(out, 1);
   INFO(describe(r));
   CHECK(r.err.find("formbench run: 3 run(s) done, 45 already finished, 0 failed") != std::string::npos);
-  require_same_results(out, ref);
+  require_same_as_uninterrupted(out, ref);
   // The leftovers do not confuse the other readers of a folder either.
   const CliResult tables = run_cli({"tables", out.string()});
   INFO(describe(tables));
@@ -188,7 +188,7 @@ TEST_CASE("a record that parses but is incomplete is redone and not trusted",
   INFO(describe(r));
   CHECK(r.exit_code == 0);
   CHECK(r.err.find(" 1 run(s) done") != std::string::npos);
-  if (r.exit_code == 0) require_same_results(out, ref);
+  if (r.exit_code == 0) require_same_as_uninterrupted(out, ref);
 }
 
 TEST_CASE("SIGINT stops after the runs in flight and exits 130 and the rerun completes", "[cli][interrupt]") {
@@ -220,5 +220,5 @@ TEST_CASE("SIGINT stops after the runs in flight and exits 130 and the rerun com
   const CliResult resumed = complete_run(out, 1);
   CHECK(resumed.err.find(std::to_string(kInterruptedRuns - after) + " run(s) done, " + std::to_string(after) +
                          " already finished") != std::string::npos);
-  require_same_results(out, ref);
+  require_same_as_uninterrupted(out, ref);
 }

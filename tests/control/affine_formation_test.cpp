@@ -33,7 +33,7 @@ Eigen::Matrix2Xd affine_box_nominal() {
 
 // The Robotarium-style leader of that section 7: SI position controller, gain 1, |v| <= 0.1 m/s,
 // cycling through (+-1, +-0.8) and switching when within 0.05 m.
-class WaypointLeader {
+class SquareRouteLeader {
  public:
   Vec2 position{0.0, 0.0};
   Vec2 velocity() const {
@@ -120,7 +120,7 @@ TEST_CASE("AF closed loop without clip: formation error decays exactly as (1 - k
     AffineFormationController controller(r, UndirectedGraph::complete(5), config);
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       Rng rng(600 + seed);
-      WaypointLeader leader;
+      SquareRouteLeader leader;
       Eigen::Matrix2Xd agents = perturbed_slots(r, leader.position, rng, 0.3);
       Eigen::Matrix2Xd u(2, 4);
       const double e0 = controller.affine_error(agents, leader.position);
@@ -152,7 +152,7 @@ TEST_CASE("AF closed loop with the 0.2 m/s clip follows the note's e^{-k_p t} ta
   table << std::scientific << std::setprecision(2);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     Rng rng(700 + seed);
-    WaypointLeader leader;
+    SquareRouteLeader leader;
     Eigen::Matrix2Xd agents = perturbed_slots(r, leader.position, rng, 0.3);
     Eigen::Matrix2Xd u(2, 4);
     table << "seed " << seed << ": e0 " << controller.affine_error(agents, leader.position);
@@ -223,7 +223,7 @@ TEST_CASE("AF generalises: a hexagon around the leader with two informed leaders
   AffineFormationController controller(r, UndirectedGraph::complete(7), config);
   CHECK(controller.followers().size() == 4);
   Rng rng(82);
-  WaypointLeader leader;
+  SquareRouteLeader leader;
   Eigen::Matrix2Xd agents = perturbed_slots(r, leader.position, rng, 0.2);
   Eigen::Matrix2Xd u(2, 6);
   const double e0 = controller.affine_error(agents, leader.position);

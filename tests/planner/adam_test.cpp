@@ -25,7 +25,7 @@ BasisSpec basis_named(const std::string& name) {
   return spec;
 }
 
-std::vector<BasisSpec> paper_basis() {
+std::vector<BasisSpec> paper_basis_specs() {
   std::vector<BasisSpec> specs;
   for (const std::string& name : paper_basis_function_names()) specs.push_back(basis_named(name));
   return specs;
@@ -164,7 +164,7 @@ TEST_CASE("planned positions stay inside the arena minus the margin", "[planner]
   }
   SECTION("random scenes, weights and start points, some outside the arena") {
     Rng rng(derive_seed(11, {"planner", "projection"}));
-    FormationPlanner planner(config, BasisSet(paper_basis()), arena, 4);
+    FormationPlanner planner(config, BasisSet(paper_basis_specs()), arena, 4);
     std::vector<Vec2> threats(3), obstacles(3);
     for (int trial = 0; trial < 40; ++trial) {
       for (Vec2& t : threats) t = Vec2(rng.uniform(-2.0, 2.0), rng.uniform(-1.4, 1.4));
@@ -187,8 +187,8 @@ TEST_CASE("the plan reports f and the surrogate at the plan, never worse than th
   Rng rng(derive_seed(13, {"planner", "report"}));
   FormationPlannerConfig config;
   config.adam.warm_start_from_previous_plan = false;
-  const BasisSet reference(paper_basis());
-  FormationPlanner planner(config, BasisSet(paper_basis()), Arena{}, 4);
+  const BasisSet reference(paper_basis_specs());
+  FormationPlanner planner(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   std::vector<Vec2> threats(3), obstacles(3);
   for (int trial = 0; trial < 30; ++trial) {
     for (Vec2& t : threats) t = Vec2(rng.uniform(-1.5, 1.5), rng.uniform(-0.9, 0.9));
@@ -263,8 +263,8 @@ TEST_CASE("same inputs give bit-identical plans", "[planner]") {
   Eigen::VectorXd weights(5);
   weights << 0.05, 0.5, 0.2, 0.15, 0.1;
   FormationPlannerConfig config;
-  FormationPlanner first(config, BasisSet(paper_basis()), Arena{}, 4);
-  FormationPlanner second(config, BasisSet(paper_basis()), Arena{}, 4);
+  FormationPlanner first(config, BasisSet(paper_basis_specs()), Arena{}, 4);
+  FormationPlanner second(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   // A short moving-leader sequence with warm starts: the whole history must match.
   for (int step = 0; step < 20; ++step) {
     const Vec2 payload(-0.5 + 0.02 * step, 0.01 * step);
@@ -292,13 +292,13 @@ TEST_CASE("with the default settings, warm starts track a moving leader's optimu
   const Vec2 waypoint = scene.waypoints[0];
   Eigen::VectorXd weights(5);
   weights << 0.1, 0.4, 0.2, 0.15, 0.15;
-  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), scene.arena,
+  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis_specs()), scene.arena,
                            scene.num_agents());
   FormationPlannerConfig refine_config;
   refine_config.adam.learning_rate = 0.0005;
   refine_config.adam.iterations = 3000;
   refine_config.adam.warm_start_from_previous_plan = false;
-  FormationPlanner refine(refine_config, BasisSet(paper_basis()), scene.arena, scene.num_agents());
+  FormationPlanner refine(refine_config, BasisSet(paper_basis_specs()), scene.arena, scene.num_agents());
   double worst_gap = 0.0;
   for (int step = 0; step < 200; ++step) {
     const Vec2 to_waypoint = waypoint - payload;
@@ -322,7 +322,7 @@ TEST_CASE("with the default settings, warm starts track a moving leader's optimu
 
 TEST_CASE("planner input errors", "[planner]") {
   FormationPlannerConfig config;
-  FormationPlanner planner(config, BasisSet(paper_basis()), Arena{}, 4);
+  FormationPlanner planner(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   const CostContext context{Vec2(0, 0), nullptr, nullptr};
   Eigen::VectorXd weights = Eigen::VectorXd::Constant(5, 0.2);
   CHECK_THROWS_WITH(planner.plan(Eigen::Matrix2Xd::Zero(2, 3), context, weights),
@@ -336,13 +336,13 @@ TEST_CASE("planner input errors", "[planner]") {
   CHECK_THROWS_AS(planner.plan(box_around(Vec2(0, 0), 0.2), context, weights),
                   std::invalid_argument);
   config.arena_margin_m = 1.0;  // the 2 m high arena has no room left
-  CHECK_THROWS_WITH(FormationPlanner(config, BasisSet(paper_basis()), Arena{}, 4),
+  CHECK_THROWS_WITH(FormationPlanner(config, BasisSet(paper_basis_specs()), Arena{}, 4),
                     Catch::Contains("arena_margin_m"));
   config = FormationPlannerConfig{};
   config.arena_margin_m = -0.1;
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("arena_margin_m"));
   config = FormationPlannerConfig{};
-  CHECK_THROWS_AS(FormationPlanner(config, BasisSet(paper_basis()), Arena{}, 0),
+  CHECK_THROWS_AS(FormationPlanner(config, BasisSet(paper_basis_specs()), Arena{}, 0),
                   std::invalid_argument);
 }
 
@@ -358,7 +358,7 @@ TEST_CASE("a planning call does not allocate", "[planner][allocation]") {
     return;
   }
   const AllocationCounter construction;
-  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis()), Arena{}, 4);
+  FormationPlanner planner(FormationPlannerConfig{}, BasisSet(paper_basis_specs()), Arena{}, 4);
   REQUIRE(construction.calls() > 0);  // the counter does see the buffers being made
   const AllocationCounter counter;
   const auto start = std::chrono::steady_clock::now();
