@@ -80,6 +80,10 @@ list(REMOVE_DUPLICATES formbench_test_libs)
 add_executable(formbench_tests ${formbench_test_sources})
 target_link_libraries(formbench_tests PRIVATE formbench_catch_main ${formbench_test_libs})
 target_compile_options(formbench_tests PRIVATE -Wno-psabi)  # gaussian_sums_test.cpp: see lib/costs/CMakeLists.txt
+# The tests' own code at -O1 in optimised builds: its two translation units compile in a quarter
+# to a third less time than at -O2 (measured side by side, docs/performance.md). The libraries
+# under test, formbench and the benchmark keep the build type's flags.
+target_compile_options(formbench_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
 set_target_properties(formbench_tests PROPERTIES UNITY_BUILD_MODE GROUP)
 add_dependencies(formbench_tests formbench)  # the cli tests start it
 get_property(formbench_test_groups GLOBAL PROPERTY formbench_test_groups)
