@@ -13,9 +13,10 @@ target_compile_definitions(formbench_catch_main PUBLIC
 # formbench_add_test(name SOURCES a.cpp b.cpp [LIBS formbench::x] [LABELS slow] [STANDALONE])
 # Adds a folder's Catch2 tests, as CTest entries named `name:<test case>`. They are compiled
 # into the one test executable formbench_tests (below): each test executable instantiates
-# Eigen's, Catch2's and nlohmann-json's templates again, so ten of them cost a cold build about
-# a quarter more CPU (docs/performance.md, "One test executable"). STANDALONE keeps an
-# executable of its own named `name`, for tests that must not share a process with the others.
+# Eigen's, Catch2's and nlohmann-json's templates again, so ten of them cost the tests' part of
+# a cold build about a third more CPU (docs/performance.md, "One test executable, test code at
+# -O1"). STANDALONE keeps an executable of its own named `name`, for tests that must not share a
+# process with the others.
 # Each source's file name is its Catch2 tag ([#file], from `-#`), so file names are unique
 # across tests/.
 function(formbench_add_test name)
