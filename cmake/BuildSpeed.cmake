@@ -35,8 +35,9 @@ if(FORMBENCH_UNITY)
 endif()
 
 # Precompiled headers: Eigen, nlohmann-json and yaml-cpp take seconds to parse in every source
-# file, Catch2 in every test. One header per group is compiled once and reused by every target
-# (REUSE_FROM; all targets share the same flags). ccache cannot cache a compile that reads a
+# file, Catch2 in every test. The libraries' and the CLI's header is compiled once and reused by
+# each of them (REUSE_FROM; they share the same flags); formbench_tests, whose own code is
+# compiled at -O1, has its own (tests/CMakeLists.txt). ccache cannot cache a compile that reads a
 # precompiled header unless its sloppiness settings say so, so with a ccache launcher the default
 # is OFF: warm cache hits beat precompiled headers. Off for the fuzz build (clang refuses a header
 # precompiled without the libraries' -fsanitize=fuzzer-no-link).

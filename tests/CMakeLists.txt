@@ -10,37 +10,36 @@ target_compile_definitions(formbench_catch_main PUBLIC
   FORMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   FORMBENCH_BINARY="$<TARGET_FILE:formbench>")
 
-# formbench_add_test(name SOURCES a.cpp b.cpp [LIBS formbench::x] [LABELS slow] [STANDALONE])
+# formbench_add_test(name SOURCES a.cpp b.cpp [LIBS formbench::x] [LABELS slow])
 # Adds a folder's Catch2 tests, as CTest entries named `name:<test case>`. They are compiled
 # into the one test executable formbench_tests (below): each test executable instantiates
 # Eigen's, Catch2's and nlohmann-json's templates again, so ten of them cost the tests' part of
 # a cold build about a third more CPU (docs/performance.md, "One test executable, test code at
-# -O1"). STANDALONE keeps an executable of its own named `name`, for tests that must not share a
-# process with the others.
-# Each source's file name is its Catch2 tag ([#file], from `-#`), so file names are unique
-# across tests/.
+# -O1"). Each source's file name is its Catch2 tag ([#file], from `-#`), which selects the
+# folder's test cases, so file names must be unique across tests/.
 function(formbench_add_test name)
-  cmake_parse_arguments(T "STANDALONE" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   set(props)
   if(T_LABELS)
     set(props PROPERTIES LABELS "${T_LABELS}")
   endif()
-  if(T_STANDALONE)
-    add_executable(${name} ${T_SOURCES})
-    target_link_libraries(${name} PRIVATE formbench_catch_main ${T_LIBS})
-    add_dependencies(${name} formbench)
-    catch_discover_tests(${name} TEST_PREFIX "${name}:" ${props})
-    return()
-  endif()
   set(sources)
   set(tags)
+  get_property(stems GLOBAL PROPERTY formbench_test_stems)
   foreach(source IN LISTS T_SOURCES)
     get_filename_component(path "${source}" ABSOLUTE)
+    get_filename_component(file "${source}" NAME)
     get_filename_component(stem "${source}" NAME_WE)
+    if(stem IN_LIST stems OR file MATCHES "\\..*\\.")
+      message(FATAL_ERROR "${path}: a test file of this name is already in formbench_tests "
+                          "(or the name has two dots); its [#${stem}] tag would select both")
+    endif()
+    list(APPEND stems "${stem}")
     list(APPEND sources "${path}")
     list(APPEND tags "[#${stem}]")
   endforeach()
-  set_source_files_properties(${sources} DIRECTORY ${CMAKE_SOURCE_DIR}/tests
+  set_property(GLOBAL PROPERTY formbench_test_stems ${stems})
+  set_source_files_properties(${sources} DIRECTORY ${CMAKE_CURRENT_FUNCTION_LIST_DIR}
                               PROPERTIES UNITY_GROUP "${FORMBENCH_TEST_UNITY_GROUP}")
   list(JOIN tags "," spec)
   set_property(GLOBAL APPEND PROPERTY formbench_test_sources ${sources})
@@ -92,21 +91,17 @@ foreach(group IN LISTS formbench_test_groups)
   get_property(spec GLOBAL PROPERTY formbench_test_spec_${group})
   get_property(props GLOBAL PROPERTY formbench_test_props_${group})
   get_property(dir GLOBAL PROPERTY formbench_test_dir_${group})
+  # -w NoTests: an entry that selects no test case fails instead of passing (a ';' in a test
+  # name once split it into two entries that ran nothing).
   catch_discover_tests(formbench_tests TEST_SPEC "-#" "${spec}" TEST_PREFIX "${group}:"
-                       WORKING_DIRECTORY "${dir}" ${props})
+                       EXTRA_ARGS -w NoTests WORKING_DIRECTORY "${dir}" ${props})
 endforeach()
 add_subdirectory(docs)
 add_subdirectory(install)  # install, package, build stamp, completion, tutorial
 
-# Every test executable reuses one precompiled header with Catch2 (cmake/BuildSpeed.cmake),
-# built by an empty source with the tests' flags; catch_main.cpp does not use it, as it must
-# define CATCH_CONFIG_MAIN before it includes Catch2.
+# formbench_tests precompiles its own header with Catch2 (cmake/BuildSpeed.cmake): a precompiled
+# header serves only compiles with the same -O level, and the tests' is -O1.
 if(FORMBENCH_PCH)
-  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "")
-  add_library(formbench_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
-  target_link_libraries(formbench_test_pch PRIVATE formbench_catch_main formbench::core)
-  get_property(formbench_test_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
-  formbench_precompile_headers(formbench_test_pch DIRECTORIES ${formbench_test_dirs}
-    HEADERS <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
-  target_precompile_headers(formbench_tests REUSE_FROM formbench_test_pch)
+  target_precompile_headers(formbench_tests PRIVATE
+    <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
 endif()

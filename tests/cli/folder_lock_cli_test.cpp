@@ -49,7 +49,7 @@ std::string host_name() {
 
 }  // namespace
 
-TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder; --wait queues",
+TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder, --wait queues",
           "[cli][lock]") {
   const fs::path root = scratch_dir("lock-busy");
   const fs::path out = root / "out";

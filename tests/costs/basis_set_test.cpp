@@ -12,6 +12,7 @@
 #include "formbench/core/allocation_counter.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/basis_set.hpp"
+#include "paper_basis.hpp"
 
 namespace {
 double sigma_min(const Eigen::MatrixXd& a) {
@@ -24,15 +25,6 @@ using namespace formbench;
 
 namespace {
 
-std::vector<BasisSpec> paper_basis() {
-  std::vector<BasisSpec> specs;
-  for (const std::string& name : paper_basis_function_names()) {
-    BasisSpec spec;
-    spec.name = name;
-    specs.push_back(spec);
-  }
-  return specs;
-}
 
 struct Fixture {
   Vec2 payload{0.1, -0.05};
@@ -51,7 +43,7 @@ struct Fixture {
 TEST_CASE("basis set fills f(x) and A column by column", "[basis_set]") {
   const Fixture fixture;
   const CostContext context = fixture.context();
-  const BasisSet set(paper_basis());
+  const BasisSet set(paper_basis_specs());
   REQUIRE(set.size() == 5);
   REQUIRE(set.names() == paper_basis_function_names());
   const Eigen::Index m = fixture.agents.cols();
@@ -113,7 +105,7 @@ TEST_CASE("dependent gradients give sigma_min = 0 (Theorem 1 fails)", "[basis_se
     CHECK(sigma_min(a) < 1e-12 * a.norm());
   }
   SECTION("more basis functions than coordinates") {
-    const BasisSet set(paper_basis());
+    const BasisSet set(paper_basis_specs());
     const Eigen::Matrix2Xd one_agent = fixture.agents.leftCols(2);  // 2M = 4 < N = 5
     Eigen::VectorXd f(5);
     Eigen::MatrixXd a(4, 5);
@@ -123,7 +115,7 @@ TEST_CASE("dependent gradients give sigma_min = 0 (Theorem 1 fails)", "[basis_se
   SECTION("no obstacles makes the obstacle gradient vanish") {
     const std::vector<Vec2> none;
     const CostContext no_obstacles{fixture.payload, &fixture.threats, &none};
-    const BasisSet set(paper_basis());
+    const BasisSet set(paper_basis_specs());
     Eigen::VectorXd f(5);
     Eigen::MatrixXd a(2 * m, 5);
     set.values_and_gradients(fixture.agents, no_obstacles, f, a);
@@ -146,7 +138,7 @@ TEST_CASE("basis set evaluation does not allocate", "[basis_set][allocation]") {
   }
   const Fixture fixture;
   const CostContext context = fixture.context();
-  const BasisSet set(paper_basis());
+  const BasisSet set(paper_basis_specs());
   Eigen::VectorXd f(set.size());
   Eigen::MatrixXd a(2 * fixture.agents.cols(), set.size());
   const AllocationCounter counter;

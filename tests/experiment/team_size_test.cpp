@@ -84,7 +84,7 @@ TEST_CASE("the generator places teams of 1 to 50 agents or says why not", "[scen
   CHECK_THROWS_WITH(generate_scene(crowded), Catch::Contains("cannot place the threats"));
 }
 
-TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW; the certificate keeps FS and AF collision-free; "
+TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW, the certificate keeps FS and AF collision-free, "
           "records are identical across --jobs", "[experiment][team]") {
   const fs::path dir = fresh_team_dir("teams");
   const std::vector<std::string> methods = {
@@ -116,7 +116,7 @@ TEST_CASE("teams of 2 to 50 run FS, AF, FP and FP-AW; the certificate keeps FS a
   CHECK(read_file(dir / "jobs1" / "tables.json") == read_file(dir / "jobs2" / "tables.json"));
 }
 
-TEST_CASE("a single agent runs FS, FP and FP-AW; AF refuses it at load with the reason", "[experiment][team]") {
+TEST_CASE("a single agent runs FS, FP and FP-AW, AF refuses it at load with the reason", "[experiment][team]") {
   const fs::path dir = fresh_team_dir("single");
   const std::string fs_grid = method_file(dir, "fs.yaml", kGrid).filename().string();
   const std::string af_grid = method_file(dir, "af.yaml", kGrid).filename().string();

@@ -3,7 +3,6 @@
 add_executable(formbench_extended ${CMAKE_SOURCE_DIR}/apps/formbench/main.cpp
                                   spread_true_cost.cpp follow_method.cpp)
 target_link_libraries(formbench_extended PRIVATE formbench_cli)
-set_source_files_properties(${CMAKE_SOURCE_DIR}/apps/formbench/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 add_test(NAME extension_end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extension_test.sh
                  $<TARGET_FILE:formbench_extended> $<TARGET_FILE:formbench> ${CMAKE_SOURCE_DIR})

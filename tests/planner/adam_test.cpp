@@ -14,6 +14,7 @@
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/planner/formation_planner.hpp"
 #include "formbench/scene/scene_generator.hpp"
+#include "paper_basis.hpp"
 
 using namespace formbench;
 
@@ -23,12 +24,6 @@ BasisSpec basis_named(const std::string& name) {
   BasisSpec spec;
   spec.name = name;
   return spec;
-}
-
-std::vector<BasisSpec> paper_basis_specs() {
-  std::vector<BasisSpec> specs;
-  for (const std::string& name : paper_basis_function_names()) specs.push_back(basis_named(name));
-  return specs;
 }
 
 Eigen::Matrix2Xd box_around(const Vec2& centre, double half) {
@@ -231,7 +226,7 @@ TEST_CASE("the planner puts an agent between a threat and the payload", "[planne
   CHECK(after < -0.95);
 }
 
-TEST_CASE("warm starts continue from the previous plan; cold starts repeat", "[planner]") {
+TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[planner]") {
   const Vec2 payload(0.5, 0.2);
   const CostContext context{payload, nullptr, nullptr};
   const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);

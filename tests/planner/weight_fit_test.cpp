@@ -203,8 +203,8 @@ int cross_check_problems() {
 void cross_check(FitMode mode) {
   WeightFitter exact(config_for(mode, WeightsSolverKind::kExact));
   // The reference uses Ipopt's monotone barrier update: on these problems it lands closer to the
-  // exact optimum than the adaptive default and takes about 30% less time (fewer timed steps
-  // per iteration). The default options are exercised by the tests below.
+  // exact optimum than the adaptive default and takes about 30% less time (fewer of Ipopt's
+  // getrusage timer calls per solve). The default options are exercised by the tests below.
   WeightFitConfig reference = config_for(mode, WeightsSolverKind::kIpopt);
   reference.ipopt["mu_strategy"] = std::string("monotone");
   WeightFitter ipopt(reference);

@@ -30,7 +30,7 @@ TEST_CASE("safety monitor: colliding pair, out-of-bounds robot, actuator violati
   CHECK(monitor.steps_checked() == 4);
 }
 
-TEST_CASE("safety monitor: the check points sit 0.025 m ahead; arena edges are inside", "[sim][safety]") {
+TEST_CASE("safety monitor: the check points sit 0.025 m ahead, arena edges are inside", "[sim][safety]") {
   SafetyMonitor monitor(2);
   Eigen::Matrix3Xd poses(3, 2);
   // Back to back 0.1 m apart: check points 0.15 apart, no collision even though centres are close.
