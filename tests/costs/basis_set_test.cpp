@@ -25,7 +25,6 @@ using namespace formbench;
 
 namespace {
 
-
 struct Fixture {
   Vec2 payload{0.1, -0.05};
   std::vector<Vec2> threats{Vec2(1.0, 0.4), Vec2(-0.9, 0.6), Vec2(0.2, -0.8)};

@@ -20,12 +20,6 @@ using namespace formbench;
 
 namespace {
 
-BasisSpec basis_named(const std::string& name) {
-  BasisSpec spec;
-  spec.name = name;
-  return spec;
-}
-
 Eigen::Matrix2Xd box_around(const Vec2& centre, double half) {
   Eigen::Matrix2Xd agents(2, 4);
   agents << centre.x() - half, centre.x() + half, centre.x() + half, centre.x() - half,
@@ -121,7 +115,7 @@ TEST_CASE("the planner with the proximity basis moves agents to the payload", "[
   Eigen::VectorXd weights(1);
   weights << 1.0;
   SECTION("default settings: every agent gets closer") {
-    FormationPlanner planner(FormationPlannerConfig{}, BasisSet({basis_named("proximity")}),
+    FormationPlanner planner(FormationPlannerConfig{}, BasisSet({basis_spec_named("proximity")}),
                              Arena{}, 4);
     const FormationPlan& plan = planner.plan(agents, context, weights);
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
@@ -131,7 +125,7 @@ TEST_CASE("the planner with the proximity basis moves agents to the payload", "[
   SECTION("enough iterations: every agent reaches the payload") {
     FormationPlannerConfig config;
     config.adam.iterations = 1000;
-    FormationPlanner planner(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+    FormationPlanner planner(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
     const FormationPlan& plan = planner.plan(agents, context, weights);
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       INFO("agent " << j << " ends " << (plan.positions.col(j) - payload).norm() << " m away");
@@ -148,7 +142,7 @@ TEST_CASE("planned positions stay inside the arena minus the margin", "[planner]
   SECTION("a payload outside the arena pulls the agents into the nearest corner") {
     const CostContext context{Vec2(3.0, 2.5), nullptr, nullptr};
     config.adam.iterations = 300;  // the far agent needs 0.65 m
-    FormationPlanner planner(config, BasisSet({basis_named("proximity")}), arena, 4);
+    FormationPlanner planner(config, BasisSet({basis_spec_named("proximity")}), arena, 4);
     Eigen::VectorXd weights(1);
     weights << 1.0;
     const FormationPlan& plan = planner.plan(box_around(Vec2(1.0, 0.5), 0.2), context, weights);
@@ -212,7 +206,7 @@ TEST_CASE("the planner puts an agent between a threat and the payload", "[planne
   FormationPlannerConfig config;
   config.adam.iterations = 300;
   FormationPlanner planner(
-      config, BasisSet({basis_named("protection"), basis_named("payload_avoidance")}), Arena{}, 1);
+      config, BasisSet({basis_spec_named("protection"), basis_spec_named("payload_avoidance")}), Arena{}, 1);
   Eigen::Matrix2Xd agent(2, 1);
   agent << -0.1, 0.35;
   Eigen::VectorXd weights(2);
@@ -235,12 +229,12 @@ TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[p
   FormationPlannerConfig config;
   config.adam.iterations = 20;  // 0.1 m per call: far from converged after one call
   config.adam.warm_start_from_previous_plan = false;
-  FormationPlanner cold(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+  FormationPlanner cold(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
   const Eigen::Matrix2Xd cold_first = cold.plan(agents, context, weights).positions;
   const Eigen::Matrix2Xd cold_second = cold.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(cold_first, cold_second));
   config.adam.warm_start_from_previous_plan = true;
-  FormationPlanner warm(config, BasisSet({basis_named("proximity")}), Arena{}, 4);
+  FormationPlanner warm(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
   const Eigen::Matrix2Xd warm_first = warm.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(warm_first, cold_first));
   const Eigen::Matrix2Xd warm_second = warm.plan(agents, context, weights).positions;
