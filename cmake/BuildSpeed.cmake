@@ -37,7 +37,7 @@ endif()
 # Precompiled headers: Eigen, nlohmann-json and yaml-cpp take seconds to parse in every source
 # file, Catch2 in every test. The libraries' and the CLI's header is compiled once and reused by
 # each of them (REUSE_FROM; they share the same flags); formbench_tests, whose own code is
-# compiled at -O1, has its own (tests/CMakeLists.txt). ccache cannot cache a compile that reads a
+# compiled at -Og, has its own (tests/CMakeLists.txt). ccache cannot cache a compile that reads a
 # precompiled header unless its sloppiness settings say so, so with a ccache launcher the default
 # is OFF: warm cache hits beat precompiled headers. Off for the fuzz build (clang refuses a header
 # precompiled without the libraries' -fsanitize=fuzzer-no-link).

@@ -77,10 +77,11 @@ list(REMOVE_DUPLICATES formbench_test_libs)
 add_executable(formbench_tests ${formbench_test_sources})
 target_link_libraries(formbench_tests PRIVATE formbench_catch_main ${formbench_test_libs})
 target_compile_options(formbench_tests PRIVATE -Wno-psabi)  # gaussian_sums_test.cpp: see lib/costs/CMakeLists.txt
-# The tests' own code at -O1 in optimised builds: its two translation units compile in a quarter
-# to a third less time than at -O2 (measured side by side, docs/performance.md). The libraries
-# under test, formbench and the benchmark keep the build type's flags.
-target_compile_options(formbench_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+# The tests' own code at -Og in optimised builds: its two translation units compile in about
+# 40% less time than at -O2 and 20% less than at -O1 (and than at -O0, which emits more code),
+# and the tests run about 6% slower than at -O1 (measured side by side, docs/performance.md).
+# The libraries under test, formbench and the benchmark keep the build type's flags.
+target_compile_options(formbench_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
 set_target_properties(formbench_tests PROPERTIES UNITY_BUILD_MODE GROUP)
 add_dependencies(formbench_tests formbench)  # the cli tests start it
 get_property(formbench_test_groups GLOBAL PROPERTY formbench_test_groups)
@@ -97,7 +98,7 @@ add_subdirectory(docs)
 add_subdirectory(install)  # install, package, build stamp, completion, tutorial
 
 # formbench_tests precompiles its own header with Catch2 (cmake/BuildSpeed.cmake): a precompiled
-# header serves only compiles with the same -O level, and the tests' is -O1.
+# header serves only compiles with the same -O level, and the tests' is -Og.
 if(FORMBENCH_PCH)
   target_precompile_headers(formbench_tests PRIVATE
     <catch2/catch.hpp> <Eigen/Dense> <nlohmann/json.hpp> <string> <vector>)
