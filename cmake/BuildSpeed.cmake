@@ -32,11 +32,20 @@ option(FORMBENCH_UNITY "Compile each target's sources as one translation unit" O
 if(FORMBENCH_UNITY)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)  # the whole target: fewest instantiations
+  # GCC's garbage collector runs each time its heap doubles from 128 MB; the unity units reach
+  # about 2 GB, and collecting on the way cost 3% of a cold build's compile CPU (measured side
+  # by side, docs/performance.md). A 4 GB threshold means no collection in these units, at up
+  # to a quarter more memory per compile; only where two such compiles fit with room to spare.
+  # The machine code is the same (only the recorded command line in the debug info differs).
+  cmake_host_system_information(RESULT formbench_memory_mib QUERY TOTAL_PHYSICAL_MEMORY)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND formbench_memory_mib GREATER_EQUAL 8192)
+    add_compile_options(--param=ggc-min-heapsize=4194304)
+  endif()
 endif()
 
 # Precompiled headers: Eigen, nlohmann-json and yaml-cpp take seconds to parse in every source
 # file, Catch2 in every test. The libraries' and the CLI's header is compiled once and reused by
-# each of them (REUSE_FROM; they share the same flags); formbench_tests, whose own code is
+# those that share the same flags (REUSE_FROM); formbench_tests, whose own code is
 # compiled at -Og, has its own (tests/CMakeLists.txt). ccache cannot cache a compile that reads a
 # precompiled header unless its sloppiness settings say so, so with a ccache launcher the default
 # is OFF: warm cache hits beat precompiled headers. Off for the fuzz build (clang refuses a header
@@ -70,7 +79,14 @@ function(formbench_precompile_headers owner)
       if(target STREQUAL owner OR NOT type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|EXECUTABLE)$")
         continue()
       endif()
-      target_precompile_headers(${target} REUSE_FROM ${owner})
+      # A target compiled at its own -O level (lib/experiment, apps/formbench) precompiles its
+      # own copy: GCC's manual asks for the same -O options when a header is built and used.
+      get_target_property(options ${target} COMPILE_OPTIONS)
+      if(options MATCHES "-O[0-9gs]")
+        target_precompile_headers(${target} PRIVATE ${P_HEADERS})
+      else()
+        target_precompile_headers(${target} REUSE_FROM ${owner})
+      endif()
     endforeach()
   endforeach()
 endfunction()

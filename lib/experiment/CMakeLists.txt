@@ -7,3 +7,7 @@ formbench_library(experiment
           src/replay.cpp
   DEPENDS formbench::methods formbench::core Threads::Threads)
 formbench_add_build_stamp(formbench_experiment)  # formbench_version(), formbench_git_commit()
+# Orchestration, not a trial's inner loop: at -O1 it compiles in a quarter less time, and the
+# paper experiment's records, tables, claims and traces are byte-identical to -O2's, no slower
+# (docs/performance.md). The libraries a trial runs in keep the build type's flags.
+target_compile_options(formbench_experiment PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
