@@ -34,8 +34,9 @@ if(FORMBENCH_UNITY)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)  # the whole target: fewest instantiations
   # GCC's garbage collector runs each time its heap doubles from 128 MB; the unity units reach
   # about 2 GB, and collecting on the way cost 3% of a cold build's compile CPU (measured side
-  # by side, docs/performance.md). A 4 GB threshold means no collection in these units, at up
-  # to a quarter more memory per compile; only where two such compiles fit with room to spare.
+  # by side, docs/performance.md). A 4 GB threshold means no collection in these units, for up
+  # to 40% more memory per compile (the largest: 2.0 GB, not 1.6 GB); only where two such
+  # compiles fit with room to spare.
   # The machine code is the same (only the recorded command line in the debug info differs).
   cmake_host_system_information(RESULT formbench_memory_mib QUERY TOTAL_PHYSICAL_MEMORY)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND formbench_memory_mib GREATER_EQUAL 8192)
