@@ -35,7 +35,8 @@ foreach(unit core solvers scene sim costs planner control methods experiment ben
 endforeach()
 
 add_subdirectory(apps/formbench)
-# Every library and the CLI reuse one precompiled header (cmake/BuildSpeed.cmake).
+# The libraries and the CLI reuse one precompiled header, or build their own when they set their
+# own -O level (cmake/BuildSpeed.cmake).
 get_property(formbench_source_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
 formbench_precompile_headers(formbench_core DIRECTORIES ${formbench_source_dirs}
   HEADERS <Eigen/Dense> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <string> <vector>)

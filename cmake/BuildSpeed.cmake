@@ -35,11 +35,13 @@ if(FORMBENCH_UNITY)
   # GCC's garbage collector runs each time its heap doubles from 128 MB; the unity units reach
   # about 2 GB, and collecting on the way cost 3% of a cold build's compile CPU (measured side
   # by side, docs/performance.md). A 4 GB threshold means no collection in these units, for up
-  # to 40% more memory per compile (the largest: 2.0 GB, not 1.6 GB); only where two such
-  # compiles fit with room to spare.
+  # to 40% more memory per compile (the largest: 2.0 GB, not 1.6 GB). Only where one such
+  # compile per core (scripts/setup.sh builds with -j nproc) has 3 GB: more under sanitizers.
   # The machine code is the same (only the recorded command line in the debug info differs).
   cmake_host_system_information(RESULT formbench_memory_mib QUERY TOTAL_PHYSICAL_MEMORY)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND formbench_memory_mib GREATER_EQUAL 8192)
+  cmake_host_system_information(RESULT formbench_cores QUERY NUMBER_OF_LOGICAL_CORES)
+  math(EXPR formbench_memory_needed_mib "3072 * ${formbench_cores}")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND formbench_memory_mib GREATER_EQUAL formbench_memory_needed_mib)
     add_compile_options(--param=ggc-min-heapsize=4194304)
   endif()
 endif()

@@ -2,7 +2,7 @@ include(Catch)
 # One Catch2 main shared by every test executable (compiled once).
 add_library(formbench_catch_main STATIC catch_main.cpp)
 # Catch2's whole implementation: the slowest source of the build at -O2, and its speed does not
-# matter (the tests' own code and the libraries keep the build type's flags).
+# matter (the tests' own code is -Og, below).
 set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(formbench_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(formbench_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})  # source_dir.hpp
@@ -78,9 +78,9 @@ add_executable(formbench_tests ${formbench_test_sources})
 target_link_libraries(formbench_tests PRIVATE formbench_catch_main ${formbench_test_libs})
 target_compile_options(formbench_tests PRIVATE -Wno-psabi)  # gaussian_sums_test.cpp: see lib/costs/CMakeLists.txt
 # The tests' own code at -Og in optimised builds: its two translation units compile in about
-# 40% less time than at -O2 and 20% less than at -O1 (and than at -O0, which emits more code),
-# and the tests run about 6% slower than at -O1 (measured side by side, docs/performance.md).
-# The libraries under test, formbench and the benchmark keep the build type's flags.
+# 40% less time than at -O2, 20% less than at -O1 and 9% less than at -O0 (which emits more
+# code), and the tests run about 6% slower than at -O1 (measured side by side,
+# docs/performance.md). The code under test keeps its own flags.
 target_compile_options(formbench_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
 set_target_properties(formbench_tests PROPERTIES UNITY_BUILD_MODE GROUP)
 add_dependencies(formbench_tests formbench)  # the cli tests start it

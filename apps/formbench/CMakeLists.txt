@@ -7,8 +7,9 @@ target_include_directories(formbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formbench_cli PUBLIC formbench::scene formbench::sim formbench::costs
                       formbench::planner formbench::control formbench::methods formbench::experiment
                       formbench::bench CLI11::CLI11)
-# Flag parsing and output, like formbench_experiment (lib/experiment/CMakeLists.txt): -O1.
-target_compile_options(formbench_cli PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+# Flag parsing and output: -O1 in RelWithDebInfo, like formbench_experiment
+# (lib/experiment/CMakeLists.txt).
+target_compile_options(formbench_cli PRIVATE $<$<CONFIG:RelWithDebInfo>:-O1>)
 
 add_executable(formbench main.cpp)
 # main.cpp includes only run_cli.hpp: reading the precompiled Eigen/json header would cost more
