@@ -206,7 +206,8 @@ TEST_CASE("the planner puts an agent between a threat and the payload", "[planne
   FormationPlannerConfig config;
   config.adam.iterations = 300;
   FormationPlanner planner(
-      config, BasisSet({basis_spec_named("protection"), basis_spec_named("payload_avoidance")}), Arena{}, 1);
+      config, BasisSet({basis_spec_named("protection"), basis_spec_named("payload_avoidance")}),
+      Arena{}, 1);
   Eigen::Matrix2Xd agent(2, 1);
   agent << -0.1, 0.35;
   Eigen::VectorXd weights(2);
@@ -287,7 +288,8 @@ TEST_CASE("with the default settings, warm starts track a moving leader's optimu
   refine_config.adam.learning_rate = 0.0005;
   refine_config.adam.iterations = 3000;
   refine_config.adam.warm_start_from_previous_plan = false;
-  FormationPlanner refine(refine_config, BasisSet(paper_basis_specs()), scene.arena, scene.num_agents());
+  FormationPlanner refine(refine_config, BasisSet(paper_basis_specs()), scene.arena,
+                          scene.num_agents());
   double worst_gap = 0.0;
   for (int step = 0; step < 200; ++step) {
     const Vec2 to_waypoint = waypoint - payload;
