@@ -4,8 +4,9 @@
 # "-dirty" when a tracked file differs from it (what `git describe --dirty` calls dirty: untracked
 # files do not count), or "unknown" outside a git checkout; the code digest is 16 hex digits of
 # the SHA-256 of `git ls-tree -r HEAD` over the folders that build the binary (lib, apps, cmake,
-# CMakeLists.txt), the same for two commits that differ only in docs, tests, configs or results
-# (so the run cache survives them), and empty outside git. OUTPUT is left untouched when its text would not change, so that the
+# CMakeLists.txt) followed by BUILD_FLAGS (compiler, its version, build type and flags, from
+# BuildStamp.cmake), the same for two commits that differ only in docs, tests, configs or results
+# (so the run cache survives them) and different for another compiler or flags; empty outside git. OUTPUT is left untouched when its text would not change, so that the
 # build recompiles nothing at an unchanged commit (BuildStamp.cmake runs this on every build).
 foreach(var SOURCE_DIR VERSION OUTPUT)
   if(NOT DEFINED ${var})
@@ -41,7 +42,7 @@ if(FORMBENCH_GIT)
                         WORKING_DIRECTORY ${SOURCE_DIR} RESULT_VARIABLE rc
                         OUTPUT_VARIABLE tree ERROR_QUIET)
         if(rc EQUAL 0)
-          string(SHA256 code_digest "${tree}")
+          string(SHA256 code_digest "${tree}\nbuild flags: ${BUILD_FLAGS}")
           string(SUBSTRING "${code_digest}" 0 16 code_digest)
         endif()
       endif()

@@ -142,11 +142,13 @@ class Trace:
 REQUIRED_TRACE_COLUMNS = ("step", "time_s", "leader_x", "leader_y")
 # The columns of a trace that are not true costs (docs/results.md, "Trace CSV"): the robots, the
 # method's desired positions, then the columns a method adds (FormationMethod::trace_columns():
-# weights w<k>, basis values f<k>, surrogate, observed_true_cost, sigma_min, speed_fraction).
+# weights w<k>, basis values f<k>, surrogate, observed_true_cost, sigma_min, adam_iterations, the
+# convergence probe's probe_distance_m and probe_surrogate_gap, speed_fraction).
 # Every other column is a true cost, named by its header; tests/scripts/plot_scripts_test.py
 # checks that these are exactly the true costs of the trial's own summary.
 TRACE_COLUMNS = re.compile(r"step|time_s|leader_[xy]|agent\d+_[xy]|planned\d+_[xy]"
-                           r"|w\d+|f\d+|surrogate|observed_true_cost|sigma_min|speed_fraction")
+                           r"|w\d+|f\d+|surrogate|observed_true_cost|sigma_min|adam_iterations"
+                           r"|probe_distance_m|probe_surrogate_gap|speed_fraction")
 
 
 def read_trace(path):

@@ -8,7 +8,7 @@ generator of the real build. Across commits, edits and rebuilds, its binary must
 "-dirty" while a tracked file differs, without re-running CMake's configure step, recompiling
 only the stamp when the commit moved and nothing at all when it did not; "unknown" outside git.
 The stamp's code digest stays across a commit that changes no build file and moves with one
-that does (the run cache keys on it).
+that does, and with other compiler flags at the same commit (the run cache keys on it).
 Part 2, the wiring of the real build: `formbench --version` and the manifest of a run name the
 version and commit of the stamp source this build generated.
 (build_stamp_clone, opt-in, does part 1 on a clone of formbench itself: a full build.)
@@ -136,8 +136,20 @@ def check_mechanism(source, generator, tmp):
         f.write("# a change to the build\n")
     git(repo, "commit", "-q", "-am", "third")
     probe.rebuild("after a commit of CMakeLists.txt")
-    check(probe.code_digest() not in (None, digest_a),
+    digest_c = probe.code_digest()
+    check(digest_c not in (None, digest_a),
           f"a commit of CMakeLists.txt kept the code digest {digest_a}")
+
+    # Other compiler flags at the same commit move it too (the compiler and its version enter
+    # the same way): the numbers a binary computes depend on them.
+    run(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS=-DSTAMP_PROBE_FLAG"])
+    probe.rebuild("same commit, other CMAKE_CXX_FLAGS")
+    check(probe.code_digest() not in (None, digest_c),
+          f"a change of CMAKE_CXX_FLAGS kept the code digest {digest_c}")
+    run(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS="])
+    probe.rebuild("flags back")
+    check(probe.code_digest() == digest_c,
+          f"the same commit and flags gave another code digest: {digest_c} -> {probe.code_digest()}")
 
     # The same sources without their .git, inside another repository (this one): not its commit.
     export = os.path.join(repo, "export")

@@ -103,9 +103,113 @@ TEST_CASE("Adam config validation names the field", "[adam]") {
   config.epsilon = std::nan("");
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.epsilon"));
   config = AdamConfig{};
+  config.tolerance_m = -1e-4;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.tolerance_m"));
+  config = AdamConfig{};
+  config.tolerance_m = std::nan("");
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.tolerance_m"));
+  config = AdamConfig{};
+  config.patience = 0;
+  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.patience"));
+  config = AdamConfig{};
   config.iterations = 0;
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.iterations"));
   CHECK_THROWS_AS(Adam(config), std::invalid_argument);
+}
+
+TEST_CASE("Adam's step reports its largest coordinate move", "[adam]") {
+  Rng rng(17);
+  AdamConfig config;
+  Adam adam(config);
+  adam.reset(6);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6), g(6);
+  for (int t = 0; t < 50; ++t) {
+    for (int i = 0; i < 6; ++i) g(i) = rng.uniform(-1.0, 1.0) + 0.3 * x(i);
+    const Eigen::VectorXd before = x;
+    const double move = adam.step(x, g);
+    CHECK(move == Approx((x - before).cwiseAbs().maxCoeff()).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("a tolerance stops Adam once patience steps in a row are small", "[planner]") {
+  // The proximity basis alone: a convex bowl with its minimum at the payload. A cold start 0.3 m
+  // away needs about 60 steps of 5 mm, then Adam settles; the fixed count runs all 400.
+  const Vec2 payload(0.2, 0.1);
+  const CostContext context{payload, nullptr, nullptr};
+  const Eigen::Matrix2Xd agents = box_around(payload, 0.2);
+  Eigen::VectorXd weights(1);
+  weights << 1.0;
+  FormationPlannerConfig fixed;
+  fixed.adam.iterations = 400;
+  fixed.adam.warm_start_from_previous_plan = false;
+  FormationPlanner reference(fixed, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  const FormationPlan& full = reference.plan(agents, context, weights);
+  CHECK(full.iterations == 400);
+
+  FormationPlannerConfig early = fixed;
+  early.adam.tolerance_m = 2e-4;
+  early.adam.patience = 3;
+  FormationPlanner stopping(early, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  const FormationPlan& stopped = stopping.plan(agents, context, weights);
+  INFO("stopped after " << stopped.iterations << " steps");
+  CHECK(stopped.iterations >= 3);
+  CHECK(stopped.iterations < 400);
+  // Converged: no agent is more than a few tolerances from the payload, as with the full count.
+  for (Eigen::Index j = 0; j < 4; ++j) CHECK((stopped.positions.col(j) - payload).norm() < 0.005);
+  CHECK(stopped.surrogate <= full.surrogate + 1e-4);
+
+  // The stop is exactly the rule: replay the same Adam steps and find the first run of
+  // `patience` moves at most the tolerance.
+  Adam adam(early.adam);
+  Eigen::VectorXd x(8), g(8);
+  for (Eigen::Index j = 0; j < 4; ++j) x.segment<2>(2 * j) = agents.col(j);
+  adam.reset(8);
+  int run = 0, steps = 0;
+  while (run < early.adam.patience && steps < early.adam.iterations) {
+    for (Eigen::Index j = 0; j < 4; ++j) g.segment<2>(2 * j) = 2.0 * (x.segment<2>(2 * j) - payload);
+    const double move = adam.step(x, g);
+    ++steps;
+    run = move <= early.adam.tolerance_m ? run + 1 : 0;
+  }
+  CHECK(stopped.iterations == steps);
+
+  // A tolerance of 0 is the fixed count, bit for bit.
+  FormationPlannerConfig zero = fixed;
+  zero.adam.tolerance_m = 0.0;
+  FormationPlanner same(zero, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  const FormationPlan& again = same.plan(agents, context, weights);
+  CHECK(again.iterations == 400);
+  CHECK(bitwise_equal(again.positions, full.positions));
+}
+
+TEST_CASE("the plan carries A at the plan, and set_previous_plan gives another planner the same start",
+          "[planner]") {
+  const std::vector<Vec2> threats{Vec2(1.0, 0.5), Vec2(-0.8, 0.6)};
+  const std::vector<Vec2> obstacles{Vec2(0.4, 0.1)};
+  Eigen::VectorXd weights(5);
+  weights << 0.1, 0.4, 0.2, 0.15, 0.15;
+  FormationPlannerConfig config;
+  config.adam.iterations = 30;
+  FormationPlanner first(config, BasisSet(paper_basis_specs()), Arena{}, 4);
+  FormationPlanner second(config, BasisSet(paper_basis_specs()), Arena{}, 4);
+  const Vec2 payload(-0.2, 0.1);
+  const CostContext context{payload, &threats, &obstacles};
+  const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
+  first.plan(agents, context, weights);  // gives `first` a previous plan
+  second.set_previous_plan(first.previous_plan());
+  const Eigen::Matrix2Xd moved = box_around(payload + Vec2(0.01, 0.0), 0.25);
+  const FormationPlan& a = first.plan(moved, context, weights);
+  const FormationPlan& b = second.plan(moved, context, weights);
+  CHECK(bitwise_equal(a.positions, b.positions));
+  // The gradients the plan carries are those of the basis set at the returned positions.
+  BasisSet basis(paper_basis_specs());
+  basis.prepare(moved, context);
+  Eigen::VectorXd values(5);
+  Eigen::MatrixXd gradients(8, 5);
+  basis.values_and_gradients(a.positions, context, values, gradients);
+  CHECK(bitwise_equal(gradients, a.basis_gradients));
+  CHECK(bitwise_equal(values, a.basis_values));
+  CHECK_THROWS_AS(second.set_previous_plan(Eigen::Matrix2Xd::Zero(2, 3)), std::invalid_argument);
 }
 
 TEST_CASE("the planner with the proximity basis moves agents to the payload", "[planner]") {

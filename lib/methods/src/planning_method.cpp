@@ -1,6 +1,7 @@
 #include "planning_method.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "builtin_method_kinds.hpp"
@@ -30,6 +31,8 @@ struct PlanningSummary final : MethodSummary {
   std::vector<std::string> basis;
   long plans = 0, rank_deficient_plans = 0;
   double mean_sigma_min = 0.0;
+  double adam_iterations_mean = 0.0;  ///< Adam steps per plan
+  int adam_iterations_p95 = 0, adam_iterations_max = 0;
   std::string observed_true_cost;  ///< "" for FP
   AdaptiveWeightsStats adaptive;
   double forgetting_final = 0.0, tau_x_final_m = 0.0;
@@ -41,6 +44,7 @@ struct PlanningSummary final : MethodSummary {
     j["basis"] = basis;
     j["plans"] = plans;
     j["theorem1"] = {{"rank_deficient_plans", rank_deficient_plans}, {"mean_sigma_min", mean_sigma_min}};
+    j["adam_iterations"] = {{"mean", adam_iterations_mean}, {"p95", adam_iterations_p95}, {"max", adam_iterations_max}};
     if (!observed_true_cost.empty()) {
       const AdaptiveWeightsStats& s = adaptive;
       j["observed_true_cost"] = observed_true_cost;
@@ -64,6 +68,10 @@ struct PlanningSummary final : MethodSummary {
   }
   std::string brief() const override {
     std::string text = std::to_string(plans) + " plans";
+    char iterations[64];
+    std::snprintf(iterations, sizeof iterations, " (Adam steps per plan: mean %.1f, p95 %d)", adam_iterations_mean,
+                  adam_iterations_p95);
+    text += iterations;
     if (!observed_true_cost.empty())
       text += ", weights adopted " + std::to_string(adaptive.adopted) + " times observing " + observed_true_cost;
     return text;
@@ -174,6 +182,9 @@ void PlannerSettings::validate() const {
   if (replan_every_steps < 1 || replan_every_steps > 100000)
     throw std::invalid_argument("replan_every_steps must lie in [1, 100000], got " +
                                 std::to_string(replan_every_steps));
+  if (convergence_probe_iterations < 0 || convergence_probe_iterations > 100000)
+    throw std::invalid_argument("convergence_probe_iterations must lie in [0, 100000] (0: off), got " +
+                                std::to_string(convergence_probe_iterations));
 }
 
 MethodKind fp_aw_method_kind() {
@@ -210,6 +221,13 @@ PlanningMethod::PlanningMethod(const PlanningParameters& params, const Scene& sc
   svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(2 * m, n);
   weights_ = weights;
   basis_at_plan_ = Eigen::VectorXd::Constant(n, NAN);
+  adam_iteration_counts_.assign(static_cast<std::size_t>(params.planner.planner.adam.iterations) + 1, 0);
+  if (params.planner.convergence_probe_iterations > 0) {
+    FormationPlannerConfig reference = params.planner.planner;
+    reference.adam.iterations = params.planner.convergence_probe_iterations;
+    reference.adam.tolerance_m = 0.0;
+    probe_.emplace(reference, BasisSet(params.planner.basis), scene.arena, m);
+  }
 }
 
 void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
@@ -239,16 +257,30 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     }
     const Eigen::VectorXd& w = adaptive_ ? adaptive_->weights() : static_weights_;
     const double surrogate_now = w.dot(basis_now_);
+    if (probe_) {  // the reference plan from the same start, before planner_ moves on
+      if (planner_.has_previous_plan())
+        probe_->set_previous_plan(planner_.previous_plan());
+      else
+        probe_->reset();
+      probe_->plan(agents_, ctx, w);
+    }
     const FormationPlan& plan = planner_.plan(agents_, ctx, w);  // line 9
+    if (probe_) {  // the reference's result lives in probe_ until its next call
+      probe_distance_m_ = (plan.positions - probe_->previous_plan()).colwise().norm().maxCoeff();
+      probe_surrogate_gap_ = plan.surrogate - probe_->last_plan().surrogate;
+    }
     plan_ = plan.positions;
+    adam_iterations_ = plan.iterations;
+    ++adam_iteration_counts_[static_cast<std::size_t>(plan.iterations)];
     if (adaptive_) {  // lines 10-19
       const double observed_next = adaptive_->validates_at_plan()
                                        ? evaluate_true_cost(*observed_, plan_, ctx, settings_.true_costs)
                                        : NAN;  // next_state: c*_{t+1} is the next observe()'s
       adaptive_->validate(surrogate_now, observed_next, plan.surrogate, rng_);
     }
-    // Theorem 1 diagnostic at the plan.
-    planner_.basis().values_and_gradients(plan_, ctx, basis_now_, gradients_);
+    // Theorem 1 diagnostic at the plan, from A as the planner evaluated it there.
+    basis_now_ = plan.basis_values;
+    gradients_ = plan.basis_gradients;
     const double sigma = smallest_singular_value(gradients_, svd_);
     // With 2M < N gradients (1 or 2 agents and 5 bases) there is no SVD: sigma_min is 0.
     const bool decomposed = gradients_.rows() >= gradients_.cols();
@@ -275,7 +307,12 @@ std::vector<std::string> PlanningMethod::trace_columns() const {
   std::vector<std::string> names;
   for (int k = 0; k < weights_.size(); ++k) names.push_back("w" + std::to_string(k));
   for (int k = 0; k < basis_at_plan_.size(); ++k) names.push_back("f" + std::to_string(k));
-  for (const char* name : {"surrogate", "observed_true_cost", "sigma_min"}) names.emplace_back(name);
+  for (const char* name : {"surrogate", "observed_true_cost", "sigma_min", "adam_iterations"})
+    names.emplace_back(name);
+  if (probe_) {
+    names.emplace_back("probe_distance_m");
+    names.emplace_back("probe_surrogate_gap");
+  }
   return names;
 }
 
@@ -286,6 +323,11 @@ void PlanningMethod::trace_values(std::span<double> out) const {
   out[i++] = surrogate_;
   out[i++] = observed_value_;
   out[i++] = sigma_min_;
+  out[i++] = adam_iterations_;
+  if (probe_) {
+    out[i++] = probe_distance_m_;
+    out[i++] = probe_surrogate_gap_;
+  }
 }
 
 std::unique_ptr<MethodSummary> PlanningMethod::summary() const {
@@ -295,6 +337,18 @@ std::unique_ptr<MethodSummary> PlanningMethod::summary() const {
   s->plans = plans_;
   s->rank_deficient_plans = rank_deficient_steps_;
   s->mean_sigma_min = plans_ ? sigma_min_sum_ / plans_ : 0.0;
+  // Mean and nearest-rank 95th percentile from the per-count tallies.
+  long seen = 0, total = 0;
+  const long rank95 = (95 * plans_ + 99) / 100;
+  for (std::size_t k = 0; k < adam_iteration_counts_.size(); ++k) {
+    const long count = adam_iteration_counts_[k];
+    if (count == 0) continue;
+    total += count * static_cast<long>(k);
+    if (seen < rank95 && seen + count >= rank95) s->adam_iterations_p95 = static_cast<int>(k);
+    seen += count;
+    s->adam_iterations_max = static_cast<int>(k);
+  }
+  s->adam_iterations_mean = plans_ ? static_cast<double>(total) / plans_ : 0.0;
   if (adaptive_) {
     s->observed_true_cost = observed_->name;
     s->adaptive = adaptive_->stats();

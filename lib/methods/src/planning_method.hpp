@@ -37,6 +37,7 @@ class PlanningMethod : public FormationMethod {
   const TrialSettings& settings_;
   const TrueCostDefinition* observed_;
   FormationPlanner planner_;
+  std::optional<FormationPlanner> probe_;  ///< the reference planner of convergence_probe_iterations
   LyapunovFormationController controller_;
   std::optional<AdaptiveWeights> adaptive_;
   CertificateStage certificate_;
@@ -52,6 +53,10 @@ class PlanningMethod : public FormationMethod {
   long rank_deficient_steps_ = 0;
   double sigma_min_sum_ = 0.0;
   long plans_ = 0;
+  // Adam steps per plan: the last plan's, and how many plans took each count (for mean and p95).
+  int adam_iterations_ = 0;
+  std::vector<long> adam_iteration_counts_;
+  double probe_distance_m_ = NAN, probe_surrogate_gap_ = NAN;
 };
 
 }  // namespace formbench

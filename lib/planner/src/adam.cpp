@@ -1,5 +1,6 @@
 #include "formbench/planner/adam.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -25,6 +26,13 @@ void AdamConfig::validate() const {
   if (iterations < 1) {
     throw std::invalid_argument("adam.iterations must be >= 1, got " + std::to_string(iterations));
   }
+  if (!std::isfinite(tolerance_m) || tolerance_m < 0.0) {
+    throw std::invalid_argument("adam.tolerance_m must be a finite distance >= 0 (0: fixed count), got " +
+                                std::to_string(tolerance_m));
+  }
+  if (patience < 1) {
+    throw std::invalid_argument("adam.patience must be >= 1, got " + std::to_string(patience));
+  }
 }
 
 Adam::Adam(const AdamConfig& config) : config_(config) { config_.validate(); }
@@ -37,7 +45,7 @@ void Adam::reset(Eigen::Index n) {
   steps_ = 0;
 }
 
-void Adam::step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient) {
+double Adam::step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient) {
   assert(x.size() == first_moment_.size() && gradient.size() == first_moment_.size());
   ++steps_;
   beta1_power_ *= config_.beta1;
@@ -52,14 +60,18 @@ void Adam::step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::Vec
   double* __restrict v = second_moment_.data();
   double* __restrict xs = x.data();
   const double* __restrict gs = gradient.data();
+  double largest = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double g = gs[i];
     m[i] = beta1 * m[i] + (1.0 - beta1) * g;
     v[i] = beta2 * v[i] + (1.0 - beta2) * g * g;
     const double m_hat = m[i] * first_correction;
     const double v_hat = v[i] * second_correction;
-    xs[i] -= rate * m_hat / (std::sqrt(v_hat) + epsilon);
+    const double move = rate * m_hat / (std::sqrt(v_hat) + epsilon);
+    xs[i] -= move;
+    largest = std::max(largest, std::abs(move));
   }
+  return largest;
 }
 
 }  // namespace formbench

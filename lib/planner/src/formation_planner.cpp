@@ -44,7 +44,17 @@ FormationPlanner::FormationPlanner(const FormationPlannerConfig& config, BasisSe
   previous_plan_.setZero(2, num_agents);
   plan_.positions.setZero(2, num_agents);
   plan_.basis_values.setZero(basis_count);
+  plan_.basis_gradients.setZero(n, basis_count);
   adam_.reset(n);
+}
+
+void FormationPlanner::set_previous_plan(const Eigen::Ref<const Eigen::Matrix2Xd>& previous) {
+  if (previous.cols() != num_agents_) {
+    throw std::invalid_argument("formation planner built for " + std::to_string(num_agents_) +
+                                " agents was given a previous plan of " + std::to_string(previous.cols()));
+  }
+  previous_plan_ = previous;
+  has_previous_plan_ = true;
 }
 
 void FormationPlanner::project_into_arena(Eigen::Ref<Eigen::VectorXd> x) const {
@@ -88,6 +98,9 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
   const Eigen::Map<const Eigen::Matrix2Xd> x_positions(x_.data(), 2, num_agents_);
   double best = std::numeric_limits<double>::infinity();
   const int iterations = config_.adam.iterations;
+  const double tolerance = config_.adam.tolerance_m;  // 0: the fixed count
+  int small_steps = 0;                                 // consecutive steps below tolerance
+  plan_.iterations = 0;
   for (int k = 0; k <= iterations; ++k) {
     basis_.values_and_gradients(x_positions, context, values_, basis_gradients_);
     const double surrogate = weights.dot(values_);
@@ -95,12 +108,17 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
       best = surrogate;
       plan_.positions = x_positions;
       plan_.basis_values = values_;
+      plan_.basis_gradients = basis_gradients_;  // so callers need not evaluate A at the plan again
       plan_.surrogate = surrogate;
       plan_.best_iteration = k;
     }
-    if (k == iterations) break;
+    // Converged: the last `patience` steps each moved no coordinate by more than the tolerance,
+    // so the iterate just evaluated is the last one worth evaluating.
+    if (k == iterations || (tolerance > 0.0 && small_steps >= config_.adam.patience)) break;
     gradient_.noalias() = basis_gradients_ * weights;
-    adam_.step(x_, gradient_);
+    const double move = adam_.step(x_, gradient_);
+    small_steps = move <= tolerance ? small_steps + 1 : 0;
+    ++plan_.iterations;
     project_into_arena(x_);
   }
   previous_plan_ = plan_.positions;

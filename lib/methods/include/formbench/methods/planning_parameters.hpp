@@ -19,6 +19,10 @@ struct PlannerSettings {
   std::vector<BasisSpec> basis;  ///< required, at least one
   FormationPlannerConfig planner;
   int replan_every_steps = 1;    ///< plan (and run Algorithm 1) every k-th step
+  /// Diagnostic, 0 = off: every plan is also made from the same start with this fixed count of
+  /// Adam steps (no early stop), and the trace gets the two plans' distance and surrogate gap.
+  /// It does not change the plan the robots follow; it doubles the planner's cost or more.
+  int convergence_probe_iterations = 0;
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
@@ -26,6 +30,7 @@ struct PlannerSettings {
     a.field("adam", planner.adam);
     a.field("arena_margin_m", planner.arena_margin_m);
     a.field("replan_every_steps", replan_every_steps);
+    a.field("convergence_probe_iterations", convergence_probe_iterations);
   }
 };
 

@@ -18,9 +18,18 @@ struct AdamConfig {
   double beta1 = 0.9;      ///< Adam's default decay of the first moment
   double beta2 = 0.999;    ///< Adam's default decay of the second moment
   double epsilon = 1e-8;   ///< Adam's default guard in the denominator
-  /// Adam steps per planning call: 100 x 5 mm reach 0.5 m, the size of the formation (agents
-  /// start 0.25-0.35 m from the leader), so a cold start can rearrange the whole formation.
+  /// Adam steps per planning call, or their cap when `tolerance_m` > 0: 100 x 5 mm reach 0.5 m,
+  /// the size of the formation (agents start 0.25-0.35 m from the leader), so a cold start can
+  /// rearrange the whole formation.
   int iterations = 100;
+  /// Convergence stop [m]: a planning call ends early once `patience` Adam steps in a row each
+  /// moved no coordinate by more than this. 0 runs `iterations` steps every call (the fixed count).
+  /// The paper names Adam but no stopping rule; docs/performance.md gives how the value was chosen.
+  double tolerance_m = 0.0;
+  /// Consecutive small steps that count as converged (>= 1); used only when tolerance_m > 0.
+  /// Adam's step shrinks only once the gradient's sign oscillates, and may grow again after one
+  /// small step where the first moment crosses zero, so one small step alone is not enough.
+  int patience = 3;
   /// Start each planning call from the previous plan (true) or from the agents' current
   /// positions (false). Warm starts carry the optimisation across simulation steps.
   bool warm_start_from_previous_plan = true;
@@ -33,6 +42,8 @@ struct AdamConfig {
     a.field("beta2", beta2);
     a.field("epsilon", epsilon);
     a.field("iterations", iterations);
+    a.field("tolerance_m", tolerance_m);
+    a.field("patience", patience);
     a.field("warm_start", warm_start_from_previous_plan, "previous_plan", "current_positions");
   }
 };
@@ -46,7 +57,8 @@ class Adam {
   void reset(Eigen::Index n);
   /// One update of x in place from the gradient at x (both of the size given to reset).
   /// Does not allocate.
-  void step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient);
+  /// Returns the step's largest coordinate move |x_t - x_{t-1}|_inf (before any projection).
+  double step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient);
 
   int steps() const { return steps_; }
   const AdamConfig& config() const { return config_; }

@@ -1,7 +1,8 @@
 #pragma once
 // Formation planner, eq. (formation_planning):
 //     x_hat* = argmin_x  sum_i alpha_i f_i(x)    over the agents' positions x (2 x M),
-// minimised with Adam (adam.hpp) from the agents' current positions or the previous plan, each
+// minimised with Adam (adam.hpp) from the agents' current positions or the previous plan, for
+// `iterations` steps or until `patience` steps in a row move less than `tolerance_m`, each
 // iterate projected onto the arena shrunk by a margin (a box, so the projection is a clamp of
 // each coordinate). The gradient of the surrogate is A alpha with A the basis set's 2M x N
 // gradient matrix (basis_set.hpp). Adam is not monotone, so the plan returned is the iterate
@@ -29,7 +30,9 @@ struct FormationPlan {
   Eigen::Matrix2Xd positions;    ///< planned agents' positions, 2 x M [m]
   double surrogate = 0.0;        ///< alpha^T f(positions)
   Eigen::VectorXd basis_values;  ///< f(positions), N values in the basis set's order
+  Eigen::MatrixXd basis_gradients;  ///< A at positions, 2M x N (basis_set.hpp's layout)
   int best_iteration = 0;        ///< Adam iteration of the returned iterate (0 = start point)
+  int iterations = 0;            ///< Adam steps taken (the cap, or fewer when converged)
 };
 
 class FormationPlanner {
@@ -57,6 +60,12 @@ class FormationPlanner {
 
   /// Forget the previous plan: the next call starts from the agents' positions.
   void reset() { has_previous_plan_ = false; }
+  /// Make `previous` the plan the next warm-started call starts from (2 x M), as if this planner
+  /// had returned it: a second planner can then plan from the same start (the convergence probe).
+  void set_previous_plan(const Eigen::Ref<const Eigen::Matrix2Xd>& previous);
+  const Eigen::Matrix2Xd& previous_plan() const { return previous_plan_; }
+  /// The result of the last plan() call (meaningful once one was made).
+  const FormationPlan& last_plan() const { return plan_; }
   bool has_previous_plan() const { return has_previous_plan_; }
   const BasisSet& basis() const { return basis_; }
   const FormationPlannerConfig& config() const { return config_; }
