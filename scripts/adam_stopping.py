@@ -37,12 +37,13 @@ MEAN_Z_MAX, CELL_Z_MAX = 1.0, 4.0
 
 def experiment(out, reading_dir):
     """An experiment file of the two planners on the tuning environments (configs/tuning.yaml's)."""
-    path = os.path.join(out, f"experiment-{reading_dir.replace('/', '-')}.yaml")
+    os.makedirs(os.path.join(out, "runs"), exist_ok=True)  # absolute paths: not committed
+    path = os.path.join(out, "runs", f"experiment-{reading_dir.replace('/', '-')}.yaml")
     envs = ", ".join(os.path.join(ROOT, "environments/tuning", f"tune{k}.yaml") for k in range(1, 5))
     methods = ", ".join(os.path.join(ROOT, "configs", reading_dir, f"{m}.yaml") for m in ("fp-aw", "fp"))
     with open(path, "w") as f:
         f.write(f"name: adam-stopping\nseed: 99\nsteps: 3000\ntrials: 10\nenvironments: [{envs}]\n"
-                f"methods: [{methods}]\ntrue_costs: [{', '.join(TRUE_COSTS)}]\n")
+                f"methods: [{methods}]\ntrue_costs: [{', '.join(TRUE_COSTS)}]\noutput: out\n")
     return path
 
 

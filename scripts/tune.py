@@ -5,7 +5,8 @@ It starts from the literal readings (configs/methods/literal/*.yaml, through con
 and runs ONLY on the tuning environments (environments/tuning/), which are never reported. It does
 coordinate descent over the coordinates below, in this order (the two that act on collisions
 first), keeping the best value of each coordinate before moving to the next, and repeats the pass
-until one changes nothing (at most 3 passes). The rule:
+until one changes nothing (at most 3 passes). Only text-consistent readings are candidates (the
+privileged `assigned` neighbours are not, see PRIVILEGED). The rule:
 
   admissible  a candidate whose FP-AW and FP mean Robotarium collision counts per run are both at
               most 10% of the literal reading's (the safety target of issue 12);
@@ -56,8 +57,9 @@ COORDINATES = [
     ]),
     ("protection neighbours", PLANNERS, PLANNERS, [
         ("all", []),
+        ("within_radius 0.5 m", ["planner.basis[protection].neighbours={kind: within_radius, radius_m: 0.5, cutoff_width_m: 0.2}"]),
         ("within_radius 1.0 m", ["planner.basis[protection].neighbours={kind: within_radius, radius_m: 1.0, cutoff_width_m: 0.3}"]),
-        ("assigned", ["planner.basis[protection].neighbours.kind=assigned"]),
+        ("within_radius 1.5 m", ["planner.basis[protection].neighbours={kind: within_radius, radius_m: 1.5, cutoff_width_m: 0.3}"]),
         ("nearest k=1", ["planner.basis[protection].neighbours.kind=nearest"]),
     ]),
     ("validation point", ["FP-AW"], ["FP-AW"], [
@@ -76,6 +78,12 @@ COORDINATES = [
     ])
     for shape in ("FS", "AF")
 ]
+
+# Readings that are candidates of no tuning: `assigned` builds f2's neighbour sets by an assignment
+# whose cost is c1's own term (1 + los), one threat per agent, so f2 puts back the min that the
+# paper says f2 removes, and uses the true cost's structure, which the planner is said not to have
+# (docs/fidelity.md, "Reading classes"). It is the study's labelled oracle (configs/study/plan.yaml).
+PRIVILEGED = {"protection neighbours": {"assigned": ["planner.basis[protection].neighbours.kind=assigned"]}}
 
 # The literal candidates' keys written out, for going back to a literal value from the chosen
 # files (scripts/study.py); here the literal files already hold them.

@@ -12,7 +12,8 @@ planner:
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
     - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
-  adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
+  # tuned: stop once 3 steps in a row move < 0.5 mm (docs/notes/adam_stopping.md; fixed count: tolerance_m: 0)
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
   arena_margin_m: 0.1
 adaptive_weights:
   fit: affine

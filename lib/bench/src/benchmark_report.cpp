@@ -145,6 +145,17 @@ std::string format_bench_report(const nlohmann::json& r) {
                pct("costs"), pct("sim"), pct("rest"), c["dominant"].get<std::string>()});
       }
     out << p.str();
+    out << "\n  Planner convergence: Adam steps per plan over the profiled run (mean / p95 / max)\n";
+    TextTable a({"N agents", "method", "mean", "p95", "max"});
+    for (const auto& size : s["sizes"])
+      for (const auto& c : size["cases"]) {
+        if (!c.contains("adam_iterations")) continue;
+        const auto& it = c["adam_iterations"];
+        a.add({std::to_string(size["agents"].get<int>()), c["label"].get<std::string>(),
+               format_fixed(it["mean"].get<double>(), 1), std::to_string(it["p95"].get<int>()),
+               std::to_string(it["max"].get<int>())});
+      }
+    out << a.str();
   }
 
   if (r.contains("experiment")) {

@@ -110,12 +110,16 @@ nlohmann::json bench_scaling(const std::filesystem::path& root, const std::vecto
           dominant = phase;
         }
       us_per_step[i].push_back(1e6 / s.median);
-      size["cases"].push_back({{"label", c.label},
-                               {"kind", c.config.kind},
-                               {"steps_per_s", to_json(s)},
-                               {"us_per_step", 1e6 / s.median},
-                               {"profile_shares", shares},
-                               {"dominant", dominant}});
+      nlohmann::json entry = {{"label", c.label},
+                              {"kind", c.config.kind},
+                              {"steps_per_s", to_json(s)},
+                              {"us_per_step", 1e6 / s.median},
+                              {"profile_shares", shares},
+                              {"dominant", dominant}};
+      // The planners' Adam steps per plan over the profiled run (docs/notes/adam_stopping.md).
+      const nlohmann::json summary = trial.method().summary()->to_json();
+      if (summary.contains("adam_iterations")) entry["adam_iterations"] = summary["adam_iterations"];
+      size["cases"].push_back(entry);
       progress << "bench: scaling N = " << n << " " << c.label << ": " << format_fixed(s.median, 0)
                << " steps/s, " << dominant << " " << format_fixed(100 * largest, 0) << "% of the step\n";
     }

@@ -84,6 +84,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
       r.fail("true_costs", "true cost '" + c + "' listed twice");
   }
   e.output = resolve_relative(file, r.string("output"));
+  e.study_plan = r.string("study_plan", "");
+  if (!e.study_plan.empty() && !is_safe_file_component(e.study_plan))
+    r.fail("study_plan", "must be a plain digest (letters, digits, '-', '_', '.')");
 
   // A referenced file that cannot be read is reported at the experiment's line naming it, with
   // the path it resolved to: the file itself has no line to point at.

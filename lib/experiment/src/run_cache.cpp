@@ -45,7 +45,7 @@ std::string build_identity() {
 std::string run_input_digest(const Experiment& e, const RunSpec& spec) {
   nlohmann::json settings = e.resolved.at("experiment");
   // Experiment-level lists and names do not decide a run; the run's own entries are added below.
-  for (const char* key : {"name", "trials", "output", "environments", "methods", "true_costs"})
+  for (const char* key : {"name", "trials", "output", "environments", "methods", "true_costs", "study_plan"})
     settings.erase(key);
   const nlohmann::json inputs = {
       {"scene", e.resolved.at("environments").at(static_cast<std::size_t>(spec.environment))},

@@ -25,6 +25,10 @@ struct Experiment {
   int trials = 5;
   std::vector<std::string> true_costs;
   std::filesystem::path output;
+  /// The digest of the study plan this experiment runs a cell of (scripts/study,
+  /// configs/study/plan.yaml), "" outside a study. Provenance only: it is in the manifest and the
+  /// config digest, but not in a run's cache key, since it decides no number.
+  std::string study_plan;
   std::vector<Scene> environments;
   std::vector<MethodConfig> methods;
   TrialSettings trial;       ///< simulation and scoring settings shared by every method
