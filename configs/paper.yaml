@@ -7,7 +7,7 @@ steps: 3000
 trials: 5
 environments: [../environments/env1.yaml, ../environments/env2.yaml, ../environments/env3.yaml, ../environments/env4.yaml]
 methods: [methods/fp-aw.yaml, methods/fp.yaml, methods/fs.yaml, methods/af.yaml]
-# The obstacle cost read as "obstacles within 0.5 m" (docs/fidelity.md); the printed all-pairs
-# sum is `obstacle` (configs/paper-literal.yaml).
-true_costs: [protection, obstacle_within_radius, violation]
+# The true costs as printed (eqs. protection_cost, obstacle_cost, violation_cost); the study varies
+# the obstacle cost's reading (configs/study/plan.yaml).
+true_costs: [protection, obstacle, violation]
 output: ../results/paper

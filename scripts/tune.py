@@ -67,8 +67,8 @@ COORDINATES = [
         ("next_state", ["adaptive_weights.validation=next_state"]),
     ]),
     ("weight fit", ["FP-AW"], ["FP-AW"], [
-        ("affine", []),
-        ("simplex", ["adaptive_weights.fit=simplex"]),
+        ("simplex", []),
+        ("affine", ["adaptive_weights.fit=affine"]),
         ("scaled", ["adaptive_weights.fit=scaled"]),
     ]),
 ] + [
@@ -92,7 +92,7 @@ LITERAL_KEYS = {
     "weight lower bound": ["adaptive_weights.weight_lower_bound=0.001"],
     "protection neighbours": ["planner.basis[protection].neighbours.kind=all"],
     "validation point": ["adaptive_weights.validation=plan"],
-    "weight fit": ["adaptive_weights.fit=affine"],
+    "weight fit": ["adaptive_weights.fit=simplex"],
     "FS box half-size": ["box.half_length_m=0.25", "box.half_width_m=0.25"],
     "AF box half-size": ["box.half_length_m=0.25", "box.half_width_m=0.25"],
 }

@@ -7,7 +7,8 @@ description: surrogate of five basis functions with random static weights, plann
 planner:
   basis:
     - {name: proximity}
-    - {name: protection, neighbours: {kind: assigned}}     # tuned (literal: all)
+    # tuned among text-consistent readings (literal: all; the privileged `assigned` is the study's oracle)
+    - {name: protection, neighbours: {kind: within_radius, radius_m: 0.5, cutoff_width_m: 0.2}}
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
     - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)

@@ -7,5 +7,5 @@ steps: 3000
 trials: 20
 environments: [../../environments/evaluation/eval01.yaml, ../../environments/evaluation/eval02.yaml, ../../environments/evaluation/eval03.yaml, ../../environments/evaluation/eval04.yaml, ../../environments/evaluation/eval05.yaml, ../../environments/evaluation/eval06.yaml, ../../environments/evaluation/eval07.yaml, ../../environments/evaluation/eval08.yaml, ../../environments/evaluation/eval09.yaml, ../../environments/evaluation/eval10.yaml, ../../environments/evaluation/eval11.yaml, ../../environments/evaluation/eval12.yaml, ../../environments/evaluation/eval13.yaml, ../../environments/evaluation/eval14.yaml, ../../environments/evaluation/eval15.yaml, ../../environments/evaluation/eval16.yaml, ../../environments/evaluation/eval17.yaml, ../../environments/evaluation/eval18.yaml, ../../environments/evaluation/eval19.yaml, ../../environments/evaluation/eval20.yaml]
 methods: [../methods/fp-aw.yaml, ../methods/fp.yaml, ../methods/fs.yaml, ../methods/af.yaml]
-true_costs: [protection, obstacle_within_radius, violation]
+true_costs: [protection, obstacle, violation]
 output: ../../results/study/evaluation

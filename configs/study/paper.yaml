@@ -8,5 +8,5 @@ steps: 3000
 trials: 20
 environments: [../../environments/env1.yaml, ../../environments/env2.yaml, ../../environments/env3.yaml, ../../environments/env4.yaml]
 methods: [../methods/fp-aw.yaml, ../methods/fp.yaml, ../methods/fs.yaml, ../methods/af.yaml]
-true_costs: [protection, obstacle_within_radius, violation]
+true_costs: [protection, obstacle, violation]
 output: ../../results/study/paper

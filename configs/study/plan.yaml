@@ -50,13 +50,13 @@ factors:
 # The default cell: the readings of configs/methods/ (chosen by scripts/tune.py on the tuning
 # scenes only, among text-consistent readings; results/tuning/tuning.md). Its levels must be
 # levels above.
-default: {neighbours: within_radius 1.0 m, weight_fit: affine, validation: next_state}
+default: {neighbours: within_radius 0.5 m, weight_fit: simplex, validation: next_state}
 
 # Each world's fully literal cell: configs/methods/literal/ with the printed simplex fit, `all`
 # neighbours, validation at the plan, zeta 10, weight floor 0.001 and the printed obstacle cost.
 literal:
   methods: [../methods/literal/fp-aw.yaml, ../methods/literal/fp.yaml, ../methods/literal/fs.yaml, ../methods/literal/af.yaml]
-  sets: ["methods.FP-AW.adaptive_weights.fit=simplex", "true_costs=[protection, obstacle, violation]"]
+  sets: ["true_costs=[protection, obstacle, violation]"]
 
 # One factor at a time around each world's default cell (experiment-level or method-relative
 # keys, as --set takes them).

@@ -16,7 +16,7 @@ planner:
   adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
   arena_margin_m: 0.1
 adaptive_weights:
-  fit: affine
+  fit: simplex    # the printed problem, eq. (adaptive_weights)
   weights_solver: exact
   weight_lower_bound: 0.001
   tau_c: 0.0001
