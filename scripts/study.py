@@ -141,6 +141,8 @@ def main():
                         help="scale the plan's trials (a quick look; such folders are not the plan's)")
     parser.add_argument("--force", action="store_true", help="make again the runs of folders of another plan")
     parser.add_argument("--runs-only", action="store_true", help="only run the simulations")
+    parser.add_argument("--report-only", action="store_true",
+                        help="run no simulation: check the claims of the cells' existing folders again")
     args = parser.parse_args()
     if args.shard and not re.fullmatch(r"\d+/\d+", args.shard):
         sys.exit(f"study: --shard takes K/N, got {args.shard!r}")
@@ -166,7 +168,12 @@ def main():
         entry = dict(cell, sets_results={})
         for set_name in plan["report_sets"]:
             t0 = time.time()
-            folder = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
+            if args.report_only:
+                folder = os.path.join(args.out, cell["world"], set_name, slug(cell["label"]))
+                if not os.path.exists(os.path.join(folder, "manifest.json")):
+                    sys.exit(f"study: --report-only, but {folder} holds no runs")
+            else:
+                folder = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
             if args.shard or args.runs_only:
                 print(f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s (runs only)",
                       flush=True)

@@ -8,9 +8,11 @@ name: factorial
 claims: ../claims/paper.yaml      # the claims, their bands and the bootstrap (both levels)
 steps: 3000
 # Trials per (environment, method, true cost) on each report set: the 4 reported scenes of a
-# world get 10, its 20 evaluation scenes 5 (the environment-level interval needs scenes more than
-# trials; FS and AF are nearly deterministic within a scene).
-trials: {reported: 10, evaluation: 5}
+# world get the paper's 5, its 20 evaluation scenes 2 (the environment-level interval needs
+# scenes more than trials; FS and AF are nearly deterministic within a scene). Set for cost: 10 and
+# 5 would take about 36 min per world on 2 cores (timed on a pipeline check at 0.4 of them, run
+# under its own digest suffix and not reported).
+trials: {reported: 5, evaluation: 2}
 
 # The worlds: experiment files of configs/study/ (their seed, scenes and shapes), and --set
 # overrides on top. `today` is the world of every earlier session; `calibrated` was fitted to the
