@@ -21,3 +21,9 @@ add_test(NAME rounding_spread
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/rounding_spread_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(rounding_spread PROPERTIES LABELS scripts TIMEOUT 180)
+# scripts/study.py on a tiny plan: the plan digest in every manifest, shards into one cache equal
+# one machine byte for byte, folders of another plan refused, --report-only.
+add_test(NAME study_plan
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(study_plan PROPERTIES LABELS scripts TIMEOUT 300)
