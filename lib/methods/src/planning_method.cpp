@@ -217,7 +217,6 @@ PlanningMethod::PlanningMethod(const PlanningParameters& params, const Scene& sc
   u_.resize(2, m);
   plan_.resize(2, m);
   basis_now_.resize(n);
-  gradients_.resize(2 * m, n);
   svd_ = Eigen::JacobiSVD<Eigen::MatrixXd>(2 * m, n);
   weights_ = weights;
   basis_at_plan_ = Eigen::VectorXd::Constant(n, NAN);
@@ -280,10 +279,10 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     }
     // Theorem 1 diagnostic at the plan, from A as the planner evaluated it there.
     basis_now_ = plan.basis_values;
-    gradients_ = plan.basis_gradients;
-    const double sigma = smallest_singular_value(gradients_, svd_);
+    const Eigen::MatrixXd& gradients = plan.basis_gradients;
+    const double sigma = smallest_singular_value(gradients, svd_);
     // With 2M < N gradients (1 or 2 agents and 5 bases) there is no SVD: sigma_min is 0.
-    const bool decomposed = gradients_.rows() >= gradients_.cols();
+    const bool decomposed = gradients.rows() >= gradients.cols();
     const double largest = decomposed && svd_.singularValues().size() ? svd_.singularValues()[0] : 0.0;
     if (!(sigma > kRankDeficientRelative * std::max(largest, 1e-300))) ++rank_deficient_steps_;
     sigma_min_sum_ += sigma;

@@ -45,7 +45,6 @@ class PlanningMethod : public FormationMethod {
   Rng rng_;
   Eigen::Matrix2Xd agents_, look_agents_, u_, plan_;
   Eigen::VectorXd basis_now_;
-  Eigen::MatrixXd gradients_;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
   // The last plan's values, for traces and the summary.
   Eigen::VectorXd weights_, basis_at_plan_;

@@ -104,18 +104,21 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
   for (int k = 0; k <= iterations; ++k) {
     basis_.values_and_gradients(x_positions, context, values_, basis_gradients_);
     const double surrogate = weights.dot(values_);
+    // Converged: the last `patience` steps each moved no coordinate by more than the tolerance,
+    // so the iterate just evaluated is the last one worth evaluating.
+    const bool last = k == iterations || (tolerance > 0.0 && small_steps >= config_.adam.patience);
+    if (!last) gradient_.noalias() = basis_gradients_ * weights;
     if (k == 0 || surrogate < best) {
       best = surrogate;
       plan_.positions = x_positions;
       plan_.basis_values = values_;
-      plan_.basis_gradients = basis_gradients_;  // so callers need not evaluate A at the plan again
+      // A at the plan, so callers need not evaluate it again: a swap of buffers, not a copy
+      // (basis_gradients_ is overwritten by the next evaluation anyway).
+      plan_.basis_gradients.swap(basis_gradients_);
       plan_.surrogate = surrogate;
       plan_.best_iteration = k;
     }
-    // Converged: the last `patience` steps each moved no coordinate by more than the tolerance,
-    // so the iterate just evaluated is the last one worth evaluating.
-    if (k == iterations || (tolerance > 0.0 && small_steps >= config_.adam.patience)) break;
-    gradient_.noalias() = basis_gradients_ * weights;
+    if (last) break;
     const double move = adam_.step(x_, gradient_);
     small_steps = move <= tolerance ? small_steps + 1 : 0;
     ++plan_.iterations;
