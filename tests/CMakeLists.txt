@@ -67,7 +67,7 @@ foreach(FORMBENCH_TEST_UNITY_GROUP a b)
     add_subdirectory(${unit})
   endforeach()
 endforeach()
-foreach(unit scripts slurm extension)
+foreach(unit scripts slurm extension ci)
   add_subdirectory(${unit})
 endforeach()
 

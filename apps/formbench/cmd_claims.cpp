@@ -8,6 +8,7 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/folder_lock.hpp"
+#include "formbench/experiment/junit_reports.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "shipped_data.hpp"
 
@@ -16,9 +17,10 @@ namespace formbench::cli {
 void register_claims_command(CLI::App& app, Action& action) {
   auto* claims = app.add_subcommand(
       "claims", "check a claims file on a result folder, write claims.json; exit 1 when a required claim fails");
-  static std::string folder, claims_file;
+  static std::string folder, claims_file, junit_file;
   claims->add_option("folder", folder, "result folder (complete: every run has its record)")->required();
   claims->add_option("claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)");
+  claims->add_option("--junit", junit_file, "also write a JUnit XML report, one test case per claim (docs/ci.md)");
   claims->callback([&action] {
     action = [] {
       namespace fs = std::filesystem;
@@ -37,8 +39,10 @@ void register_claims_command(CLI::App& app, Action& action) {
       report.folder = folder;
       report.config_digest = runs.config_digest;
       write_file_atomically(fs::path(folder) / "claims.json", claims_to_json(report));
+      if (!junit_file.empty()) write_file_atomically(junit_file, junit_to_xml(claims_to_junit(report)));
       std::cout << claims_to_text(report);
       std::cout << "wrote " << (fs::path(folder) / "claims.json").string() << "\n";
+      if (!junit_file.empty()) std::cout << "wrote " << junit_file << "\n";
       return report.required_hold ? kExitOk : kExitCheckFailed;
     };
   });

@@ -14,6 +14,7 @@
 #include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/folder_lock.hpp"
+#include "formbench/experiment/junit_reports.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 
@@ -171,10 +172,12 @@ void register_run_commands(CLI::App& app, Action& action) {
   auto* compare = app.add_subcommand("compare", "exit 1 when a relative cost or total moved");
   static std::string current, baseline;
   static double tolerance = 0.05;
+  static std::string compare_junit;
   compare->add_option("current", current, "output folder or tables.csv")->required();
   compare->add_option("baseline", baseline, "output folder or tables.csv")->required();
   compare->add_option("--tolerance", tolerance,
                       "allowed change: |cur - base| <= tol * max(1, |base|)")->capture_default_str();
+  compare->add_option("--junit", compare_junit, "also write a JUnit XML report, one test case per row (docs/ci.md)");
   compare->callback([&action] {
     action = [] {
       auto load = [](const std::string& p) {
@@ -190,14 +193,19 @@ void register_run_commands(CLI::App& app, Action& action) {
         }
       };
       if (!(tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");
-      const auto drifts = compare_tables(load(current), load(baseline), tolerance);
-      for (const auto& d : drifts)
-        std::cout << d.true_cost << "," << d.environment << "," << d.method << ": " << d.what << "\n";
-      if (drifts.empty()) {
+      const TablesComparison comparison = compare_cells(load(current), load(baseline), tolerance);
+      if (!compare_junit.empty()) write_file_atomically(compare_junit, junit_to_xml(comparison_to_junit(comparison)));
+      std::size_t moves = 0;
+      for (const CellComparison& row : comparison.cells)
+        for (const std::string& what : row.moves) {
+          std::cout << row.true_cost << "," << row.environment << "," << row.method << ": " << what << "\n";
+          ++moves;
+        }
+      if (moves == 0) {
         std::cout << "compare: no cell moved more than " << tolerance << "\n";
         return kExitOk;
       }
-      std::cout << "compare: " << drifts.size() << " cell(s) moved more than " << tolerance << "\n";
+      std::cout << "compare: " << moves << " cell(s) moved more than " << tolerance << "\n";
       return kExitCheckFailed;
     };
   });

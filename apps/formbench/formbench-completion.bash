@@ -23,8 +23,8 @@ _formbench_flags() {
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --grid-spacing --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief --from --run" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait --cache" ;;
-    compare) echo "--help -h --tolerance" ;;
-    claims) echo "--help -h" ;;
+    compare) echo "--help -h --tolerance --junit" ;;
+    claims) echo "--help -h --junit" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
   esac
 }
@@ -45,7 +45,8 @@ _formbench_flag_value() {
   local path=$1 flag=$2 cur=$3
   case "$path:$flag" in
     "trial:--env" | "trial:--method") _formbench_complete yaml "$cur" ;;
-    "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json") _formbench_complete file "$cur" ;;
+    "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json" | \
+      "compare:--junit" | "claims:--junit") _formbench_complete file "$cur" ;;
     "run:--out" | "merge:--out" | "bench:--root" | "trial:--from") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
     "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner scaling experiment" -- "$cur") ;;

@@ -165,8 +165,9 @@ def check_path(doc, line, ref, repo, from_doc, problems, also_root=False):
         problems.append(f"{doc}:{line}: '{ref}' does not exist")
 
 
-# Documents whose shell blocks a test runs: docs/tutorial.md by tests/install (tutorial).
-RUN_BY_TEST = {"docs/tutorial.md"}
+# Documents whose blocks a test runs: docs/tutorial.md by tests/install (tutorial), docs/ci.md
+# by tests/ci (junit_reports).
+RUN_BY_TEST = {"docs/tutorial.md", "docs/ci.md"}
 
 
 def check_document(doc, repo, problems):

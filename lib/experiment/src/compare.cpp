@@ -5,23 +5,27 @@
 
 namespace formbench {
 
-std::vector<CellDrift> compare_tables(const Tables& current, const Tables& baseline, double tolerance) {
-  std::vector<CellDrift> drifts;
-  auto all_cells = [](const Tables& t) {
-    std::vector<const TableCell*> v;
-    for (const auto* group : {&t.cells, &t.totals, &t.overall})
-      for (const auto& c : *group) v.push_back(&c);
-    return v;
-  };
+TablesComparison compare_cells(const Tables& current, const Tables& baseline, double tolerance) {
+  TablesComparison out;
+  out.tolerance = tolerance;
   auto describe = [](const std::optional<double>& v) {
     return v ? format_number(*v) : std::string("n/a");
   };
-  for (const TableCell* b : all_cells(baseline)) {
+  for (const TableCell* b : table_rows(baseline)) {
+    CellComparison row;
+    row.true_cost = b->true_cost, row.environment = b->environment, row.method = b->method;
+    row.in_baseline = true;
+    row.baseline_relative = b->relative;
+    row.baseline_failed = b->failed;
     const TableCell* c = current.find(b->true_cost, b->environment, b->method);
     if (!c) {
-      drifts.push_back({b->true_cost, b->environment, b->method, "missing in current"});
+      row.moves.push_back("missing in current");
+      out.cells.push_back(std::move(row));
       continue;
     }
+    row.in_current = true;
+    row.current_relative = c->relative;
+    row.current_failed = c->failed;
     bool moved = false;
     if (b->relative.has_value() != c->relative.has_value()) {
       moved = true;
@@ -34,15 +38,29 @@ std::vector<CellDrift> compare_tables(const Tables& current, const Tables& basel
       if (b->relative && c->relative && *b->relative != 0)
         os << " (" << (*c->relative >= *b->relative ? "+" : "") << std::fixed
            << 100.0 * (*c->relative - *b->relative) / *b->relative << "%)";
-      drifts.push_back({b->true_cost, b->environment, b->method, os.str()});
+      row.moves.push_back(os.str());
     }
     if (c->failed != b->failed)
-      drifts.push_back({b->true_cost, b->environment, b->method,
-                        "failed trials " + std::to_string(b->failed) + " -> " + std::to_string(c->failed)});
+      row.moves.push_back("failed trials " + std::to_string(b->failed) + " -> " + std::to_string(c->failed));
+    out.cells.push_back(std::move(row));
   }
-  for (const TableCell* c : all_cells(current))
-    if (!baseline.find(c->true_cost, c->environment, c->method))
-      drifts.push_back({c->true_cost, c->environment, c->method, "missing in baseline"});
+  for (const TableCell* c : table_rows(current))
+    if (!baseline.find(c->true_cost, c->environment, c->method)) {
+      CellComparison row;
+      row.true_cost = c->true_cost, row.environment = c->environment, row.method = c->method;
+      row.in_current = true;
+      row.current_relative = c->relative;
+      row.current_failed = c->failed;
+      row.moves.push_back("missing in baseline");
+      out.cells.push_back(std::move(row));
+    }
+  return out;
+}
+
+std::vector<CellDrift> compare_tables(const Tables& current, const Tables& baseline, double tolerance) {
+  std::vector<CellDrift> drifts;
+  for (const CellComparison& row : compare_cells(current, baseline, tolerance).cells)
+    for (const std::string& what : row.moves) drifts.push_back({row.true_cost, row.environment, row.method, what});
   return drifts;
 }
 

@@ -221,6 +221,18 @@ nlohmann::json cell_json(const Tables& t, const TableCell& c) {
 }
 }  // namespace
 
+std::vector<const TableCell*> table_rows(const Tables& t) {
+  std::vector<const TableCell*> rows;
+  for (const std::string& cost : t.true_costs) {
+    for (const auto& c : t.cells)
+      if (c.true_cost == cost) rows.push_back(&c);
+    for (const auto& c : t.totals)
+      if (c.true_cost == cost) rows.push_back(&c);
+  }
+  for (const auto& c : t.overall) rows.push_back(&c);
+  return rows;
+}
+
 std::string tables_to_csv(const Tables& t) {
   std::ostringstream os;
   os << kFixedHeader << ",rank,mean_rank";
@@ -236,13 +248,7 @@ std::string tables_to_csv(const Tables& t) {
     }
     os << '\n';
   };
-  for (const std::string& cost : t.true_costs) {
-    for (const auto& c : t.cells)
-      if (c.true_cost == cost) line(c);
-    for (const auto& c : t.totals)
-      if (c.true_cost == cost) line(c);
-  }
-  for (const auto& c : t.overall) line(c);
+  for (const TableCell* c : table_rows(t)) line(*c);
   return os.str();
 }
 

@@ -73,6 +73,10 @@ Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
                     const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs);
 
+/// Every row of `t` in the order of tables.csv: per true cost its cells, then its TOTAL rows;
+/// then the ALL rows.
+std::vector<const TableCell*> table_rows(const Tables& t);
+
 /// CSV: the header true_cost,environment,method,mean,std,relative,trials,failed (fixed since the
 /// first version), then rank,mean_rank and one safety_<counter> column per safety counter.
 std::string tables_to_csv(const Tables& t);
