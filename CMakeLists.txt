@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.20)
-project(formbench VERSION 0.1.0 LANGUAGES CXX)
+project(formbench VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "batch experiment runner for multi-robot formation planning")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -41,6 +42,7 @@ get_property(formbench_source_dirs DIRECTORY PROPERTY SUBDIRECTORIES)
 formbench_precompile_headers(formbench_core DIRECTORIES ${formbench_source_dirs}
   HEADERS <Eigen/Dense> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <string> <vector>)
 
+include(cmake/ManPage.cmake)   # formbench(1), from the CLI's help
 include(cmake/Install.cmake)
 include(cmake/Packaging.cmake)
 

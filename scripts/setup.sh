@@ -11,10 +11,11 @@ for arg in "$@"; do
   esac
 done
 
-# libxml2-utils: xmllint checks the JUnit reports (tests/ci).
+# libxml2-utils: xmllint checks the JUnit reports (tests/ci); help2man writes the man page at
+# build time; lintian and python3-debian check the Debian package (tests/install).
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev catch2 python3 python3-matplotlib python3-numpy
-          python3-yaml libxml2-utils)
+          python3-yaml libxml2-utils help2man lintian python3-debian)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,4 +1,5 @@
-# The first hour of a user (issue 16): install into a prefix, the Debian package, the commit
+# The first hour of a user (issue 16): install into a prefix, the Debian package and its Debian
+# conventions (lintian), the commit
 # stamped at build time, bash completion, and every shell block of docs/tutorial.md. Python 3
 # standard library only (plus the figure scripts' matplotlib and numpy), label `install`.
 set(FORMBENCH_INSTALL_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python 3 that runs tests/install")
@@ -11,6 +12,10 @@ add_test(NAME install_prefix
 add_test(NAME deb_package
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/deb_package_test.py ${common}
                  --version ${PROJECT_VERSION})
+# lintian on the .deb (0 errors, 0 warnings), its copyright (DEP-5), changelog and man page.
+add_test(NAME deb_lintian
+         COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/deb_lintian_test.py ${common}
+                 --version ${PROJECT_VERSION} --formbench $<TARGET_FILE:formbench>)
 add_test(NAME bash_completion
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
                  --formbench $<TARGET_FILE:formbench>
@@ -22,7 +27,7 @@ add_test(NAME tutorial
 add_test(NAME build_stamp
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/build_stamp_test.py ${common}
                  --formbench $<TARGET_FILE:formbench> --generator ${CMAKE_GENERATOR})
-set_tests_properties(install_prefix deb_package bash_completion tutorial build_stamp
+set_tests_properties(install_prefix deb_package deb_lintian bash_completion tutorial build_stamp
                      PROPERTIES LABELS install TIMEOUT 300)
 
 # The same on formbench itself: a clone of this checkout, built (target formbench only), committed

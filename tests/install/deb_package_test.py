@@ -24,7 +24,9 @@ MUST_CONTAIN = ["./usr/bin/formbench", "./usr/share/formbench/configs/paper.yaml
                 "./usr/share/formbench/configs/methods/fp-aw.yaml", "./usr/share/formbench/environments/env1.yaml",
                 "./usr/share/formbench/scripts/plot_tables.py", "./usr/share/formbench/scripts/sweep.sh",
                 "./usr/share/formbench/scripts/slurm/submit.sh",
-                "./usr/share/bash-completion/completions/formbench", "./usr/share/doc/formbench/tutorial.md"]
+                "./usr/share/bash-completion/completions/formbench", "./usr/share/doc/formbench/tutorial.md",
+                "./usr/share/doc/formbench/copyright", "./usr/share/doc/formbench/changelog.gz",
+                "./usr/share/man/man1/formbench.1.gz"]
 
 
 def linked_packages(binary):

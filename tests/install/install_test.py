@@ -3,7 +3,8 @@
 then use the installed tree from another folder with no formbench on PATH, as a user would.
 
 Checks that every file of configs/ and environments/ is installed under P/share/formbench (so
-claims files and new scenes ship without a rule each), that the shipped paper config runs from
+claims files and new scenes ship without a rule each), the scripts executable and their module
+plot_common.py not, the man page and share/doc's copyright and changelog, that the shipped paper config runs from
 there (its ../environments paths resolve) and `formbench claims` finds the installed claims file,
 that the installed sweep.sh and slurm/submit.sh find
 P/bin/formbench and write into the working directory, and that an installed plot script runs.
@@ -19,7 +20,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from install_common import scratch_folder, check, check_png, env_without_formbench, finish, install_into, run  # noqa: E402
 
-SCRIPTS = ["plot_common.py", "plot_costs.py", "plot_tables.py", "plot_trajectories.py", "plot_sweep.py", "sweep.sh",
+SCRIPTS = ["plot_costs.py", "plot_tables.py", "plot_trajectories.py", "plot_sweep.py", "sweep.sh",
            "slurm/submit.sh", "slurm/formbench-array.sbatch", "slurm/formbench-merge.sbatch"]
 
 
@@ -50,8 +51,12 @@ def check_layout(source, prefix):
         expected = f.read()
     check(os.path.isfile(completion) and open(completion).read() == expected,
           f"bash completion not installed as {completion}")
-    for doc in ("README.md", "tutorial.md"):
+    module = os.path.join(share, "scripts", "plot_common.py")  # imported by the scripts, never run
+    check(os.path.isfile(module) and not os.stat(module).st_mode & 0o111,
+          f"plot_common.py not installed, or installed executable, at {module}")
+    for doc in ("README.md", "tutorial.md", "copyright", "changelog.gz"):
         check(os.path.isfile(os.path.join(prefix, "share", "doc", "formbench", doc)), f"doc {doc} not installed")
+    check(os.path.isfile(os.path.join(prefix, "share", "man", "man1", "formbench.1.gz")), "man page not installed")
     return binary, share
 
 
