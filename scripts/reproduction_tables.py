@@ -22,29 +22,27 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import plot_common as pc  # noqa: E402
 
-# The paper's printed tables, keyed by the paper's names. Table 1 is the relative protection cost.
-PAPER_TABLE1_COST = "protection"
-PAPER_TABLE1 = {
-    "env1": {"FP-AW": 1.00, "FP": 1.22, "FS": 3.59, "AF": 5.69},
-    "env2": {"FP-AW": 1.80, "FP": 1.00, "FS": 4.21, "AF": 11.40},
-    "env3": {"FP-AW": 1.18, "FP": 1.00, "FS": 3.12, "AF": 7.76},
-    "env4": {"FP-AW": 1.04, "FP": 1.00, "FS": 4.26, "AF": 4.85},
-}
-PAPER_TABLE2 = {
-    ("env1", "protection"): {"FP-AW": 1.00, "FP": 1.22, "FS": 3.59, "AF": 5.69},
-    ("env1", "obstacle"): {"FP-AW": 1.00, "FP": 16.65, "FS": 6.20, "AF": 1.41},
-    ("env1", "violation"): {"FP-AW": 1.00, "FP": 1.12, "FS": 1.24, "AF": 1.24},
-    ("env2", "protection"): {"FP-AW": 1.80, "FP": 1.00, "FS": 4.21, "AF": 11.40},
-    ("env2", "obstacle"): {"FP-AW": 3.73, "FP": 14.52, "FS": 4.73, "AF": 1.00},
-    ("env2", "violation"): {"FP-AW": 1.07, "FP": 1.00, "FS": 1.17, "AF": 2.03},
-    ("env3", "protection"): {"FP-AW": 1.18, "FP": 1.00, "FS": 3.12, "AF": 7.76},
-    ("env3", "obstacle"): {"FP-AW": 2.29, "FP": 15.51, "FS": 2.59, "AF": 1.00},
-    ("env3", "violation"): {"FP-AW": 1.30, "FP": 1.00, "FS": 1.01, "AF": 1.52},
-    ("env4", "protection"): {"FP-AW": 1.04, "FP": 1.00, "FS": 4.26, "AF": 4.85},
-    ("env4", "obstacle"): {"FP-AW": 10.59, "FP": 27.21, "FS": 12.75, "AF": 1.00},
-    ("env4", "violation"): {"FP-AW": 1.00, "FP": 1.75, "FS": 1.49, "AF": 1.32},
-}
-PAPER_TABLE2_TOTAL = {"FP-AW": 27.00, "FP": 82.98, "FS": 46.36, "AF": 40.23}
+# The paper's printed tables live in one place, configs/claims/paper_tables.yaml (also read by
+# `formbench claims` and the tests); keyed here by the paper's names.
+PAPER_TABLES = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                            "configs", "claims", "paper_tables.yaml")
+
+
+def load_paper_tables(path=PAPER_TABLES):
+    """(Table 1's cost, Table 1 {env: {method: v}}, Table 2 {(env, cost): {method: v}} with the
+    file's corrections applied, Table 2's printed Total Sum {method: v})."""
+    d = pc.load_yaml(path)
+    methods = d["methods"]
+    name = {c["label"]: c["names"][0] for c in d["true_costs"]}  # P -> protection, ...
+    per_method = lambda values: dict(zip(methods, values))  # noqa: E731
+    t1 = {env: per_method(v) for env, v in d["table1"]["rows"].items()}
+    t2 = {(env, name[label]): per_method(v) for env, row in d["table2"]["rows"].items() for label, v in row.items()}
+    for fix in d.get("corrections", []):
+        t2[(fix["environment"], name[fix["true_cost"]])] = t1[fix["environment"]]
+    return name[d["table1"]["true_cost"]], t1, t2, per_method(d["table2"]["total_sum"])
+
+
+PAPER_TABLE1_COST, PAPER_TABLE1, PAPER_TABLE2, PAPER_TABLE2_TOTAL = load_paper_tables()
 PAPER_FIT = "simplex"  # the fit the paper prints
 # Student t quantiles (0.975) by degrees of freedom; 1.96 for others.
 T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,

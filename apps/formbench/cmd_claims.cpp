@@ -8,7 +8,6 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/folder_lock.hpp"
-#include "formbench/experiment/output_folder.hpp"
 #include "shipped_data.hpp"
 
 namespace formbench::cli {
@@ -29,13 +28,7 @@ void register_claims_command(CLI::App& app, Action& action) {
                                                 : fs::path(claims_file);
       // claims.json is written into the folder: one writer at a time (folder_lock.hpp).
       FolderLock lock(folder, FolderLockOptions{"formbench claims"});
-      const FolderRuns runs = read_folder_runs(folder);
-      const Tables tables = build_tables(runs);
-      const ClaimsFile parsed = load_claims_file(file, tables);
-      ClaimsReport report = check_claims(
-          parsed, tables, collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
-      report.folder = folder;
-      report.config_digest = runs.config_digest;
+      const ClaimsReport report = check_claims_on_folder(folder, file);
       write_file_atomically(fs::path(folder) / "claims.json", claims_to_json(report));
       std::cout << claims_to_text(report);
       std::cout << "wrote " << (fs::path(folder) / "claims.json").string() << "\n";

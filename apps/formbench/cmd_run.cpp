@@ -145,12 +145,22 @@ void register_run_commands(CLI::App& app, Action& action) {
 
   // ---- tables
   auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables (and runs.csv) of an output folder");
-  static std::string tables_dir;
+  static std::string tables_dir, tables_zero_rule = "resolution_floor";
   static bool tables_wait = false;
   tables->add_option("folder", tables_dir, "output folder")->required();
+  tables->add_option("--zero-rule", tables_zero_rule,
+                     "relative cost where a best mean is near 0: resolution_floor (the paper's: the best method "
+                     "gets 1, means floored at one event per trial) or lowest_positive (formbench.tables/1)")
+      ->capture_default_str();
   tables->add_flag("--wait", tables_wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
   tables->callback([&action] {
     action = [] {
+      ZeroRule rule{};
+      if (!enum_from_name(tables_zero_rule, rule)) {
+        std::string names;
+        for (const std::string& n : enum_names<ZeroRule>()) names += (names.empty() ? "" : ", ") + n;
+        throw InputError({}, "--zero-rule", "'" + tables_zero_rule + "' is not one of " + names);
+      }
       // The folder's writer may still be adding records: take its lock (a missing folder has no
       // manifest, which tables_from_folder reports).
       std::optional<FolderLock> lock;
@@ -160,7 +170,7 @@ void register_run_commands(CLI::App& app, Action& action) {
         lock.emplace(tables_dir, options);
       }
       const FolderRuns runs = read_folder_runs(tables_dir);
-      const Tables t = build_tables(runs);
+      const Tables t = build_tables(runs, rule);
       write_tables(tables_dir, t, runs);
       std::cout << tables_to_markdown(t);
       return kExitOk;

@@ -18,7 +18,7 @@ _formbench_flags() {
   case $1 in
     "") echo "--help -h --version" ;;
     env | "env validate" | "env show") echo "--help -h" ;;
-    tables) echo "--help -h --wait" ;;
+    tables) echo "--help -h --zero-rule --wait" ;;
     merge) echo "--help -h --out --wait" ;;
     "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --grid-spacing --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief --from --run" ;;
@@ -49,6 +49,7 @@ _formbench_flag_value() {
     "run:--out" | "merge:--out" | "bench:--root" | "trial:--from") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
     "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner scaling experiment" -- "$cur") ;;
+    "tables:--zero-rule") mapfile -t COMPREPLY < <(compgen -W "resolution_floor lowest_positive" -- "$cur") ;;
     # Free values (numbers, names, key.path=value): nothing to offer.
     "env generate:--"* | trial:--seed | trial:--steps | trial:--set | trial:--run | run:--jobs | run:-j | run:--set | \
       run:--shard | compare:--tolerance | bench:--repeats) COMPREPLY=() ;;

@@ -50,7 +50,7 @@ TEST_CASE("claims: exit codes, claims.json and the default claims file", "[cli][
     CHECK(holds.out.find("fs-vs-af") != std::string::npos);
     CHECK(holds.out.find("required claims holding: 1 of 1") != std::string::npos);
     const auto j = nlohmann::json::parse(slurp(folder / "claims.json"));
-    CHECK(j["schema"] == "formbench.claims/1");
+    CHECK(j["schema"] == "formbench.claims/2");
     CHECK(j["claims"][0]["verdict"] == "holds");
     CHECK(j["required_hold"] == true);
 
@@ -75,8 +75,13 @@ TEST_CASE("claims: exit codes, claims.json and the default claims file", "[cli][
     CHECK((r.exit_code == 0 || r.exit_code == 1));
     CHECK(r.out.find("configs/claims/paper.yaml") != std::string::npos);
     const auto j = nlohmann::json::parse(slurp(folder / "claims.json"));
-    CHECK(j["claims"].size() == 4);
+    CHECK(j["claims"].size() == 6);  // (a) and (b) as direction and magnitude, (c), (d)
     CHECK((r.exit_code == 0) == j["required_hold"].get<bool>());
+    // The smoke folder's env1 is the paper's Env 1: its three rows are compared with the paper's.
+    CHECK(j["paper_comparison"]["rows_compared"] == 3);
+    CHECK(r.out.find("paper against ours, row by row") != std::string::npos);
+    CHECK(r.out.find("best method agrees in ") != std::string::npos);
+    CHECK(r.out.find("% environments") != std::string::npos);
   }
   SECTION("bad input exits 2, names the file, line and field, and writes nothing") {
     const CliResult missing = run_cli({"claims", (root / "nowhere").string()});

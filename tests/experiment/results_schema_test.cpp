@@ -142,20 +142,25 @@ TEST_CASE("a real run's output matches docs/results.md", "[experiment][schema]")
   CHECK(lines == 1 + static_cast<int>(enumerate_runs(e).size()));
 
   // claims.json of the shipped paper claims on this folder (the smoke experiment has the paper's
-  // four methods and three true costs).
+  // four methods and three true costs, and env1, one of the paper's environments).
   const FolderRuns runs = read_folder_runs(dir);
-  const Tables tables = build_tables(runs);
-  ClaimsReport report = check_claims(load_claims_file(kSource / "configs/claims/paper.yaml", tables), tables,
-                                     collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
-  report.folder = dir.string();
-  report.config_digest = runs.config_digest;
+  CHECK(runs.steps == 40);
+  const ClaimsReport report = check_claims_on_folder(dir, kSource / "configs/claims/paper.yaml");
   const auto claims = nlohmann::json::parse(claims_to_json(report));
   std::set<std::string> claim_fields;
-  flatten(claims, "", claim_fields, {}, {"claims"});
-  REQUIRE(claims["claims"].size() == 4);
+  const std::map<std::string, std::string> per_method = {
+      {"paper_comparison.totals.table1.paper", "<method>"}, {"paper_comparison.totals.table1.ours", "<method>"},
+      {"paper_comparison.totals.table2.paper", "<method>"}, {"paper_comparison.totals.table2.ours", "<method>"}};
+  // The printed totals are null here (the folder has one of the paper's four environments).
+  flatten(claims, "", claim_fields, per_method,
+          {"claims", "paper_comparison.totals.table1.paper_printed", "paper_comparison.totals.table2.paper_printed"});
+  REQUIRE(claims["claims"].size() == 6);
   for (const auto& c : claims["claims"])
-    flatten(c, "claims[]", claim_fields, {{"claims[].totals", "<method>"}, {"claims[].rank_opinion.mean_ranks", "<method>"}},
+    flatten(c, "claims[]", claim_fields,
+            {{"claims[].totals", "<method>"}, {"claims[].environment_vote.values", "<env>"}},
             {"claims[].parameters"});
+  REQUIRE(claims["paper_comparison"]["rows"].size() == 3);  // env1: P, O, V
+  for (const auto& row : claims["paper_comparison"]["rows"]) flatten(row, "paper_comparison.rows[]", claim_fields, {}, {});
   check_fields("claims.json", claim_fields);
 }
 

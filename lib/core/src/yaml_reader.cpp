@@ -398,6 +398,11 @@ bool YamlReader::has(const std::string& key) const {
   return map.IsMap() && map[key].IsDefined() && !map[key].IsNull();
 }
 
+bool YamlReader::has_map(const std::string& key) const {
+  const YAML::Node& map = node_;
+  return map.IsMap() && map[key].IsDefined() && map[key].IsMap();
+}
+
 YAML::Node YamlReader::get(const std::string& key) {
   used_.insert(key);
   if (!node_.IsMap()) return YAML::Node();

@@ -18,12 +18,6 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-std::string two(double v) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(2) << v;
-  return s.str();
-}
-
 bool contains(const std::vector<std::string>& names, const std::string& n) {
   return std::find(names.begin(), names.end(), n) != names.end();
 }
@@ -79,19 +73,9 @@ nlohmann::json scope_json(const ClaimParameters& p) {
   return {{"true_cost", p.true_cost}, {"environments", p.environments}};
 }
 
-std::string ranks_of(const Tables& t, const std::vector<std::string>& methods, const ClaimParameters& p,
-                     RankOpinion& o) {
-  std::string out;
-  for (const std::string& m : methods) {
-    o.mean_ranks[m] = mean_rank(t, m, p);
-    out += (out.empty() ? "" : ", ") + m + " " + two(o.mean_ranks[m]);
-  }
-  return out;
-}
-
-class MeanReduction final : public ClaimKind {
+/// mean_reduction and least_reduction: methods P against baselines S, pair by pair.
+class Reduction : public ClaimKind {
  public:
-  const char* name() const override { return "mean_reduction"; }
   ClaimParameters read(YamlReader& r, const Tables& t) const override {
     ClaimParameters p = read_scope(r, t);
     p.methods = method_list(r, "methods", t);
@@ -100,31 +84,41 @@ class MeanReduction final : public ClaimKind {
       if (contains(p.others, m)) r.fail("baselines", "'" + m + "' is also one of the methods");
     return p;
   }
-  double value(const Tables& t, const ClaimParameters& p) const override {
-    double sum = 0;
-    for (const std::string& m : p.methods)
-      for (const std::string& s : p.others) sum += 1.0 - relative_total(t, m, p) / relative_total(t, s, p);
-    return sum / static_cast<double>(p.methods.size() * p.others.size());
-  }
-  RankOpinion rank_opinion(const Tables& t, const ClaimParameters& p) const override {
-    RankOpinion o;
-    auto mean_of = [&](const std::vector<std::string>& ms) {
-      double s = 0;
-      for (const std::string& m : ms) s += mean_rank(t, m, p);
-      return s / static_cast<double>(ms.size());
-    };
-    const double a = mean_of(p.methods), b = mean_of(p.others);
-    o.holds = a < b;
-    o.rule = "mean rank of " + join(p.methods) + " " + two(a) + (o.holds ? " < " : " >= ") + "of " +
-             join(p.others) + " " + two(b) + " (" + ranks_of(t, p.methods, p, o) + "; " +
-             ranks_of(t, p.others, p, o) + ")";
-    return o;
-  }
   nlohmann::json to_json(const ClaimParameters& p) const override {
     nlohmann::json j = scope_json(p);
     j["methods"] = p.methods;
     j["baselines"] = p.others;
     return j;
+  }
+
+ protected:
+  /// 1 - T(p) / T(s) for every pair, methods outer.
+  static std::vector<double> reductions(const Tables& t, const ClaimParameters& p) {
+    std::vector<double> out;
+    for (const std::string& m : p.methods)
+      for (const std::string& s : p.others) out.push_back(1.0 - relative_total(t, m, p) / relative_total(t, s, p));
+    return out;
+  }
+};
+
+class MeanReduction final : public Reduction {
+ public:
+  const char* name() const override { return "mean_reduction"; }
+  double value(const Tables& t, const ClaimParameters& p) const override {
+    double sum = 0;
+    const std::vector<double> r = reductions(t, p);
+    for (double v : r) sum += v;
+    return sum / static_cast<double>(r.size());
+  }
+};
+
+class LeastReduction final : public Reduction {
+ public:
+  const char* name() const override { return "least_reduction"; }
+  double value(const Tables& t, const ClaimParameters& p) const override {
+    double v = std::numeric_limits<double>::infinity();
+    for (double r : reductions(t, p)) v = std::isnan(r) ? r : std::min(v, r);
+    return v;
   }
 };
 
@@ -145,21 +139,6 @@ class OneAgainstOthers : public ClaimKind {
     return j;
   }
 
- protected:
-  /// Whether `method`'s R is strictly below (lowest) or above (!lowest) every other's.
-  RankOpinion extreme_rank(const Tables& t, const ClaimParameters& p, bool lowest) const {
-    RankOpinion o;
-    const std::string& m = p.methods[0];
-    const double r = mean_rank(t, m, p);
-    o.holds = true;
-    for (const std::string& other : p.others) {
-      const double q = mean_rank(t, other, p);
-      o.holds = o.holds && (lowest ? r < q : r > q);
-    }
-    o.rule = m + (o.holds ? " has the " : " does not have the ") + (lowest ? "lowest" : "highest") +
-             " mean rank (" + ranks_of(t, p.methods, p, o) + "; " + ranks_of(t, p.others, p, o) + ")";
-    return o;
-  }
 };
 
 class LeadMargin final : public OneAgainstOthers {
@@ -171,9 +150,6 @@ class LeadMargin final : public OneAgainstOthers {
       v = std::min(v, 1.0 - relative_total(t, p.methods[0], p) / relative_total(t, o, p));
     return v;
   }
-  RankOpinion rank_opinion(const Tables& t, const ClaimParameters& p) const override {
-    return extreme_rank(t, p, true);
-  }
 };
 
 class WorstRatio final : public OneAgainstOthers {
@@ -183,9 +159,6 @@ class WorstRatio final : public OneAgainstOthers {
     double worst = -std::numeric_limits<double>::infinity();
     for (const std::string& o : p.others) worst = std::max(worst, relative_total(t, o, p));
     return relative_total(t, p.methods[0], p) / worst;
-  }
-  RankOpinion rank_opinion(const Tables& t, const ClaimParameters& p) const override {
-    return extreme_rank(t, p, false);
   }
 };
 
@@ -199,26 +172,15 @@ class Ratio final : public ClaimKind {
     p.others = {r.string("reference")};
     check_method(r, "reference", p.others[0], t);
     if (p.others[0] == p.methods[0]) r.fail("reference", "must differ from method");
-    p.rank_tolerance = r.number_in("rank_tolerance", 0, 1e9, 0.5);
     return p;
   }
   double value(const Tables& t, const ClaimParameters& p) const override {
     return relative_total(t, p.methods[0], p) / relative_total(t, p.others[0], p);
   }
-  RankOpinion rank_opinion(const Tables& t, const ClaimParameters& p) const override {
-    RankOpinion o;
-    const double a = mean_rank(t, p.methods[0], p), b = mean_rank(t, p.others[0], p);
-    o.mean_ranks = {{p.methods[0], a}, {p.others[0], b}};
-    o.holds = std::fabs(a - b) <= p.rank_tolerance;
-    o.rule = "|mean rank " + p.methods[0] + " " + two(a) + " - " + p.others[0] + " " + two(b) + "| = " +
-             two(std::fabs(a - b)) + (o.holds ? " <= " : " > ") + two(p.rank_tolerance);
-    return o;
-  }
   nlohmann::json to_json(const ClaimParameters& p) const override {
     nlohmann::json j = scope_json(p);
     j["method"] = p.methods[0];
     j["reference"] = p.others[0];
-    j["rank_tolerance"] = p.rank_tolerance;
     return j;
   }
 };
@@ -227,22 +189,13 @@ const std::vector<std::unique_ptr<ClaimKind>>& registry() {
   static const std::vector<std::unique_ptr<ClaimKind>> kinds = [] {
     std::vector<std::unique_ptr<ClaimKind>> k;
     k.push_back(std::make_unique<MeanReduction>());
+    k.push_back(std::make_unique<LeastReduction>());
     k.push_back(std::make_unique<LeadMargin>());
     k.push_back(std::make_unique<WorstRatio>());
     k.push_back(std::make_unique<Ratio>());
     return k;
   }();
   return kinds;
-}
-
-/// The cells of `p`: (true cost, environment) pairs.
-template <class F>
-void for_each_cell(const Tables& t, const std::string& method, const ClaimParameters& p, F&& f) {
-  for (const std::string& c : t.true_costs) {
-    if (p.true_cost != "ALL" && p.true_cost != c) continue;
-    for (const std::string& e : p.environments)
-      if (const TableCell* cell = t.find(c, e, method)) f(*cell);
-  }
 }
 
 }  // namespace
@@ -271,18 +224,6 @@ double relative_total(const Tables& t, const std::string& method, const ClaimPar
     sum += per_cost;
   }
   return sum;
-}
-
-double mean_rank(const Tables& t, const std::string& method, const ClaimParameters& p) {
-  double sum = 0;
-  int n = 0;
-  for_each_cell(t, method, p, [&](const TableCell& c) {
-    if (c.rank) {
-      sum += *c.rank;
-      ++n;
-    }
-  });
-  return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace formbench

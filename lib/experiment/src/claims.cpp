@@ -6,13 +6,13 @@
 #include <set>
 #include <sstream>
 
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
 #include "formbench/core/yaml_reader.hpp"
-#include "formbench/experiment/bootstrap.hpp"
+#include "formbench/experiment/output_folder.hpp"
 
 namespace formbench {
 namespace {
-
-const std::vector<std::string> kHoldsIfNames = {"at_least", "above", "at_most", "below"};
 
 nlohmann::json number_json(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -29,22 +29,113 @@ const char* symbol(HoldsIf h) {
     case HoldsIf::kAbove: return ">";
     case HoldsIf::kAtMost: return "<=";
     case HoldsIf::kBelow: return "<";
+    case HoldsIf::kWithin: return "in";
   }
   return "?";
 }
 
+constexpr const char* kTrialLevel =
+    "percentile; within each environment the trials of every method are resampled with replacement; the P, O "
+    "and V cells of a run scored on every true cost (one trajectory) share the drawn trials";
+constexpr const char* kEnvironmentLevel =
+    "percentile; the claim's environments are resampled with replacement, then the trials within each drawn "
+    "environment as at the trial level";
+constexpr const char* kEnvironmentLevelTables =
+    "percentile; the claim's environments are resampled with replacement, each cell at its recorded mean "
+    "(the folder has no run records)";
+constexpr const char* kSecondOpinion =
+    "environment vote: the claim's value on each of its environments alone; it agrees when the claim holds in "
+    "at least half of them";
+
+/// holds_if as a map, {at_least: t} ... {within: [low, high]}, or the first version's scalar
+/// `holds_if: at_least` with a sibling `threshold`.
+HoldsRule read_holds_rule(YamlReader& c) {
+  HoldsRule rule;
+  if (c.has_map("holds_if")) {
+    if (c.has("threshold"))
+      c.fail("threshold", "holds_if {...} states its own bound: remove threshold");
+    YamlReader h = c.child("holds_if");
+    const std::vector<std::string> names = enum_names<HoldsIf>();
+    int given = 0;
+    for (const std::string& n : names) given += h.has(n) ? 1 : 0;
+    if (given != 1) {
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      h.fail("", "needs exactly one of " + list);
+    }
+    for (const std::string& n : names) {
+      if (!h.has(n)) continue;
+      (void)enum_from_name(n, rule.kind);
+      if (rule.kind == HoldsIf::kWithin) {
+        const std::vector<double> band = h.numbers(n, 2);
+        rule.low = band[0];
+        rule.high = band[1];
+        if (!(rule.low < rule.high)) h.fail(n, "the band [low, high] needs low < high");
+      } else {
+        rule.threshold = h.number(n);
+      }
+    }
+    h.finish();
+    return rule;
+  }
+  std::vector<std::string> one_sided = enum_names<HoldsIf>();
+  one_sided.erase(std::remove(one_sided.begin(), one_sided.end(), "within"), one_sided.end());
+  if (c.has("holds_if") && !c.has_map("holds_if")) {
+    YamlReader peek = c;  // a copy: the error below must not mark the key as read twice
+    if (peek.string("holds_if") == "within")
+      c.fail("holds_if", "a band is written holds_if: {within: [low, high]}");
+  }
+  (void)enum_from_name(c.choice("holds_if", one_sided), rule.kind);
+  rule.threshold = c.number("threshold");
+  return rule;
+}
+
+nlohmann::json interval_json(const ClaimInterval& i) {
+  if (!i.available)
+    return {{"available", false}, {"low", nullptr}, {"high", nullptr}, {"undefined_resamples", 0}, {"confident", false}};
+  return {{"available", true},
+          {"low", number_json(i.interval.low)},
+          {"high", number_json(i.interval.high)},
+          {"undefined_resamples", i.interval.undefined},
+          {"confident", i.confident}};
+}
+
+std::string interval_text(const ClaimInterval& i) {
+  if (!i.available) return "n/a";
+  return "[" + fixed(i.interval.low) + ", " + fixed(i.interval.high) + "]" + (i.confident ? "" : "?");
+}
+
+ClaimInterval interval_of(std::vector<double> samples, const ClaimResult& r, const HoldsRule& rule, double level) {
+  ClaimInterval out;
+  out.available = true;
+  out.interval = percentile_interval(std::move(samples), level);
+  out.confident = rule.settled(out.interval.low, out.interval.high, r.holds);
+  return out;
+}
+
 }  // namespace
 
-const char* to_string(HoldsIf h) { return kHoldsIfNames[static_cast<std::size_t>(h)].c_str(); }
-
-bool holds(HoldsIf h, double value, double threshold) {
-  switch (h) {
-    case HoldsIf::kAtLeast: return value >= threshold;
-    case HoldsIf::kAbove: return value > threshold;
-    case HoldsIf::kAtMost: return value <= threshold;
-    case HoldsIf::kBelow: return value < threshold;
+bool HoldsRule::holds(double v) const {
+  switch (kind) {
+    case HoldsIf::kAtLeast: return v >= threshold;
+    case HoldsIf::kAbove: return v > threshold;
+    case HoldsIf::kAtMost: return v <= threshold;
+    case HoldsIf::kBelow: return v < threshold;
+    case HoldsIf::kWithin: return v >= low && v <= high;
   }
   return false;
+}
+
+bool HoldsRule::settled(double lo, double hi, bool verdict) const {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return false;
+  if (kind != HoldsIf::kWithin) return holds(lo) == verdict && holds(hi) == verdict;
+  // A band: inside when both ends are; outside when the interval misses it on one side.
+  return verdict ? holds(lo) && holds(hi) : (hi < low || lo > high);
+}
+
+std::string HoldsRule::describe(int digits) const {
+  if (kind == HoldsIf::kWithin) return "in [" + fixed(low, digits) + ", " + fixed(high, digits) + "]";
+  return std::string(symbol(kind)) + " " + fixed(threshold, digits);
 }
 
 ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tables) {
@@ -57,6 +148,13 @@ ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tab
   out.bootstrap.level = b.number_in("level", 0, 1, 0.95);
   if (out.bootstrap.level <= 0 || out.bootstrap.level >= 1) b.fail("level", "must lie strictly between 0 and 1");
   b.finish();
+  (void)enum_from_name(r.choice("zero_rule", enum_names<ZeroRule>(), "resolution_floor"), out.zero_rule);
+  if (r.has("paper_tables")) {
+    const std::filesystem::path p = (file.parent_path() / r.string("paper_tables")).lexically_normal();
+    if (const std::string problem = unreadable_file_reason(p); !problem.empty())
+      r.fail("paper_tables", p.string() + ": " + problem);
+    out.paper_tables = p;
+  }
   std::vector<YamlReader> claims = r.children("claims");
   if (claims.empty()) r.fail("claims", "needs at least one claim");
   std::set<std::string> ids;
@@ -66,13 +164,16 @@ ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tab
     if (claim.id.empty()) c.fail("id", "must not be empty");
     if (!ids.insert(claim.id).second) c.fail("id", "claim id '" + claim.id + "' is given twice");
     claim.text = c.string("text");
+    if (c.has("aspect")) {
+      ClaimAspect aspect{};
+      (void)enum_from_name(c.choice("aspect", enum_names<ClaimAspect>()), aspect);
+      claim.aspect = aspect;
+    }
     claim.kind = find_claim_kind(c.choice("kind", claim_kind_names()));
     YamlReader parameters = c.child("parameters");
     claim.parameters = claim.kind->read(parameters, tables);
     parameters.finish();
-    claim.threshold = c.number("threshold");
-    const std::string h = c.choice("holds_if", kHoldsIfNames);
-    claim.holds_if = static_cast<HoldsIf>(std::find(kHoldsIfNames.begin(), kHoldsIfNames.end(), h) - kHoldsIfNames.begin());
+    claim.rule = read_holds_rule(c);
     claim.required = c.boolean("required");
     c.finish();
     out.claims.push_back(std::move(claim));
@@ -81,35 +182,101 @@ ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tab
   return out;
 }
 
-ClaimsReport check_claims(const ClaimsFile& file, const Tables& tables, const std::vector<CellTrials>& trials) {
+ClaimsReport check_claims(const ClaimsFile& file, const Tables& tables, const std::vector<CellTrials>& trials,
+                          bool trials_recorded) {
   ClaimsReport report;
   report.claims_file = file.file;
   report.bootstrap = file.bootstrap;
-  std::vector<std::vector<double>> samples(file.claims.size());
-  for (int k = 0; k < file.bootstrap.resamples; ++k) {
-    const Tables resampled = bootstrap_resample(tables, trials, file.bootstrap.seed, k);
-    for (std::size_t i = 0; i < file.claims.size(); ++i)
-      samples[i].push_back(file.claims[i].kind->value(resampled, file.claims[i].parameters));
-  }
-  for (std::size_t i = 0; i < file.claims.size(); ++i) {
+  report.relative_rule = tables.relative_rule;
+  const std::size_t n = file.claims.size();
+  const int resamples = file.bootstrap.resamples;
+
+  std::vector<std::vector<double>> trial_samples(n), environment_samples(n);
+  if (trials_recorded)
+    for (int k = 0; k < resamples; ++k) {
+      const Tables resampled = bootstrap_resample(tables, trials, file.bootstrap.seed, k);
+      for (std::size_t i = 0; i < n; ++i)
+        trial_samples[i].push_back(file.claims[i].kind->value(resampled, file.claims[i].parameters));
+    }
+  // Claims over the same environments share their environment-level resamples.
+  std::map<std::vector<std::string>, std::vector<std::size_t>> by_environments;
+  for (std::size_t i = 0; i < n; ++i) by_environments[file.claims[i].parameters.environments].push_back(i);
+  for (const auto& [environments, members] : by_environments)
+    for (int k = 0; k < resamples; ++k) {
+      const Tables resampled = bootstrap_resample_environments(tables, trials, environments, file.bootstrap.seed, k);
+      for (std::size_t i : members)
+        environment_samples[i].push_back(file.claims[i].kind->value(resampled, file.claims[i].parameters));
+    }
+
+  for (std::size_t i = 0; i < n; ++i) {
     const Claim& c = file.claims[i];
     ClaimResult r;
     r.claim = c;
     r.value = c.kind->value(tables, c.parameters);
-    r.holds = holds(c.holds_if, r.value, c.threshold);
-    const PercentileInterval interval = percentile_interval(samples[i], file.bootstrap.level);
-    r.low = interval.low;
-    r.high = interval.high;
-    r.undefined_resamples = interval.undefined;
-    // Monotone verdicts: the interval is on one side of the threshold iff both ends agree.
-    r.confident = std::isfinite(r.low) && holds(c.holds_if, r.low, c.threshold) == r.holds &&
-                  holds(c.holds_if, r.high, c.threshold) == r.holds;
-    r.rank = c.kind->rank_opinion(tables, c.parameters);
+    r.holds = c.rule.holds(r.value);
+    if (trials_recorded) r.trials = interval_of(std::move(trial_samples[i]), r, c.rule, file.bootstrap.level);
+    r.environments = interval_of(std::move(environment_samples[i]), r, c.rule, file.bootstrap.level);
+    for (const std::string& e : c.parameters.environments) {
+      ClaimParameters alone = c.parameters;
+      alone.environments = {e};
+      const double v = c.kind->value(tables, alone);
+      r.vote.environments.push_back(e);
+      r.vote.values.push_back(v);
+      r.vote.holds_in.push_back(c.rule.holds(v));
+      r.vote.holding += r.vote.holds_in.back() ? 1 : 0;
+    }
+    r.vote.holds = 2 * r.vote.holding >= static_cast<int>(r.vote.environments.size());
     for (const auto* names : {&c.parameters.methods, &c.parameters.others})
       for (const std::string& m : *names) r.totals[m] = relative_total(tables, m, c.parameters);
     if (c.required && !r.holds) report.required_hold = false;
     report.results.push_back(std::move(r));
   }
+  return report;
+}
+
+ClaimsReport check_claims_on_folder(const std::filesystem::path& folder, const std::filesystem::path& claims_file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw InputError({folder.string()}, "RESULT_DIR", fs::exists(folder, ec) ? "is not a folder" : "no such folder");
+  ClaimsReport report;
+  ClaimsFile file;
+  Tables tables;
+  if (fs::exists(folder / "manifest.json", ec) || !fs::exists(folder / "tables.json", ec)) {
+    // A run folder (a folder with neither file fails here, naming the manifest).
+    const FolderRuns runs = read_folder_runs(folder);
+    tables = build_tables(runs);
+    file = load_claims_file(claims_file, tables);
+    if (file.zero_rule != ZeroRule::kResolutionFloor) tables = build_tables(runs, file.zero_rule);
+    report = check_claims(file, tables, collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
+    report.config_digest = runs.config_digest;
+  } else {
+    // Tables only (a study folder keeps no run records): each cell's mean stands for its trials.
+    const fs::path json_file = folder / "tables.json";
+    try {
+      tables = tables_from_json(nlohmann::json::parse(read_file(json_file)));
+    } catch (const std::exception& e) {
+      throw InputError({json_file.string()}, "", e.what());
+    }
+    file = load_claims_file(claims_file, tables);
+    const RelativeRule& recorded = tables.relative_rule;
+    if (file.zero_rule == ZeroRule::kResolutionFloor && !(recorded.floor > 0))
+      throw InputError({json_file.string()}, "zero_rule",
+                       "records no resolution floor (written before formbench.tables/2): rebuild it with "
+                       "`formbench tables` from the run records, or check it with a claims file whose "
+                       "zero_rule is lowest_positive");
+    tables.relative_rule = file.zero_rule == ZeroRule::kResolutionFloor
+                               ? RelativeRule::resolution(recorded.floor, recorded.basis)
+                               : RelativeRule::lowest_positive(recorded.floor, recorded.basis);
+    derive_relative_costs(tables);
+    std::vector<CellTrials> means;
+    for (const TableCell& c : tables.cells)
+      means.push_back(c.mean ? CellTrials{{*c.mean}, {0}, "tables", c.failed} : CellTrials{{}, {}, "tables", c.failed});
+    report = check_claims(file, tables, means, false);
+    report.source = "tables";
+  }
+  if (file.paper_tables) report.paper = compare_with_paper(load_paper_tables(*file.paper_tables), tables);
+  report.folder = folder.string();
   return report;
 }
 
@@ -119,61 +286,78 @@ std::string claims_to_json(const ClaimsReport& report) {
     const Claim& c = r.claim;
     nlohmann::json totals = nlohmann::json::object();
     for (const auto& [m, v] : r.totals) totals[m] = number_json(v);
-    nlohmann::json ranks = nlohmann::json::object();
-    for (const auto& [m, v] : r.rank.mean_ranks) ranks[m] = number_json(v);
+    nlohmann::json votes = nlohmann::json::object();
+    for (std::size_t k = 0; k < r.vote.environments.size(); ++k) votes[r.vote.environments[k]] = number_json(r.vote.values[k]);
+    const bool band = c.rule.kind == HoldsIf::kWithin;
     claims.push_back({{"id", c.id},
                       {"text", c.text},
+                      {"aspect", c.aspect ? nlohmann::json(enum_name(*c.aspect)) : nlohmann::json(nullptr)},
                       {"kind", c.kind->name()},
                       {"parameters", c.kind->to_json(c.parameters)},
-                      {"threshold", c.threshold},
-                      {"holds_if", to_string(c.holds_if)},
+                      {"holds_if", enum_name(c.rule.kind)},
+                      {"threshold", band ? nlohmann::json(nullptr) : nlohmann::json(c.rule.threshold)},
+                      {"band", band ? nlohmann::json({c.rule.low, c.rule.high}) : nlohmann::json(nullptr)},
                       {"required", c.required},
                       {"value", number_json(r.value)},
                       {"verdict", r.holds ? "holds" : "fails"},
-                      {"interval", {{"low", number_json(r.low)}, {"high", number_json(r.high)},
-                                    {"undefined_resamples", r.undefined_resamples}}},
-                      {"confident", r.confident},
-                      {"totals", totals},
-                      {"rank_opinion", {{"verdict", r.rank.holds ? "holds" : "fails"},
-                                        {"rule", r.rank.rule},
-                                        {"mean_ranks", ranks}}}});
+                      {"trial_level", interval_json(r.trials)},
+                      {"environment_level", interval_json(r.environments)},
+                      {"environment_vote", {{"verdict", r.vote.holds ? "holds" : "fails"},
+                                            {"holding", r.vote.holding},
+                                            {"environments", r.vote.environments.size()},
+                                            {"values", votes}}},
+                      {"totals", totals}});
   }
+  const RelativeRule& rule = report.relative_rule;
   nlohmann::json j = {
-      {"schema", "formbench.claims/1"},
+      {"schema", "formbench.claims/2"},
       {"folder", report.folder},
       {"claims_file", report.claims_file},
       {"config_digest", report.config_digest},
+      {"source", report.source},
+      {"zero_rule", {{"name", enum_name(rule.zero_rule)},
+                     {"floor", rule.floor > 0 ? nlohmann::json(rule.floor) : nlohmann::json(nullptr)},
+                     {"basis", rule.basis},
+                     {"rule", rule.describe()}}},
       {"bootstrap", {{"resamples", report.bootstrap.resamples},
                      {"seed", report.bootstrap.seed},
                      {"level", report.bootstrap.level},
-                     {"method", "percentile; trials resampled with replacement within each (true cost, "
-                                "environment, method) cell"}}},
+                     {"trial_level", report.source == "runs" ? kTrialLevel : "not available: the folder has no run records"},
+                     {"environment_level", report.source == "runs" ? kEnvironmentLevel : kEnvironmentLevelTables}}},
+      {"second_opinion", kSecondOpinion},
       {"required_hold", report.required_hold},
-      {"claims", claims}};
+      {"claims", claims},
+      {"paper_comparison", report.paper ? to_json(*report.paper) : nlohmann::json(nullptr)}};
   return j.dump(2) + "\n";
 }
 
 std::string claims_to_text(const ClaimsReport& report) {
   std::ostringstream os;
   const int percent = static_cast<int>(std::lround(100 * report.bootstrap.level));
-  os << "claims of " << report.claims_file << " on " << report.folder << "\n"
-     << "bootstrap: " << report.bootstrap.resamples << " resamples of the trials within each cell, seed "
-     << report.bootstrap.seed << ", " << percent << "% percentile interval\n\n";
+  os << "claims of " << report.claims_file << " on " << report.folder
+     << (report.source == "tables" ? " (tables.json only: no run records)" : "") << "\n"
+     << "relative cost: " << report.relative_rule.describe() << "\n"
+     << "bootstrap: " << report.bootstrap.resamples << " resamples, seed " << report.bootstrap.seed << ", " << percent
+     << "% percentile intervals; trials: the trials within each environment (paired where one trajectory gives "
+        "P, O and V); environments: the environments, then the trials within each; '?': the interval crosses "
+        "the bound\n"
+     << "second opinion: the claim on each environment alone, agreeing when it holds in at least half of them\n\n";
   std::size_t id_width = 5;
   for (const ClaimResult& r : report.results) id_width = std::max(id_width, r.claim.id.size());
-  os << std::left << std::setw(static_cast<int>(id_width) + 2) << "claim" << std::setw(9) << "verdict"
-     << std::setw(9) << "value" << std::setw(11) << "holds if" << std::setw(20)
-     << (std::to_string(percent) + "% interval") << std::setw(11) << "confident" << std::setw(11) << "mean rank"
-     << "required\n";
+  const int iw = static_cast<int>(id_width) + 2;
+  os << std::left << std::setw(iw) << "claim" << std::setw(11) << "aspect" << std::setw(9) << "verdict"
+     << std::setw(8) << "value" << std::setw(18) << "holds if" << std::setw(17)
+     << (std::to_string(percent) + "% trials") << std::setw(17) << (std::to_string(percent) + "% environments")
+     << std::setw(16) << "environment vote" << "  required\n";
   for (const ClaimResult& r : report.results) {
     const Claim& c = r.claim;
-    os << std::setw(static_cast<int>(id_width) + 2) << c.id << std::setw(9) << (r.holds ? "holds" : "fails")
-       << std::setw(9) << fixed(r.value) << std::setw(11)
-       << (std::string(symbol(c.holds_if)) + " " + fixed(c.threshold)) << std::setw(20)
-       << ("[" + fixed(r.low) + ", " + fixed(r.high) + "]") << std::setw(11) << (r.confident ? "yes" : "no")
-       << std::setw(11) << (r.rank.holds ? "holds" : "fails") << (c.required ? "yes" : "no") << "\n";
+    const std::string vote = std::to_string(r.vote.holding) + " of " + std::to_string(r.vote.environments.size()) +
+                             (r.vote.holds ? " holds" : " fails");
+    os << std::setw(iw) << c.id << std::setw(11) << (c.aspect ? enum_name(*c.aspect) : "-") << std::setw(9)
+       << (r.holds ? "holds" : "fails") << std::setw(8) << fixed(r.value) << std::setw(18) << c.rule.describe()
+       << std::setw(17) << interval_text(r.trials) << std::setw(17) << interval_text(r.environments)
+       << std::setw(16) << vote << "  " << (c.required ? "yes" : "no") << "\n";
   }
-  os << std::right;
   for (const ClaimResult& r : report.results) {
     const Claim& c = r.claim;
     os << "\n(" << c.id << ") " << c.text << "\n    " << c.kind->name() << " on "
@@ -182,10 +366,14 @@ std::string claims_to_text(const ClaimsReport& report) {
     for (const std::string& m : c.parameters.methods) os << " " << m << " " << fixed(r.totals.at(m));
     os << " |";
     for (const std::string& m : c.parameters.others) os << " " << m << " " << fixed(r.totals.at(m));
-    os << "\n    value " << fixed(r.value, 3) << (r.holds ? " holds" : " fails") << " (" << symbol(c.holds_if)
-       << " " << fixed(c.threshold, 3) << ")";
-    if (r.undefined_resamples) os << "; " << r.undefined_resamples << " resample(s) undefined";
-    os << "\n    mean rank: " << r.rank.rule << "\n";
+    os << "\n    value " << fixed(r.value, 3) << (r.holds ? " holds" : " fails") << " (" << c.rule.describe(3) << ")";
+    const int undefined = (r.trials.available ? r.trials.interval.undefined : 0) + r.environments.interval.undefined;
+    if (undefined) os << "; " << undefined << " resample(s) undefined";
+    os << "\n    environment vote:";
+    for (std::size_t k = 0; k < r.vote.environments.size(); ++k)
+      os << " " << r.vote.environments[k] << " " << fixed(r.vote.values[k]) << (r.vote.holds_in[k] ? "" : " (fails)")
+         << (k + 1 < r.vote.environments.size() ? "," : "");
+    os << "\n";
   }
   int required = 0, required_holding = 0;
   for (const ClaimResult& r : report.results)
@@ -194,6 +382,7 @@ std::string claims_to_text(const ClaimsReport& report) {
       required_holding += r.holds ? 1 : 0;
     }
   os << "\nrequired claims holding: " << required_holding << " of " << required << "\n";
+  if (report.paper) os << "\n" << to_text(*report.paper);
   return os.str();
 }
 

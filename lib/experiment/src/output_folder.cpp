@@ -131,7 +131,17 @@ void write_tables(const fs::path& folder, const Tables& t, const FolderRuns& run
   write_file_atomically(folder / "runs.csv", runs_to_csv(runs.true_costs, runs.runs, runs.wall_s));
 }
 
-Tables build_tables(const FolderRuns& r) { return build_tables(r.true_costs, r.environments, r.methods, r.runs); }
+RelativeRule relative_rule_for(ZeroRule zero_rule, int steps) {
+  const RelativeRule resolution = RelativeRule::resolution_of_steps(steps);
+  return zero_rule == ZeroRule::kLowestPositive ? RelativeRule::lowest_positive(resolution.floor, resolution.basis)
+                                                : resolution;
+}
+
+Tables build_tables(const FolderRuns& r, ZeroRule rule) {
+  return build_tables(r.true_costs, r.environments, r.methods, r.runs, relative_rule_for(rule, r.steps));
+}
+
+Tables build_tables(const FolderRuns& r) { return build_tables(r, ZeroRule::kResolutionFloor); }
 
 namespace {
 
@@ -145,6 +155,7 @@ FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manife
   out.methods = names_of(manifest.at("methods"));
   const std::string digest = manifest.at("config_digest");
   out.config_digest = digest;
+  out.steps = manifest.at("config").at("experiment").at("steps").get<int>();
   // Run ids are safe file names: read_manifest checked a manifest read from disk, and one made
   // by make_manifest holds ids of validated names.
   for (const auto& r : manifest.at("runs")) {
@@ -173,6 +184,13 @@ nlohmann::json read_manifest(const fs::path& folder) {
   for (const char* key : {"config_digest", "runs", "true_costs", "environments", "methods"})
     if (!m->contains(key)) throw InputError({p.string()}, key, "missing in manifest");
   try {
+    // The trials' steps set the zero rule's resolution (relative_rule.hpp).
+    const nlohmann::json* steps = nullptr;
+    if ((*m).contains("config") && (*m)["config"].is_object() && (*m)["config"].contains("experiment") &&
+        (*m)["config"]["experiment"].is_object() && (*m)["config"]["experiment"].contains("steps"))
+      steps = &(*m)["config"]["experiment"]["steps"];
+    if (!steps || !steps->is_number_integer() || steps->get<long long>() < 1)
+      throw InputError({p.string()}, "config.experiment.steps", "missing in manifest, or not a positive integer");
     (void)m->at("config_digest").get<std::string>();
     for (const char* key : {"true_costs", "environments", "methods"}) (void)names_of(m->at(key));
     if (!m->at("runs").is_array()) throw InputError({p.string()}, "runs", "must be a list");

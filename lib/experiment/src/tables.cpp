@@ -19,9 +19,29 @@ std::string format_number(double v) {
 }
 
 const TableCell* Tables::find(const std::string& c, const std::string& e, const std::string& m) const {
+  auto position = [](const std::vector<std::string>& names, const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  auto matches = [&](const TableCell& cell) { return cell.true_cost == c && cell.environment == e && cell.method == m; };
+  // Cells, TOTAL and ALL rows are kept in (cost, environment, method) order: look there first
+  // (the claims' bootstrap calls this millions of times), then scan (a parsed tables.csv may
+  // lack cells).
+  const std::size_t ci = position(true_costs, c), ei = position(environments, e), mi = position(methods, m);
+  const std::size_t nm = methods.size();
+  if (mi < nm) {
+    if (ci < true_costs.size() && ei < environments.size()) {
+      const std::size_t k = (ci * environments.size() + ei) * nm + mi;
+      if (k < cells.size() && matches(cells[k])) return &cells[k];
+    } else if (ci < true_costs.size() && e == "TOTAL") {
+      const std::size_t k = ci * nm + mi;
+      if (k < totals.size() && matches(totals[k])) return &totals[k];
+    } else if (c == "ALL" && e == "TOTAL" && mi < overall.size() && matches(overall[mi])) {
+      return &overall[mi];
+    }
+  }
   auto scan = [&](const std::vector<TableCell>& v) -> const TableCell* {
     for (const auto& cell : v)
-      if (cell.true_cost == c && cell.environment == e && cell.method == m) return &cell;
+      if (matches(cell)) return &cell;
     return nullptr;
   };
   if (const auto* x = scan(cells)) return x;
@@ -37,10 +57,12 @@ std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true
   // so sums are taken in the same order whatever order the runs finished in).
   std::map<std::tuple<std::string, std::string, std::string>, std::map<int, double>> values;
   std::map<std::tuple<std::string, std::string, std::string>, std::set<int>> failed;
+  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> labels;
   for (const RunOutcome& r : runs) {
     for (const std::string& c : true_costs) {
       if (r.true_cost != kAllTrueCosts && r.true_cost != c) continue;
       const auto key = std::make_tuple(c, r.environment, r.method);
+      labels[key].insert(r.true_cost);
       if (!r.ok) {
         failed[key].insert(r.trial);
         continue;
@@ -58,30 +80,36 @@ std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true
         const auto key = std::make_tuple(c, e, m);
         if (auto it = failed.find(key); it != failed.end()) cell.failed = static_cast<int>(it->second.size());
         if (auto it = values.find(key); it != values.end())
-          for (const auto& [k, v] : it->second) cell.values.push_back(v);
+          for (const auto& [k, v] : it->second) {
+            cell.values.push_back(v);
+            cell.trial_ids.push_back(k);
+          }
+        // Runs of one label per cell (enumerate_runs); a cell mixing labels pairs with no other.
+        if (auto it = labels.find(key); it != labels.end())
+          cell.run_label = it->second.size() == 1 ? *it->second.begin() : "mixed:" + c;
         out.push_back(std::move(cell));
       }
   return out;
 }
 
 void derive_relative_costs(Tables& t) {
+  t.relative_rule.validate();
   const std::size_t n_methods = t.methods.size();
   for (std::size_t row = 0; row + n_methods <= t.cells.size(); row += n_methods) {
     const auto first = t.cells.begin() + static_cast<std::ptrdiff_t>(row);
     const auto last = first + static_cast<std::ptrdiff_t>(n_methods);
-    std::optional<double> lowest_positive;
-    bool any = false;
+    std::optional<double> lowest_positive, best;
     for (auto it = first; it != last; ++it)
       if (it->mean) {
-        any = true;
+        if (!best || *it->mean < *best) best = *it->mean;
         if (*it->mean > 0 && (!lowest_positive || *it->mean < *lowest_positive)) lowest_positive = *it->mean;
       }
     for (auto it = first; it != last; ++it) {
       it->relative.reset();
       it->rank.reset();
       it->mean_rank.reset();
-      if (!it->mean || !any) continue;
-      it->relative = lowest_positive ? *it->mean / *lowest_positive : 1.0;
+      if (!it->mean || !best) continue;
+      it->relative = t.relative_rule.relative(*it->mean, *best, lowest_positive.value_or(0.0));
       // Rank among the row's methods with a mean: 1 + (methods strictly lower) + (ties - 1) / 2.
       double lower = 0, equal = 0;
       for (auto other = first; other != last; ++other)
@@ -136,8 +164,9 @@ void derive_relative_costs(Tables& t) {
 
 Tables tables_from_trials(const std::vector<std::string>& true_costs,
                           const std::vector<std::string>& environments,
-                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials) {
-  Tables t{true_costs, environments, methods, {}, {}, {}, {}};
+                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials,
+                          const RelativeRule& rule) {
+  Tables t{true_costs, environments, methods, {}, {}, {}, {}, rule};
   if (trials.size() != true_costs.size() * environments.size() * methods.size())
     throw std::logic_error("tables_from_trials: one CellTrials per (true cost, environment, method) expected");
   std::size_t k = 0;
@@ -165,9 +194,10 @@ Tables tables_from_trials(const std::vector<std::string>& true_costs,
 
 Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
-                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs) {
+                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs,
+                    const RelativeRule& rule) {
   Tables t = tables_from_trials(true_costs, environments, methods,
-                                collect_cell_trials(true_costs, environments, methods, runs));
+                                collect_cell_trials(true_costs, environments, methods, runs), rule);
   // Safety: the mean of each counter over the distinct ok runs that score a row's cells (a run of
   // an "all" method scores every cost but counts once in the ALL row).
   std::set<std::string> counters;
@@ -248,10 +278,11 @@ std::string tables_to_csv(const Tables& t) {
 
 std::string tables_to_json(const Tables& t) {
   nlohmann::json j;
-  j["schema"] = "formbench.tables/1";
-  j["relative_rule"] =
-      "relative = mean / lowest positive mean among methods for the same environment and true cost; "
-      "a mean of 0 gives relative 0; all means 0 gives relative 1";
+  j["schema"] = "formbench.tables/2";
+  j["relative_rule"] = t.relative_rule.describe();
+  j["zero_rule"] = {{"name", enum_name(t.relative_rule.zero_rule)},
+                    {"floor", t.relative_rule.floor > 0 ? nlohmann::json(t.relative_rule.floor) : nlohmann::json(nullptr)},
+                    {"basis", t.relative_rule.basis}};
   j["rank_rule"] =
       "rank = rank of mean among the methods for the same environment and true cost (1 = lowest, ties "
       "share the average rank); totals: rank = sum of the cells' ranks, mean_rank = that sum / ranked cells";
@@ -294,6 +325,7 @@ std::string tables_to_markdown(const Tables& t) {
     for (std::size_t i = 0; i < t.methods.size(); ++i) os << "---:|";
     os << '\n';
   };
+  os << "Relative cost: " << t.relative_rule.describe() << ".\n\n";
   for (const std::string& cost : t.true_costs) {
     os << "### Relative " << cost << " cost\n\n";
     header("environment");
@@ -440,6 +472,55 @@ Tables tables_from_csv(const std::string& csv) {
     add_unique(t.methods, c.method);
   }
   return t;
+}
+
+Tables tables_from_json(const nlohmann::json& j) {
+  auto fail = [](const std::string& what) -> void { throw std::runtime_error("tables.json: " + what); };
+  try {
+    const std::string schema = j.at("schema").get<std::string>();
+    if (schema != "formbench.tables/1" && schema != "formbench.tables/2") fail("unknown schema '" + schema + "'");
+    Tables t;
+    t.true_costs = j.at("true_costs").get<std::vector<std::string>>();
+    t.environments = j.at("environments").get<std::vector<std::string>>();
+    t.methods = j.at("methods").get<std::vector<std::string>>();
+    if (j.contains("safety_counters")) t.safety_counters = j.at("safety_counters").get<std::vector<std::string>>();
+    t.relative_rule = RelativeRule::lowest_positive();  // the only rule of formbench.tables/1
+    if (schema == "formbench.tables/2") {
+      const nlohmann::json& z = j.at("zero_rule");
+      ZeroRule rule{};
+      if (!enum_from_name(z.at("name").get<std::string>(), rule)) fail("unknown zero_rule.name");
+      const double floor = z.at("floor").is_null() ? 0.0 : z.at("floor").get<double>();
+      const std::string basis = z.at("basis").get<std::string>();
+      t.relative_rule = rule == ZeroRule::kResolutionFloor ? RelativeRule::resolution(floor, basis)
+                                                           : RelativeRule::lowest_positive(floor, basis);
+    }
+    auto number = [](const nlohmann::json& v) -> std::optional<double> {
+      if (v.is_null()) return std::nullopt;
+      return v.get<double>();
+    };
+    auto cell = [&](const nlohmann::json& v, const std::string& c, const std::string& e, const std::string& m) {
+      TableCell out{c, e, m, number(v.at("mean")), number(v.at("std")), number(v.at("relative")),
+                    v.at("trials").get<int>(), v.at("failed").get<int>(), {}, {}, {}};
+      if (v.contains("rank")) out.rank = number(v.at("rank"));
+      if (v.contains("mean_rank")) out.mean_rank = number(v.at("mean_rank"));
+      if (v.contains("safety"))
+        for (const auto& [name, value] : v.at("safety").items())
+          if (!value.is_null()) out.safety[name] = value.get<double>();
+      return out;
+    };
+    for (const std::string& c : t.true_costs)
+      for (const std::string& e : t.environments)
+        for (const std::string& m : t.methods)
+          t.cells.push_back(cell(j.at("tables").at(c).at("environments").at(e).at(m), c, e, m));
+    for (const std::string& c : t.true_costs)
+      for (const std::string& m : t.methods) t.totals.push_back(cell(j.at("tables").at(c).at("total").at(m), c, "TOTAL", m));
+    for (const std::string& m : t.methods) t.overall.push_back(cell(j.at("all_total").at(m), "ALL", "TOTAL", m));
+    return t;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("tables.json: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("tables.json: ") + e.what());
+  }
 }
 
 }  // namespace formbench

@@ -57,6 +57,8 @@ class YamlReader {
              std::shared_ptr<const std::set<std::string>> overridden = nullptr);
 
   bool has(const std::string& key) const;
+  /// Whether `key` holds a map (a field that takes a scalar or a map, such as a claim's holds_if).
+  bool has_map(const std::string& key) const;
 
   double number(const std::string& key, std::optional<double> fallback = std::nullopt);
   /// number() that must lie in [lo, hi].

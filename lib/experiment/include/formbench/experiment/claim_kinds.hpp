@@ -1,17 +1,16 @@
 #pragma once
 // The kinds of claim a claims file (configs/claims/*.yaml, docs/results.md) can state about a
-// result folder's tables. Each kind turns its parameters into one number, the claim's value, and
-// gives a second opinion from the mean ranks (tables.hpp), which no near-zero best mean can move.
+// result folder's tables. Each kind turns its parameters into one number, the claim's value:
 //
 //   T(M)  = sum over the claim's environments and true costs of M's relative cost (true_cost ALL:
 //           every true cost of the folder, the paper's Table 2 "Total Sum"; a cost name: Table 1)
-//   R(M)  = M's mean rank over the same cells
 //
-//   mean_reduction  methods P, baselines S: mean over the pairs (P, S) of 1 - T(P) / T(S)
-//                   second opinion: mean of R over P < mean of R over S
-//   lead_margin     method M, others O:   min over O of 1 - T(M) / T(O);  second: R(M) < R(O) for all O
-//   worst_ratio     method M, others O:   T(M) / max over O of T(O);      second: R(M) > R(O) for all O
-//   ratio           method M, reference F: T(M) / T(F);                   second: |R(M) - R(F)| <= rank_tolerance
+//   mean_reduction   methods P, baselines S: mean over the pairs (P, S) of 1 - T(P) / T(S)
+//   least_reduction  methods P, baselines S: min over the pairs (P, S) of 1 - T(P) / T(S)
+//                    (> 0: every P below every S)
+//   lead_margin      method M, others O:    min over O of 1 - T(M) / T(O)
+//   worst_ratio      method M, others O:    T(M) / max over O of T(O)
+//   ratio            method M, reference F: T(M) / T(F)
 //
 // `others` defaults to every other method of the folder, `environments` to every environment.
 #include <map>
@@ -30,14 +29,6 @@ struct ClaimParameters {
   std::vector<std::string> environments; ///< resolved: never empty
   std::vector<std::string> methods;      ///< the subject(s): P, or {M}
   std::vector<std::string> others;       ///< S, O or {F}
-  double rank_tolerance = 0.5;           ///< ratio only
-};
-
-/// The mean-rank second opinion of a claim.
-struct RankOpinion {
-  bool holds = false;
-  std::string rule;                        ///< the comparison with its numbers, in words
-  std::map<std::string, double> mean_ranks;  ///< R of every method the claim names
 };
 
 class ClaimKind {
@@ -47,8 +38,8 @@ class ClaimKind {
   /// Read and check the `parameters` map of a claim against the folder's names (`tables`); throws
   /// InputError located at the offending field.
   virtual ClaimParameters read(YamlReader& parameters, const Tables& tables) const = 0;
+  /// The value over the cells of `p` (NaN or infinite when a total it divides by is 0).
   virtual double value(const Tables& tables, const ClaimParameters& p) const = 0;
-  virtual RankOpinion rank_opinion(const Tables& tables, const ClaimParameters& p) const = 0;
   /// The parameters as they appear in claims.json.
   virtual nlohmann::json to_json(const ClaimParameters& p) const = 0;
 };
@@ -57,9 +48,8 @@ class ClaimKind {
 const ClaimKind* find_claim_kind(const std::string& name);
 std::vector<std::string> claim_kind_names();
 
-/// T(M) and R(M) above over the cells of `p` (cells without a relative cost count 0 in T, as in
-/// the tables' totals, and are left out of R; R is NaN when no cell is ranked).
+/// T(M) above over the cells of `p` (cells without a relative cost count 0, as in the tables'
+/// totals).
 double relative_total(const Tables& tables, const std::string& method, const ClaimParameters& p);
-double mean_rank(const Tables& tables, const std::string& method, const ClaimParameters& p);
 
 }  // namespace formbench

@@ -73,6 +73,7 @@ nlohmann::json read_manifest(const std::filesystem::path& folder);
 /// every run's outcome and wall time (timing/<id>.json; none when that file is missing).
 struct FolderRuns {
   std::string config_digest;
+  int steps = 0;  ///< steps of every trial (config.experiment.steps): the zero rule's resolution
   std::vector<std::string> true_costs, environments, methods;
   std::vector<RunOutcome> runs;
   std::vector<std::optional<double>> wall_s;
@@ -80,7 +81,11 @@ struct FolderRuns {
 /// Throws InputError when the folder has no readable manifest, or a run has no finished record of
 /// the manifest's config.
 FolderRuns read_folder_runs(const std::filesystem::path& folder);
+/// The tables with the default zero rule (RelativeRule::resolution_of_steps(runs.steps)) or `rule`.
 Tables build_tables(const FolderRuns& runs);
+Tables build_tables(const FolderRuns& runs, ZeroRule rule);
+/// The rule `zero_rule` names for trials of `steps` steps.
+RelativeRule relative_rule_for(ZeroRule zero_rule, int steps);
 
 /// Rebuild the tables of a folder from its manifest and run records; throws InputError when a
 /// record is missing, unreadable or from another config.

@@ -5,14 +5,14 @@
 //   relative(c, e, m) = mean(c, e, m) / min_m' mean(c, e, m')   (paper, "Evaluation Metrics")
 //   TOTAL(c, m)       = sum_e relative(c, e, m);   ALL(m) = sum_c TOTAL(c, m)
 //
-// Zero rule (docs/results.md): the denominator is the lowest *positive* mean; a method whose mean
-// is 0 gets relative 0; when every mean is 0 all relatives are 1. Cells whose trials all failed
-// have no mean and no relative, and count in no total.
+// Zero rule (relative_rule.hpp, docs/results.md): by default the means are floored at the
+// measurement's resolution, one event per trial, so the best method is exactly 1 and no mean
+// near 0 can blow a ratio up; the rule of formbench.tables/1 is an option. Cells whose trials
+// all failed have no mean and no relative, and count in no total.
 //
 // Companion metric (issue 12 item 7): rank(c, e, m) = rank of mean(c, e, m) among the methods of
-// the row (1 = lowest mean, ties share the average rank). It is bounded by the number of methods,
-// so a best mean near zero cannot blow a total up. TOTAL and ALL rows carry the rank sum and the
-// mean rank over their ranked cells.
+// the row (1 = lowest mean, ties share the average rank). It is bounded by the number of methods.
+// TOTAL and ALL rows carry the rank sum and the mean rank over their ranked cells.
 //
 // Safety: every row also carries the mean, over the distinct ok runs that score its cells, of each
 // Robotarium counter the run records hold (safety.* and obstacle_crossings).
@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "formbench/experiment/relative_rule.hpp"
 #include "formbench/experiment/run_record.hpp"
 
 namespace formbench {
@@ -41,6 +42,7 @@ struct Tables {
   std::vector<TableCell> cells;   ///< per (true cost, environment, method), in that order
   std::vector<TableCell> totals;  ///< environment "TOTAL", per (true cost, method)
   std::vector<TableCell> overall; ///< true cost "ALL", environment "TOTAL", per method
+  RelativeRule relative_rule;     ///< how `relative` was derived (unknown for a parsed tables.csv)
   const TableCell* find(const std::string& true_cost, const std::string& env,
                         const std::string& method) const;
 };
@@ -48,6 +50,10 @@ struct Tables {
 /// The ok trials of one cell: their means in trial order, and how many trials failed.
 struct CellTrials {
   std::vector<double> values;
+  std::vector<int> trial_ids;  ///< the trial index of each value
+  /// The observed true cost of the runs behind the values, or "all": cells of one environment and
+  /// method with the label "all" come from the same trajectories (the bootstrap pairs them).
+  std::string run_label;
   int failed = 0;
 };
 
@@ -58,20 +64,23 @@ std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true
                                             const std::vector<std::string>& methods,
                                             const std::vector<RunOutcome>& runs);
 
-/// Tables (means, std, relative costs, ranks and totals; no safety) from per-cell trials in the
-/// order of collect_cell_trials. The claims' bootstrap calls it on resampled trials.
+/// Tables (means, std, relative costs by `rule`, ranks and totals; no safety) from per-cell trials
+/// in the order of collect_cell_trials. The claims' bootstrap calls it on resampled trials.
 Tables tables_from_trials(const std::vector<std::string>& true_costs,
                           const std::vector<std::string>& environments,
-                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials);
+                          const std::vector<std::string>& methods, const std::vector<CellTrials>& trials,
+                          const RelativeRule& rule);
 
-/// Recompute every relative cost, rank and TOTAL / ALL row of `t` from its cells' means (the one
-/// place of the rules above). Safety means of the TOTAL / ALL rows are dropped.
+/// Recompute every relative cost, rank and TOTAL / ALL row of `t` from its cells' means with
+/// `t.relative_rule` (the one place of the rules above; throws std::invalid_argument for a rule
+/// that does not validate). Safety means of the TOTAL / ALL rows are dropped.
 void derive_relative_costs(Tables& t);
 
 /// tables_from_trials(collect_cell_trials(...)) plus the safety means.
 Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
-                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs);
+                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs,
+                    const RelativeRule& rule);
 
 /// CSV: the header true_cost,environment,method,mean,std,relative,trials,failed (fixed since the
 /// first version), then rank,mean_rank and one safety_<counter> column per safety counter.
@@ -83,6 +92,10 @@ std::string tables_to_markdown(const Tables& t);
 /// Parse tables.csv back (used by compare), with or without the appended columns; throws
 /// std::runtime_error on a malformed file.
 Tables tables_from_csv(const std::string& csv);
+/// Parse tables.json back (formbench.tables/1 or /2): names, means, std, trial counts, relative
+/// costs and ranks, and the zero rule /2 records (/1: lowest_positive, the only rule it had).
+/// Throws std::runtime_error on a malformed file.
+Tables tables_from_json(const nlohmann::json& j);
 
 /// Deterministic number text for table files (9 significant digits).
 std::string format_number(double v);
