@@ -337,10 +337,12 @@ std::string claims_to_text(const ClaimsReport& report) {
   os << "claims of " << report.claims_file << " on " << report.folder
      << (report.source == "tables" ? " (tables.json only: no run records)" : "") << "\n"
      << "relative cost: " << report.relative_rule.describe() << "\n"
-     << "bootstrap: " << report.bootstrap.resamples << " resamples, seed " << report.bootstrap.seed << ", " << percent
-     << "% percentile intervals; trials: the trials within each environment (paired where one trajectory gives "
-        "P, O and V); environments: the environments, then the trials within each; '?': the interval crosses "
-        "the bound\n"
+     << "bootstrap: " << report.bootstrap.resamples << " resamples per level, seed " << report.bootstrap.seed << ", "
+     << percent << "% percentile intervals ('?': the interval crosses the bound)\n"
+     << "  trials: " << (report.source == "runs" ? "the trials within each environment, paired where one trajectory gives P, O and V"
+                                                 : "not available (no run records)") << "\n"
+     << "  environments: the environments with replacement, then "
+     << (report.source == "runs" ? "the trials within each" : "each cell at its mean") << "\n"
      << "second opinion: the claim on each environment alone, agreeing when it holds in at least half of them\n\n";
   std::size_t id_width = 5;
   for (const ClaimResult& r : report.results) id_width = std::max(id_width, r.claim.id.size());
