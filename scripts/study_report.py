@@ -12,18 +12,20 @@ def number(x):
 
 
 def interval(claim, *keys):
+    """The first of `keys` that is an interval of the claim (formbench.claims/2: `trial_level` and
+    `environment_level`, null ends when not available; /1: `interval`)."""
     for key in keys:
         i = claim.get(key)
-        if isinstance(i, dict) and "low" in i:
+        if isinstance(i, dict) and "low" in i and i.get("available", True):
             return i
     return None
 
 
 def claim_text(claim):
-    trial = interval(claim, "interval", "trial_interval")
-    env = interval(claim, "environment_interval")
-    sure = "" if claim.get("confident", True) else "?"
-    text = f"{claim['verdict']}{sure} {number(claim.get('value'))}"
+    trial = interval(claim, "trial_level", "interval", "trial_interval")
+    env = interval(claim, "environment_level", "environment_interval")
+    settled = trial.get("confident", True) if trial else claim.get("confident", True)
+    text = f"{claim['verdict']}{'' if settled else '?'} {number(claim.get('value'))}"
     if trial:
         text += f" [{number(trial['low'])}, {number(trial['high'])}]"
     if env:

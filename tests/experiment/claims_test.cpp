@@ -547,6 +547,15 @@ claims:
                                                     "method: B}, holds_if: {above: 0}, required: true}\n");
   CHECK(check_claims_on_folder(dir, lowest).results[0].value == Approx(0.25));
   CHECK_THROWS_AS(check_claims_on_folder(dir / "nowhere", file), InputError);
+  // A study cell keeps tables.csv and claims.json only: the resolution comes from its claims.json.
+  fs::remove(dir / "tables.json");
+  std::ofstream(dir / "tables.csv") << tables_to_csv(t);
+  CHECK_THROWS_WITH(check_claims_on_folder(dir, file), Catch::Contains("tables.csv") && Catch::Contains("records no resolution floor"));
+  std::ofstream(dir / "claims.json") << claims_to_json(r);
+  const ClaimsReport from_csv = check_claims_on_folder(dir, file);
+  CHECK(from_csv.relative_rule.floor == 1e-9);
+  CHECK(from_csv.results[0].value == Approx(0.25));
+  CHECK(claims_to_json(from_csv) == claims_to_json(r));
 }
 
 TEST_CASE("claims: a claims file's errors name the file, line and field", "[claims][input]") {

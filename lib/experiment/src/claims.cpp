@@ -113,6 +113,36 @@ ClaimInterval interval_of(std::vector<double> samples, const ClaimResult& r, con
   return out;
 }
 
+/// The tables of a folder without run records: tables.json, else tables.csv. The zero rule's
+/// resolution comes from tables.json (formbench.tables/2), else from the folder's claims.json of
+/// formbench.claims/2 (written while the runs were there); `source` names the file that gave it.
+Tables read_tables_only(const std::filesystem::path& folder, std::string& source) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path json_file = folder / "tables.json", csv_file = folder / "tables.csv";
+  const bool json = fs::exists(json_file, ec);
+  source = (json ? json_file : csv_file).string();
+  Tables t;
+  try {
+    t = json ? tables_from_json(nlohmann::json::parse(read_file(json_file))) : tables_from_csv(read_file(csv_file));
+  } catch (const std::exception& e) {
+    throw InputError({source}, "", e.what());
+  }
+  if (json || !fs::exists(folder / "claims.json", ec)) return t;
+  t.relative_rule = RelativeRule::lowest_positive();
+  try {
+    const nlohmann::json claims = nlohmann::json::parse(read_file(folder / "claims.json"));
+    if (claims.value("schema", "") == "formbench.claims/2" && claims.at("zero_rule").at("floor").is_number()) {
+      t.relative_rule.floor = claims.at("zero_rule").at("floor").get<double>();
+      t.relative_rule.basis = claims.at("zero_rule").at("basis").get<std::string>();
+      source = (folder / "claims.json").string();
+    }
+  } catch (const std::exception& e) {
+    throw InputError({(folder / "claims.json").string()}, "", e.what());
+  }
+  return t;
+}
+
 }  // namespace
 
 bool HoldsRule::holds(double v) const {
@@ -242,8 +272,10 @@ ClaimsReport check_claims_on_folder(const std::filesystem::path& folder, const s
   ClaimsReport report;
   ClaimsFile file;
   Tables tables;
-  if (fs::exists(folder / "manifest.json", ec) || !fs::exists(folder / "tables.json", ec)) {
-    // A run folder (a folder with neither file fails here, naming the manifest).
+  const bool tables_only = !fs::exists(folder / "manifest.json", ec) &&
+                           (fs::exists(folder / "tables.json", ec) || fs::exists(folder / "tables.csv", ec));
+  if (!tables_only) {
+    // A run folder (a folder with none of the files fails here, naming the manifest).
     const FolderRuns runs = read_folder_runs(folder);
     tables = build_tables(runs);
     file = load_claims_file(claims_file, tables);
@@ -251,20 +283,16 @@ ClaimsReport check_claims_on_folder(const std::filesystem::path& folder, const s
     report = check_claims(file, tables, collect_cell_trials(runs.true_costs, runs.environments, runs.methods, runs.runs));
     report.config_digest = runs.config_digest;
   } else {
-    // Tables only (a study folder keeps no run records): each cell's mean stands for its trials.
-    const fs::path json_file = folder / "tables.json";
-    try {
-      tables = tables_from_json(nlohmann::json::parse(read_file(json_file)));
-    } catch (const std::exception& e) {
-      throw InputError({json_file.string()}, "", e.what());
-    }
+    // Tables only (a study cell keeps no run records): each cell's mean stands for its trials.
+    std::string source;
+    tables = read_tables_only(folder, source);
     file = load_claims_file(claims_file, tables);
     const RelativeRule& recorded = tables.relative_rule;
     if (file.zero_rule == ZeroRule::kResolutionFloor && !(recorded.floor > 0))
-      throw InputError({json_file.string()}, "zero_rule",
-                       "records no resolution floor (written before formbench.tables/2): rebuild it with "
-                       "`formbench tables` from the run records, or check it with a claims file whose "
-                       "zero_rule is lowest_positive");
+      throw InputError({source}, "zero_rule",
+                       "records no resolution floor (the steps of its trials): rebuild the tables with `formbench "
+                       "tables` from the run records, or check them with a claims file whose zero_rule is "
+                       "lowest_positive");
     tables.relative_rule = file.zero_rule == ZeroRule::kResolutionFloor
                                ? RelativeRule::resolution(recorded.floor, recorded.basis)
                                : RelativeRule::lowest_positive(recorded.floor, recorded.basis);
@@ -335,7 +363,7 @@ std::string claims_to_text(const ClaimsReport& report) {
   std::ostringstream os;
   const int percent = static_cast<int>(std::lround(100 * report.bootstrap.level));
   os << "claims of " << report.claims_file << " on " << report.folder
-     << (report.source == "tables" ? " (tables.json only: no run records)" : "") << "\n"
+     << (report.source == "tables" ? " (tables only: no run records)" : "") << "\n"
      << "relative cost: " << report.relative_rule.describe() << "\n"
      << "bootstrap: " << report.bootstrap.resamples << " resamples per level, seed " << report.bootstrap.seed << ", "
      << percent << "% percentile intervals ('?': the interval crosses the bound)\n"
