@@ -207,8 +207,10 @@ def check_claims(formbench, xmllint, schema, folder, work):
     if check(failure is not None, "claims: the claim that fails has no failure"):
         fails = verdicts[1]
         check(fails["verdict"] == "fails", "claims.json: the failing claim holds?")
-        expected = (f"claim fails fails: value {fails['value']:.9g}, 95% interval [{fails['interval']['low']:.9g}, "
-                    f"{fails['interval']['high']:.9g}], holds if below 0.001 (not required)")
+        trial, env = fails["trial_level"], fails["environment_level"]
+        expected = (f"claim fails fails: value {fails['value']:.9g}, 95% trial-level interval [{trial['low']:.9g}, "
+                    f"{trial['high']:.9g}], 95% environment-level interval [{env['low']:.9g}, {env['high']:.9g}], "
+                    "holds if < 0.001 (not required)")
         check(failure.get("message") == expected, f"claims: failure message {failure.get('message')!r}, "
               f"expected {expected!r}")
         check(failure.get("type") == "claim not required", f"claims: failure type {failure.get('type')!r}")

@@ -130,12 +130,16 @@ TEST_CASE("junit: claims give one case per claim, a failure for each that fails"
   ClaimResult fails;
   fails.claim.id = "b";
   fails.claim.text = "B is on par";
-  fails.claim.threshold = 1.25;
-  fails.claim.holds_if = HoldsIf::kAtMost;
+  fails.claim.rule.threshold = 1.25;
+  fails.claim.rule.kind = HoldsIf::kAtMost;
   fails.claim.required = true;
   fails.value = 1.5;
-  fails.low = 1.375;
-  fails.high = 1.625;
+  fails.trials.available = true;
+  fails.trials.interval.low = 1.375;
+  fails.trials.interval.high = 1.625;
+  fails.environments.available = true;
+  fails.environments.interval.low = 1.25;
+  fails.environments.interval.high = 1.75;
   fails.holds = false;
   ClaimResult optional = fails;
   optional.claim.id = "c";
@@ -151,7 +155,8 @@ TEST_CASE("junit: claims give one case per claim, a failure for each that fails"
   CHECK_FALSE(suite.cases[0].failure);
   REQUIRE(suite.cases[1].failure);
   CHECK(suite.cases[1].failure->message ==
-        "claim b fails: value 1.5, 90% interval [1.375, 1.625], holds if at_most 1.25 (required)");
+        "claim b fails: value 1.5, 90% trial-level interval [1.375, 1.625], 90% environment-level interval "
+        "[1.25, 1.75], holds if <= 1.25 (required)");
   CHECK(suite.cases[1].failure->type == "required claim");
   REQUIRE(suite.cases[2].failure);
   CHECK(suite.cases[2].failure->message.rfind("claim c fails: value n/a,", 0) == 0);

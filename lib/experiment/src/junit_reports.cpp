@@ -52,9 +52,14 @@ JUnitSuite claims_to_junit(const ClaimsReport& report) {
     if (!r.holds) {
       JUnitFailure f;
       f.type = claim.required ? "required claim" : "claim not required";
-      f.message = "claim " + claim.id + " fails: value " + number(r.value) + ", " + level + " interval [" +
-                  number(r.low) + ", " + number(r.high) + "], holds if " + to_string(claim.holds_if) + " " +
-                  number(claim.threshold) + (claim.required ? " (required)" : " (not required)");
+      auto interval = [&](const char* name, const ClaimInterval& i) {
+        return i.available ? std::string(", ") + level + " " + name + " interval [" + number(i.interval.low) +
+                                 ", " + number(i.interval.high) + "]"
+                           : std::string();
+      };
+      f.message = "claim " + claim.id + " fails: value " + number(r.value) + interval("trial-level", r.trials) +
+                  interval("environment-level", r.environments) + ", holds if " + claim.rule.describe(-1) +
+                  (claim.required ? " (required)" : " (not required)");
       f.details = f.message + "\n";
       c.failure = std::move(f);
     }
