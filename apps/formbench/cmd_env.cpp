@@ -48,6 +48,10 @@ void register_env_commands(CLI::App& app, Action& action) {
   gen->add_option("--waypoints", opts.waypoints, "number of waypoints")->capture_default_str();
   gen->add_option("--clearance", opts.path_clearance_m,
                   "min distance of threats/obstacles to the leader's path [m]")->capture_default_str();
+  gen->add_option("--threat-max-distance", opts.threat_path_max_m,
+                  "max distance of the threats to the leader's path [m] (default: no limit)");
+  gen->add_option("--obstacle-max-distance", opts.obstacle_path_max_m,
+                  "max distance of the obstacles to the leader's path [m] (default: no limit)");
   gen->add_option("--grid-spacing", opts.grid_spacing_m,
                   "spacing of the agents' start grid when there are not 4 agents [m]")->capture_default_str();
   gen->add_option("--name", opts.name, "scene name (default: the output file's stem)");

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formbench/core/allocation_counter.hpp"
+#include "formbench/core/fields.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/true_costs.hpp"
 
@@ -97,6 +98,50 @@ TEST_CASE("protection normalisation edge cases", "[true_costs]") {
       REQUIRE(values.at("protection") == Approx((values.at("protection_raw") + 3.0) / 6.0));
     }
   }
+}
+
+TEST_CASE("protection_normalisation sum_over_threats is T times mean_over_threats", "[true_costs]") {
+  const std::vector<Vec2> none;
+  const std::vector<Vec2> threats{Vec2(1, 0), Vec2(-1, 0.4), Vec2(0.2, 1), Vec2(-0.3, -0.9)};
+  TrueCostConfig sum;
+  sum.protection_normalisation = ProtectionNormalisation::kSumOverThreats;
+  Rng rng(78);
+  for (int trial = 0; trial < 100; ++trial) {
+    Eigen::Matrix2Xd agents(2, 4);
+    for (Eigen::Index j = 0; j < agents.cols(); ++j) agents.col(j) = Vec2(rng.uniform(-1.6, 1.6), rng.uniform(-1, 1));
+    const CostContext context{Vec2(rng.uniform(-1, 1), 0.0), &threats, &none};
+    const TrueCostValues mean_values = evaluate_true_costs(agents, context, TrueCostConfig{});
+    const TrueCostValues sum_values = evaluate_true_costs(agents, context, sum);
+    REQUIRE(sum_values.at("protection") == Approx((sum_values.at("protection_raw") + 4.0) / 2.0));
+    REQUIRE(sum_values.at("protection") == Approx(4.0 * mean_values.at("protection")));
+    REQUIRE(sum_values.at("protection") >= 0.0);
+    REQUIRE(sum_values.at("protection") <= 4.0);
+    // Only the reported protection moves: c1, the violation count and the obstacle sums do not.
+    for (const char* name : {"protection_raw", "violation", "obstacle"})
+      REQUIRE(sum_values.at(name) == mean_values.at(name));
+  }
+  // No threats: 0 under either normalisation.
+  const CostContext empty{Vec2(0, 0), &none, &none};
+  CHECK(evaluate_true_costs(agents_at({Vec2(0.3, 0.2)}), empty, sum).at("protection") == 0.0);
+}
+
+TEST_CASE("protection_normalisation is read only when given, by its YAML names", "[true_costs]") {
+  const nlohmann::json defaults = FieldWriter::to_json_fields(TrueCostConfig{});
+  CHECK(defaults["protection_normalisation"] == "mean_over_threats");
+  auto read = [](const std::string& text, TrueCostConfig& out) {
+    YamlReader reader(YAML::Load(text), "parameters.yaml");
+    FieldReader::read_into(reader, out);
+    return reader.resolved();
+  };
+  TrueCostConfig config;
+  // Absent: the resolved config (what an experiment's digest is made of) has no such key.
+  CHECK_FALSE(read("tau_p: -0.5", config).contains("protection_normalisation"));
+  CHECK(config.protection_normalisation == ProtectionNormalisation::kMeanOverThreats);
+  CHECK(read("protection_normalisation: sum_over_threats", config)["protection_normalisation"] ==
+        "sum_over_threats");
+  CHECK(config.protection_normalisation == ProtectionNormalisation::kSumOverThreats);
+  CHECK_THROWS_WITH(read("protection_normalisation: sum", config),
+                    Catch::Contains("protection_normalisation") && Catch::Contains("sum_over_threats"));
 }
 
 TEST_CASE("an agent on the payload or on a threat contributes los = 0", "[true_costs]") {

@@ -1,7 +1,11 @@
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "formbench/scene/scene_generator.hpp"
 #include "formbench/scene/scene_io.hpp"
+#include "source_dir.hpp"
 
 using namespace formbench;
 
@@ -10,6 +14,13 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (p - (a + t * ab)).norm();
+}
+/// Distance of `p` to the leader's closed path (start -> w0 -> ... -> w_{n-1} -> w0).
+double path_distance(const Scene& s, const Vec2& p) {
+  double d = distance_to_segment(p, s.leader.head<2>(), s.waypoints[0]);
+  for (std::size_t i = 0; i < s.waypoints.size(); ++i)
+    d = std::min(d, distance_to_segment(p, s.waypoints[i], s.waypoints[(i + 1) % s.waypoints.size()]));
+  return d;
 }
 }  // namespace
 
@@ -47,4 +58,74 @@ TEST_CASE("impossible generator options are rejected", "[scene][generator]") {
   o.threats = 200;
   o.path_clearance_m = 0.6;
   CHECK_THROWS_AS(generate_scene(o), std::invalid_argument);
+}
+
+TEST_CASE("the generator keeps threats and obstacles within their largest distance of the route",
+          "[scene][generator]") {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.threats = 6;
+    o.path_clearance_m = 0.05;
+    o.threat_path_max_m = 0.3;
+    o.obstacle_path_max_m = 0.5;
+    const Scene s = generate_scene(o);
+    REQUIRE(s.threats.size() == 6);
+    for (const Vec2& p : s.threats) {
+      CHECK(path_distance(s, p) >= 0.05 - 1e-12);
+      CHECK(path_distance(s, p) <= 0.3 + 1e-12);
+    }
+    for (const Vec2& p : s.obstacles) CHECK(path_distance(s, p) <= 0.5 + 1e-12);
+    CHECK(s.generator["threat_path_max_m"] == 0.3);
+    CHECK(s.generator["obstacle_path_max_m"] == 0.5);
+    CHECK(scene_to_yaml(s) == scene_to_yaml(generate_scene(o)));
+  }
+  // Unset, the band is not recorded (and the scenes are the first generator's: next test case).
+  SceneGeneratorOptions plain;
+  CHECK_FALSE(generate_scene(plain).generator.contains("threat_path_max_m"));
+  // A band of width <= 0 (or NaN) is refused, naming what is wrong.
+  SceneGeneratorOptions empty_band;
+  empty_band.threat_path_max_m = empty_band.path_clearance_m;
+  CHECK_THROWS_WITH(generate_scene(empty_band), Catch::Contains("threats") && Catch::Contains("exceed the clearance"));
+  empty_band = SceneGeneratorOptions{};
+  empty_band.obstacle_path_max_m = std::nan("");
+  CHECK_THROWS_WITH(generate_scene(empty_band), Catch::Contains("obstacles"));
+  // A band too narrow for the count fails with the band in the message.
+  SceneGeneratorOptions crowded;
+  crowded.threats = 40;
+  crowded.threat_path_max_m = 0.3;
+  CHECK_THROWS_WITH(generate_scene(crowded), Catch::Contains("at most 0.3 m"));
+}
+
+TEST_CASE("the generator's defaults still write the committed environments byte for byte",
+          "[scene][generator]") {
+  // environments/env1..4.yaml are seeds 101..104 and the evaluation set seeds 1001..1020
+  // (docs/scenes.md); the options added since must not move a draw or a written byte.
+  auto regenerated = [](std::uint64_t seed, const std::string& name, const std::string& description) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.name = name;
+    Scene s = generate_scene(o);
+    if (!description.empty()) s.description = description + " (" + s.description + ")";
+    return scene_to_yaml(s);
+  };
+  for (int k = 1; k <= 4; ++k) {
+    const std::filesystem::path file = kSource / "environments" / ("env" + std::to_string(k) + ".yaml");
+    const Scene committed = load_scene(file);
+    const std::string prefix = "Environment " + std::to_string(k) + " (reported)";
+    CHECK(regenerated(100 + k, committed.name, prefix) == scene_to_yaml(committed));
+  }
+  for (int k = 1; k <= 20; ++k) {
+    char name[16];
+    std::snprintf(name, sizeof name, "eval%02d", k);
+    const Scene committed = load_scene(kSource / "environments" / "evaluation" / (std::string(name) + ".yaml"));
+    Scene fresh = generate_scene([&] {
+      SceneGeneratorOptions o;
+      o.seed = 1000 + k;
+      o.name = name;
+      return o;
+    }());
+    fresh.description = committed.description;  // the description is free text
+    CHECK(scene_to_yaml(fresh) == scene_to_yaml(committed));
+  }
 }

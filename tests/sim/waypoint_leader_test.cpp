@@ -1,6 +1,8 @@
 // The leader's waypoint controller: switching at the radius, looping after the last waypoint.
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "formbench/sim/waypoint_leader.hpp"
 
 namespace formbench {
@@ -49,6 +51,53 @@ TEST_CASE("waypoint leader switch radius and config checks", "[sim][leader]") {
   bad.switch_radius_m = 0.0;
   CHECK_THROWS_AS(bad.validate(), std::invalid_argument);
   CHECK_THROWS_AS(WaypointLeader({{0.0, 0.0}}, bad), std::invalid_argument);
+}
+
+TEST_CASE("waypoint leader lag policy: drive ignores the agents, wait stands still while one lags",
+          "[sim][leader]") {
+  const std::vector<Vec2> route{{1.0, 0.0}, {1.0, 1.0}};
+  WaypointLeader driver(route);
+  CHECK(driver.config().lag_policy == LeaderLagPolicy::kDrive);
+  CHECK(driver.velocity({0.0, 0.0}, 5.0).x() == Approx(0.1));  // a lagging agent changes nothing
+  CHECK(driver.waited_steps() == 0);
+
+  WaypointLeaderConfig waiting;
+  waiting.lag_policy = LeaderLagPolicy::kWait;
+  waiting.lag_distance_m = 0.5;
+  WaypointLeader leader(route, waiting);
+  CHECK(leader.velocity({0.0, 0.0}, 0.5).x() == Approx(0.1));  // at the distance: drives
+  CHECK(leader.velocity({0.0, 0.0}, 0.51) == Vec2::Zero());    // beyond it: waits
+  CHECK(leader.waited_steps() == 1);
+  // Waiting passes no waypoint, even on top of one; once the agents are back it switches.
+  CHECK(leader.velocity({1.0, 0.0}, 0.6) == Vec2::Zero());
+  CHECK(leader.current_index() == 0);
+  const Vec2 u = leader.velocity({1.0, 0.0}, 0.2);
+  CHECK(leader.current_index() == 1);
+  CHECK(u.y() == Approx(0.1));
+  CHECK(leader.waited_steps() == 2);
+
+  WaypointLeaderConfig bad = waiting;
+  bad.lag_distance_m = 0.0;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("lag_distance_m"));
+  bad.lag_distance_m = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("lag_distance_m"));
+}
+
+TEST_CASE("waypoint leader lag keys are read only when given", "[sim][leader]") {
+  auto read = [](const std::string& text, WaypointLeaderConfig& out) {
+    YamlReader reader(YAML::Load(text), "leader.yaml");
+    FieldReader::read_into(reader, out);
+    return reader.resolved();
+  };
+  WaypointLeaderConfig config;
+  const nlohmann::json absent = read("speed_limit_m_s: 0.2", config);
+  CHECK_FALSE(absent.contains("lag_policy"));
+  CHECK_FALSE(absent.contains("lag_distance_m"));
+  read("{lag_policy: wait, lag_distance_m: 0.8}", config);
+  CHECK(config.lag_policy == LeaderLagPolicy::kWait);
+  CHECK(config.lag_distance_m == 0.8);
+  CHECK_THROWS_WITH(read("lag_policy: stop", config), Catch::Contains("lag_policy") && Catch::Contains("drive, wait"));
+  CHECK_THROWS_WITH(read("lag_distance_m: -1", config), Catch::Contains("lag_distance_m"));
 }
 
 }  // namespace formbench

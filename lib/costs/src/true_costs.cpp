@@ -13,6 +13,8 @@ namespace {
 double protection_value(const TrueCostInput& in) {
   if (in.terms.threats == 0) return 0.0;
   const double t = static_cast<double>(in.terms.threats);
+  if (in.config.protection_normalisation == ProtectionNormalisation::kSumOverThreats)
+    return (in.terms.protection_raw + t) / 2.0;
   return (in.terms.protection_raw + t) / (2.0 * t);
 }
 double protection_raw_value(const TrueCostInput& in) { return in.terms.protection_raw; }
@@ -25,8 +27,10 @@ double violation_value(const TrueCostInput& in) {
 
 std::vector<TrueCostDefinition>& registry() {
   static std::vector<TrueCostDefinition> entries{
-      {"protection", "1", "(c1 + T) / (2T) in [0, 1], c1 of eq. (protection_cost)",
-       {"tau_p", "los_epsilon_m"}, true, &protection_value},
+      {"protection", "1",
+       "(c1 + T) / (2T) in [0, 1] (or (c1 + T) / 2 with protection_normalisation: sum_over_threats), "
+       "c1 of eq. (protection_cost)",
+       {"tau_p", "los_epsilon_m", "protection_normalisation"}, true, &protection_value},
       {"protection_raw", "cosine sum", "c1 of eq. (protection_cost) in [-T, T] (diagnostic)",
        {"los_epsilon_m"}, false, &protection_raw_value},
       {"obstacle", "1/m", "c2 of eq. (obstacle_cost), distances floored at obstacle_distance_floor_m",

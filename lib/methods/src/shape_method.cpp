@@ -1,5 +1,6 @@
 #include "shape_method.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -46,10 +47,14 @@ BoxShapeConfig heading_box(const ShapeParameters& p) {
 
 struct ShapeSummary final : MethodSummary {
   double mean_slot_error_m = 0.0;
+  /// Mean over steps of the largest agent-leader distance (robot centres): how far the farthest
+  /// agent strays, the measure of the paper's "agents so far away" (docs/calibration.md).
+  double mean_max_leader_distance_m = 0.0;
   std::optional<CertificateSummary> certificate;
   nlohmann::json to_json() const override {
     nlohmann::json j;
     j["mean_slot_error_m"] = mean_slot_error_m;
+    j["mean_max_leader_distance_m"] = mean_max_leader_distance_m;
     if (certificate) j["certificate"] = certificate->to_json();
     return j;
   }
@@ -182,6 +187,10 @@ void ShapeMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
       affine_->compute(look_agents_, leader, in.leader_velocity, heading, rate, u_);
     }
     formation_error_sum_ += (look_agents_ - slots_).colwise().norm().mean();
+    double farthest = 0.0;
+    for (int i = 1; i <= m; ++i)
+      farthest = std::max(farthest, (in.poses->col(i).head<2>() - in.poses->col(0).head<2>()).norm());
+    farthest_sum_ += farthest;
   }
   ++steps_;
   si.block(0, 1, 2, m) = u_;
@@ -192,6 +201,7 @@ void ShapeMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
 std::unique_ptr<MethodSummary> ShapeMethod::summary() const {
   auto s = std::make_unique<ShapeSummary>();
   s->mean_slot_error_m = steps_ ? formation_error_sum_ / steps_ : 0.0;
+  s->mean_max_leader_distance_m = steps_ ? farthest_sum_ / steps_ : 0.0;
   s->certificate = certificate_.summary();
   return s;
 }

@@ -34,6 +34,7 @@ class ShapeMethod : public FormationMethod {
   Eigen::Matrix2Xd look_agents_, slots_, u_;
   double previous_heading_ = 0.0;
   double formation_error_sum_ = 0.0;
+  double farthest_sum_ = 0.0;
   long steps_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "formbench/methods/trial.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -121,7 +122,12 @@ void ClosedLoopTrial::step() {
   input_.time_s = step_ * rc.dt_s;
   {
     PhaseTimer timer(profile, &StepProfile::sim_s);
-    input_.leader_velocity = leader_.velocity(look_.col(0));
+    // Centre distances, as the costs are scored; only a waiting leader reads them.
+    double farthest_agent_m = 0.0;
+    if (settings_.leader.lag_policy == LeaderLagPolicy::kWait)
+      for (int i = 1; i < scene_.num_robots(); ++i)
+        farthest_agent_m = std::max(farthest_agent_m, (poses.col(i).head<2>() - poses.col(0).head<2>()).norm());
+    input_.leader_velocity = leader_.velocity(look_.col(0), farthest_agent_m);
   }
   si_.setZero();
   si_.col(0) = input_.leader_velocity;

@@ -17,6 +17,7 @@ void WaypointLeaderConfig::validate() const {
   positive(gain, "gain");
   positive(speed_limit_m_s, "speed_limit_m_s");
   positive(switch_radius_m, "switch_radius_m");
+  positive(lag_distance_m, "lag_distance_m");
 }
 
 WaypointLeader::WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig cfg)
@@ -28,7 +29,11 @@ WaypointLeader::WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig
       throw std::invalid_argument("WaypointLeader: waypoint " + std::to_string(k) + " is not finite");
 }
 
-Vec2 WaypointLeader::velocity(const Vec2& lookahead_point) {
+Vec2 WaypointLeader::velocity(const Vec2& lookahead_point, double farthest_agent_m) {
+  if (cfg_.lag_policy == LeaderLagPolicy::kWait && farthest_agent_m > cfg_.lag_distance_m) {
+    ++waited_;
+    return Vec2::Zero();
+  }
   if ((lookahead_point - current_waypoint()).norm() <= cfg_.switch_radius_m) {
     ++index_;
     if (index_ == static_cast<int>(waypoints_.size())) {

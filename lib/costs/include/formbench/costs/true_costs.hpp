@@ -9,6 +9,9 @@
 //       reported as protection = (c1 + T) / (2 T) in [0, 1] (0 when T = 0), because the tables
 //       divide means by the lowest mean and need a cost >= 0; the raw c1 is kept beside it as the
 //       diagnostic `protection_raw`. With no agents the min over an empty set is +1 (not covered).
+//       `protection_normalisation: sum_over_threats` reports (c1 + T) / 2 in [0, T] instead: each
+//       threat's (1 + min_j los) / 2 summed, as the printed c1 sums over threats. Within one scene
+//       the two differ by the factor T, so relative costs are the same; raw means are not.
 //   obstacle, eq. (obstacle_cost):      c2 = sum_k sum_j 1 / max(|o_k - x_j|, d_floor)
 //       The floor (the robot radius by default) keeps c2 finite when an agent drives over an
 //       obstacle's centre; such pairs (distance < d_floor) are counted as "crossings".
@@ -31,6 +34,18 @@
 
 namespace formbench {
 
+/// How the protection cost puts c1 (in [-T, T]) on a scale >= 0 (docs/calibration.md).
+enum class ProtectionNormalisation {
+  kMeanOverThreats,  ///< (c1 + T) / (2T): the min-max map of [-T, T] onto [0, 1]
+  kSumOverThreats,   ///< (c1 + T) / 2: the sum over threats of (1 + min_j los) / 2, in [0, T]
+};
+inline std::span<const EnumChoice<ProtectionNormalisation>> enum_choices(ProtectionNormalisation) {
+  static constexpr EnumChoice<ProtectionNormalisation> kChoices[] = {
+      {ProtectionNormalisation::kMeanOverThreats, "mean_over_threats"},
+      {ProtectionNormalisation::kSumOverThreats, "sum_over_threats"}};
+  return kChoices;
+}
+
 /// The parameters every true cost reads (YAML section `true_cost_parameters` of an experiment).
 struct TrueCostConfig {
   /// tau_p, a cosine: a threat with min_j los > tau_p is not covered.
@@ -39,6 +54,7 @@ struct TrueCostConfig {
   double obstacle_distance_floor_m = 0.055;  ///< d_floor of c2 (Robotarium robot radius)
   double los_epsilon_m = 0.0;                ///< smoothing of los in c1 and c3 (0 = exact cosine)
   double obstacle_radius_m = 0.5;  ///< r of obstacle_within_radius
+  ProtectionNormalisation protection_normalisation = ProtectionNormalisation::kMeanOverThreats;
   /// Throws std::invalid_argument naming the bad field.
   void validate() const;
 
@@ -51,6 +67,7 @@ struct TrueCostConfig {
     a.field("los_epsilon_m", los_epsilon_m);
     // Read only when given: experiments without it resolve (and digest) as before.
     if (a.has("obstacle_radius_m")) a.field("obstacle_radius_m", obstacle_radius_m);
+    if (a.has("protection_normalisation")) a.field("protection_normalisation", protection_normalisation);
   }
 };
 

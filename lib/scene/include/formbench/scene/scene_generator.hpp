@@ -1,8 +1,10 @@
 #pragma once
 // Seeded generator of paper-style environments: 3.2 m x 2.0 m arena, leader with agents at the
 // corners of a box around it (4 agents) or on a grid around it (any other team size), waypoints inside the arena, threats and obstacles kept a
-// clearance away from the leader's closed waypoint path. Same options, same scene.
+// clearance away from the leader's closed waypoint path (and, when asked, at most a given distance
+// from it). Same options, same scene.
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "formbench/scene/scene.hpp"
@@ -16,6 +18,10 @@ struct SceneGeneratorOptions {
   int obstacles = 3;
   int waypoints = 5;
   double path_clearance_m = 0.25;     ///< min distance of threats/obstacles to the leader path
+  /// Max distance of the threats (obstacles) to the leader's path; infinity: anywhere beyond the
+  /// clearance (the generator's first behaviour). Finite values put them along the route.
+  double threat_path_max_m = std::numeric_limits<double>::infinity();
+  double obstacle_path_max_m = std::numeric_limits<double>::infinity();
   double wall_margin_m = 0.3;         ///< waypoints and the leader start this far from the walls
   double entity_spacing_m = 0.3;      ///< min distance between threats/obstacles
   double box_half_length_m = 0.25;    ///< agent start box around the leader

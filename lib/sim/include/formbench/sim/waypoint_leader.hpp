@@ -7,6 +7,9 @@
 //
 // xi is the leader's look-ahead point; u its SI velocity (mapped to (v, w) by the caller). At most
 // one waypoint is passed per call, so reaching a waypoint costs one step of its own.
+// What the leader does when its agents lag (the paper does not say): `drive` (the default) keeps
+// to the route whatever the agents do; `wait` stands still (u = 0, no waypoint passed) at every
+// step at which the farthest agent is more than lag_distance_m from the leader.
 #include <vector>
 
 #include "formbench/core/fields.hpp"
@@ -14,16 +17,28 @@
 
 namespace formbench {
 
+enum class LeaderLagPolicy { kDrive, kWait };
+inline std::span<const EnumChoice<LeaderLagPolicy>> enum_choices(LeaderLagPolicy) {
+  static constexpr EnumChoice<LeaderLagPolicy> kChoices[] = {{LeaderLagPolicy::kDrive, "drive"},
+                                                             {LeaderLagPolicy::kWait, "wait"}};
+  return kChoices;
+}
+
 struct WaypointLeaderConfig {
   double gain = 1.0;               ///< SI position-controller gain (1/s)
   double speed_limit_m_s = 0.1;    ///< magnitude limit of the SI velocity
   double switch_radius_m = 0.05;   ///< a waypoint counts as reached within this distance
+  LeaderLagPolicy lag_policy = LeaderLagPolicy::kDrive;
+  double lag_distance_m = 1.0;     ///< `wait`: farthest agent-leader distance the leader waits at
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
     a.field("gain", gain);
     a.field("speed_limit_m_s", speed_limit_m_s);
     a.field("switch_radius_m", switch_radius_m);
+    // Read only when given: experiments without them resolve (and digest) as before.
+    if (a.has("lag_policy")) a.field("lag_policy", lag_policy);
+    if (a.has("lag_distance_m")) a.field("lag_distance_m", lag_distance_m);
   }
 };
 
@@ -34,7 +49,11 @@ class WaypointLeader {
   explicit WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig cfg = {});
 
   /// Advance to the next waypoint if the current one is reached, then return the SI velocity.
-  Vec2 velocity(const Vec2& lookahead_point);
+  /// `farthest_agent_m`: the largest agent-leader distance now, read only by lag_policy `wait`
+  /// (which returns 0 and passes no waypoint while it exceeds lag_distance_m).
+  Vec2 velocity(const Vec2& lookahead_point, double farthest_agent_m = 0.0);
+  /// Steps at which the leader waited for its agents (lag_policy `wait`).
+  long waited_steps() const { return waited_; }
 
   int current_index() const { return index_; }
   /// How many times the last waypoint has been passed (the route restarted).
@@ -48,6 +67,7 @@ class WaypointLeader {
   WaypointLeaderConfig cfg_;
   int index_ = 0;
   int laps_ = 0;
+  long waited_ = 0;
 };
 
 }  // namespace formbench
