@@ -21,3 +21,9 @@ add_test(NAME rounding_spread
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/rounding_spread_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(rounding_spread PROPERTIES LABELS scripts TIMEOUT 180)
+# scripts/calibrate.py's rule on its --smoke set (two throwaway scenes, 30 steps): FS and AF
+# only, every stage in candidates.csv, the choice no farther from the target than today's world.
+add_test(NAME calibrate_script
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(calibrate_script PROPERTIES LABELS scripts TIMEOUT 180)
