@@ -27,3 +27,9 @@ add_test(NAME study_plan
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/study_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(study_plan PROPERTIES LABELS scripts TIMEOUT 300)
+# scripts/calibrate.py's rule on its --smoke set (two throwaway scenes, 30 steps): FS and AF
+# only, every stage in candidates.csv, the choice no farther from the target than today's world.
+add_test(NAME calibrate_script
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(calibrate_script PROPERTIES LABELS scripts TIMEOUT 180)
