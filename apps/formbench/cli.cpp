@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
+#include "formbench/core/read_error.hpp"
 #include "formbench/experiment/folder_lock.hpp"
 #include "formbench/experiment/output_folder.hpp"  // formbench_version(), formbench_git_commit()
 
@@ -35,6 +36,9 @@ int run_cli(int argc, char** argv) {
     return kExitBadInput;
   } catch (const formbench::OutputError& e) {
     std::cerr << "formbench: error: cannot write output: " << e.what() << "\n";
+    return kExitOutputError;
+  } catch (const formbench::ReadError& e) {
+    std::cerr << "formbench: error: cannot read: " << e.what() << "\n";
     return kExitOutputError;
   } catch (const formbench::FolderBusyError& e) {
     std::cerr << "formbench: error: " << e.what() << "\n";

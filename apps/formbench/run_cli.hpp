@@ -9,7 +9,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitCheckFailed = 1;   ///< compare drift, failed runs, a required claim fails
 inline constexpr int kExitBadInput = 2;      ///< InputError: fix the input
 inline constexpr int kExitInternal = 3;      ///< a bug in formbench
-inline constexpr int kExitOutputError = 4;   ///< OutputError: make room or fix the path, rerun
+inline constexpr int kExitOutputError = 4;   ///< OutputError, ReadError: make room or fix the disk or path, rerun
 inline constexpr int kExitFolderBusy = 5;    ///< FolderBusyError: another formbench writes there
 inline constexpr int kExitInterrupted = 130; ///< SIGINT: rerun the same command to resume
 

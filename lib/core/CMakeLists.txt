@@ -1,7 +1,8 @@
-# formbench::core: located input errors, strict YAML reading and field lists, seeds, atomic writes.
+# formbench::core: located input errors, strict YAML reading and field lists, seeds, atomic writes,
+# checksummed JSON files.
 formbench_library(core
-  SOURCES src/input_error.cpp src/output_error.cpp src/yaml_reader.cpp src/random.cpp
-          src/atomic_file.cpp
+  SOURCES src/input_error.cpp src/output_error.cpp src/read_error.cpp src/yaml_reader.cpp src/random.cpp
+          src/atomic_file.cpp src/sha256.cpp src/checksum.cpp
   DEPENDS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 
 # The counting allocator (formbench/core/allocation_counter.hpp). Its objects replace the C

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <fstream>
 #include <sstream>
 #include <system_error>
+
+#include "formbench/core/atomic_file.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -145,12 +146,10 @@ YAML::Node load_yaml_file(const fs::path& file) {
   if (size > kMaxInputFileBytes)
     throw InputError({name}, "", "file is " + std::to_string(size) + " bytes, larger than the " +
                                      std::to_string(kMaxInputFileBytes) + "-byte limit for inputs");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({name}, "", "cannot open file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
+  // read_file: an OS error reading an input that exists is a ReadError (exit 4), not bad input.
+  const std::string text = read_file(file);
   try {
-    YAML::Node root = YAML::Load(text.str());
+    YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) throw InputError({name, 1, 1}, "", "file is empty");
     if (!root.IsMap()) throw InputError(source_location(name, root.Mark()), "", "top level must be a map of keys");
     YamlTreeCheck(name).check(root, "");
