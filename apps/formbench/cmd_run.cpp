@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/read_error.hpp"
 #include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/folder_lock.hpp"
@@ -97,13 +98,18 @@ void register_run_commands(CLI::App& app, Action& action) {
         return kExitOk;
       }
       std::signal(SIGINT, on_sigint);
-      const RunFunction function =
-          cache.empty() ? make_run_function(e) : cached_run_function(e, make_run_function(e), cache);
+      RunCacheStats cache_stats;
+      const RunFunction function = cache.empty() ? make_run_function(e)
+                                                 : cached_run_function(e, make_run_function(e), cache, &cache_stats);
       const RunExperimentResult r = run_experiment(e, function, o);
       std::signal(SIGINT, SIG_DFL);
       std::cerr << "formbench run: " << r.batch.ran << " run(s) done, " << r.batch.skipped
                 << " already finished, " << r.failed_runs << " failed in " << r.output.string()
                 << " (" << r.batch.wall_s << " s)\n";
+      if (!cache.empty())
+        std::cerr << "formbench run: cache " << cache << ": " << cache_stats.read << " run(s) read, "
+                  << cache_stats.stored << " stored, " << cache_stats.damaged << " damaged entr"
+                  << (cache_stats.damaged == 1 ? "y" : "ies") << " run again\n";
       if (g_stop.load() && r.batch.not_started > 0) {
         std::cerr << "formbench run: interrupted; " << r.batch.not_started
                   << " run(s) not started. Resume with the same command: finished runs are kept.\n";
@@ -184,6 +190,8 @@ void register_run_commands(CLI::App& app, Action& action) {
         try {
           return tables_from_csv(read_file(f));
         } catch (const InputError&) {
+          throw;
+        } catch (const ReadError&) {
           throw;
         } catch (const std::exception& e) {
           throw InputError({f.string()}, "", e.what());

@@ -26,7 +26,7 @@ std::string join(const std::vector<std::string>& args) {
 }  // namespace
 
 CliProcess::CliProcess(const std::vector<std::string>& args, const fs::path& capture_dir,
-                       const fs::path& cwd)
+                       const fs::path& cwd, const std::vector<std::string>& env)
     : command_(join(args)) {
   fs::create_directories(capture_dir);
   const unsigned n = g_capture_counter.fetch_add(1);
@@ -38,6 +38,17 @@ CliProcess::CliProcess(const std::vector<std::string>& args, const fs::path& cap
   std::vector<char*> argv;
   for (auto& s : storage) argv.push_back(s.data());
   argv.push_back(nullptr);
+  // `env` replaces the test's variables of the same names (getenv finds the first entry).
+  std::vector<std::string> env_storage(env.begin(), env.end());
+  auto overridden = [&](const std::string& entry) {
+    const std::string name = entry.substr(0, entry.find('=') + 1);
+    return std::any_of(env.begin(), env.end(), [&](const std::string& e) { return e.rfind(name, 0) == 0; });
+  };
+  for (char** e = environ; *e != nullptr; ++e)
+    if (!overridden(*e)) env_storage.emplace_back(*e);
+  std::vector<char*> envp;
+  for (auto& s : env_storage) envp.push_back(s.data());
+  envp.push_back(nullptr);
   const std::string out = out_file_.string(), err = err_file_.string(), dir = cwd.string();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
@@ -55,7 +66,7 @@ CliProcess::CliProcess(const std::vector<std::string>& args, const fs::path& cap
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
-    ::execv(argv[0], argv.data());
+    ::execve(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
 }
@@ -98,9 +109,9 @@ CliResult CliProcess::wait(std::chrono::milliseconds timeout) {
   return r;
 }
 
-CliResult run_cli(const std::vector<std::string>& args, const fs::path& cwd) {
+CliResult run_cli(const std::vector<std::string>& args, const fs::path& cwd, const std::vector<std::string>& env) {
   static const fs::path capture = scratch_dir("_captures");
-  CliProcess p(args, capture, cwd);
+  CliProcess p(args, capture, cwd, env);
   return p.wait();
 }
 
@@ -126,6 +137,14 @@ std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& folder
   for (const auto& e : fs::recursive_directory_iterator(folder))
     if (e.is_regular_file()) files.push_back({fs::relative(e.path(), folder).string(), slurp(e.path())});
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::map<std::string, std::string> json_files(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file() && e.path().extension() == ".json") files[e.path().filename().string()] = slurp(e.path());
   return files;
 }
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,10 @@ struct CliResult {
 /// A started child process. Destruction kills (SIGKILL) and reaps a child still running.
 class CliProcess {
  public:
-  /// Start FORMBENCH_BINARY with `args` in folder `cwd` ("" = the test's folder); output goes to
-  /// files in `capture_dir`.
+  /// Start FORMBENCH_BINARY with `args` in folder `cwd` ("" = the test's folder) and the test's
+  /// environment plus `env` ("NAME=value" each); output goes to files in `capture_dir`.
   CliProcess(const std::vector<std::string>& args, const std::filesystem::path& capture_dir,
-             const std::filesystem::path& cwd = {});
+             const std::filesystem::path& cwd = {}, const std::vector<std::string>& env = {});
   CliProcess(const CliProcess&) = delete;
   CliProcess& operator=(const CliProcess&) = delete;
   ~CliProcess();
@@ -44,8 +45,9 @@ class CliProcess {
   std::string command_;
 };
 
-/// Run FORMBENCH_BINARY with `args` to completion.
-CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {});
+/// Run FORMBENCH_BINARY with `args` (and the extra environment `env`) to completion.
+CliResult run_cli(const std::vector<std::string>& args, const std::filesystem::path& cwd = {},
+                  const std::vector<std::string>& env = {});
 
 /// A fresh, empty folder private to this test process: <tmp>/formbench-cli-<pid>/<name>.
 std::filesystem::path scratch_dir(const std::string& name);
@@ -58,6 +60,9 @@ std::string slurp(const std::filesystem::path& file);
 
 /// Every regular file under `folder` (relative path -> content), for before/after comparisons.
 std::vector<std::pair<std::string, std::string>> snapshot(const std::filesystem::path& folder);
+
+/// The *.json files directly in `dir` (file name -> content): records, cache entries.
+std::map<std::string, std::string> json_files(const std::filesystem::path& dir);
 
 /// Number of finished run records (runs/*.json, temp files excluded) in an output folder.
 int finished_records(const std::filesystem::path& output_folder);

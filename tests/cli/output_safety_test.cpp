@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_process.hpp"
+#include "formbench/core/checksum.hpp"
 
 using namespace formbench::cli_test;
 namespace fs = std::filesystem;
@@ -51,11 +52,13 @@ fs::path small_run(const fs::path& root) {
 
 /// Replace the first run id of `folder`'s manifest by "../../evil" and put a copy of that run's
 /// record where the escaped id points (root/evil.json), so a reader following it would find one.
+/// The manifest gets the checksum of its new content: a deliberate edit, which the checksum (made
+/// to catch accidents) does not stop, so the id check behind it is what is tested.
 void tamper_first_run_id(const fs::path& folder, const fs::path& root) {
   auto manifest = nlohmann::json::parse(slurp(folder / "manifest.json"));
   const std::string victim = manifest["runs"][0]["id"];
   manifest["runs"][0]["id"] = "../../evil";
-  std::ofstream(folder / "manifest.json", std::ios::trunc) << manifest.dump(1);
+  std::ofstream(folder / "manifest.json", std::ios::trunc) << formbench::with_checksum(manifest).dump(1);
   fs::copy_file(folder / "runs" / (victim + ".json"), root / "evil.json");
 }
 

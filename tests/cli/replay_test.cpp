@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_process.hpp"
+#include "formbench/core/checksum.hpp"
 
 using namespace formbench::cli_test;
 namespace fs = std::filesystem;
@@ -87,7 +88,8 @@ TEST_CASE("trial --from exits 1 naming a mean that differs from the record by on
   const double obstacle = rec.at("means").at("obstacle").get<double>();
   const double nudged = std::nextafter(obstacle, std::numeric_limits<double>::infinity());
   rec["means"]["obstacle"] = nudged;
-  write_text(root / "copy/runs" / (kRun + ".json"), rec.dump(1) + "\n");
+  // With the checksum of the new content (else the record is refused as damaged, exit 2).
+  write_text(root / "copy/runs" / (kRun + ".json"), formbench::with_checksum(rec).dump(1) + "\n");
 
   const CliResult r = run_cli({"trial", "--from", (root / "copy").string(), "--run", kRun});
   INFO(describe(r));
@@ -130,7 +132,8 @@ TEST_CASE("trial --from: unknown run, missing folder, no manifest, edited manife
   CHECK(unfinished.exit_code == 2);
   CHECK(unfinished.err.find("has no record yet") != std::string::npos);
 
-  // An edited config no longer matches its digest: replaying it would check the wrong thing.
+  // An edited manifest fails its checksum; edited with a new checksum, its config no longer
+  // matches its digest: replaying it would check the wrong thing.
   fs::copy(root / "set", root / "edited", fs::copy_options::recursive);
   nlohmann::json manifest = nlohmann::json::parse(slurp(root / "edited/manifest.json"));
   manifest["config"]["experiment"]["steps"] = 21;
@@ -138,7 +141,12 @@ TEST_CASE("trial --from: unknown run, missing folder, no manifest, edited manife
   const CliResult edited = run_cli({"trial", "--from", (root / "edited").string(), "--run", kRun});
   INFO(describe(edited));
   CHECK(edited.exit_code == 2);
-  CHECK(edited.err.find("does not match config_digest") != std::string::npos);
+  CHECK(edited.err.find("manifest.json: field 'checksum': the manifest does not match its checksum") != std::string::npos);
+  write_text(root / "edited/manifest.json", formbench::with_checksum(manifest).dump(1) + "\n");
+  const CliResult resealed = run_cli({"trial", "--from", (root / "edited").string(), "--run", kRun});
+  INFO(describe(resealed));
+  CHECK(resealed.exit_code == 2);
+  CHECK(resealed.err.find("does not match config_digest") != std::string::npos);
 
   // --from replaces the trial's own inputs; --run needs it.
   CHECK(run_cli({"trial", "--from", folder, "--run", kRun, "--steps", "5"}).exit_code == 2);

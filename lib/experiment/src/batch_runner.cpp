@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/checksum.hpp"
+#include "formbench/core/output_error.hpp"
 #include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
@@ -35,8 +37,11 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
                        const RunFunction& run, const fs::path& output_dir, const BatchOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  fs::create_directories(output_dir / "runs");
-  fs::create_directories(output_dir / "timing");
+  for (const char* sub : {"runs", "timing"}) {
+    std::error_code ec;
+    fs::create_directories(output_dir / sub, ec);
+    if (ec) throw OutputError(output_dir / sub, "cannot create folder", ec.value());
+  }
   BatchSummary summary;
   summary.total = static_cast<int>(runs.size());
   std::vector<std::size_t> todo;
@@ -78,7 +83,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
       try {
         write_file_atomically(output_dir / "timing" / (spec.id + ".json"),
                               nlohmann::json({{"id", spec.id}, {"wall_s", wall}}).dump() + "\n");
-        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), record.dump(1) + "\n");
+        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), with_checksum(std::move(record)).dump(1) + "\n");
       } catch (const std::exception&) {
         // An output that cannot be written stops the batch: later runs would be lost too.
         std::lock_guard<std::mutex> lock(mutex);

@@ -10,14 +10,15 @@
 #include <cerrno>
 #include <condition_variable>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
+#include "formbench/core/atomic_file.hpp"
 #include "formbench/core/output_error.hpp"
+#include "formbench/core/read_error.hpp"
 #include "host_and_time.hpp"
 
 namespace formbench {
@@ -25,17 +26,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& file, bool* exists = nullptr) {
-  std::ifstream in(file, std::ios::binary);
-  if (exists) *exists = static_cast<bool>(in);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+/// A file of /proc: "" when it cannot be read (the process is gone).
+std::string read_proc_text(const fs::path& file) {
+  try {
+    return read_file_if_exists(file).value_or("");
+  } catch (const ReadError&) {
+    return "";
+  }
 }
 
 double seconds(const timespec& t) { return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec); }
 
 /// Field 22 of /proc/<pid>/stat (start time in clock ticks since boot), 0 when unknown.
 long long process_start_ticks(long pid) {
-  const std::string stat = read_text("/proc/" + std::to_string(pid) + "/stat");
+  const std::string stat = read_proc_text("/proc/" + std::to_string(pid) + "/stat");
   const auto close = stat.rfind(')');  // the command name may hold spaces and parentheses
   if (close == std::string::npos) return 0;
   std::istringstream fields(stat.substr(close + 1));
@@ -73,9 +77,9 @@ struct LockReading {
 /// been refreshed for `stale_after`.
 LockReading read_lock(const fs::path& file, std::optional<timespec> fs_now, std::chrono::seconds stale_after) {
   LockReading r;
-  bool exists = false;
-  r.content = read_text(file, &exists);
-  if (!exists) return r;  // absent (or released just now)
+  std::optional<std::string> content = read_file_if_exists(file);  // a ReadError is exit 4, never "free"
+  if (!content) return r;  // absent (or released just now)
+  r.content = std::move(*content);
   struct stat st {};
   if (::stat(file.c_str(), &st) == 0) {
     r.mtime = st.st_mtim;
@@ -125,24 +129,40 @@ bool remove_stale(const fs::path& folder, const fs::path& file, const LockReadin
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   // Without the flock (a file system that has none) the window is a few microseconds wide.
   const bool locked = dir >= 0 && ::flock(dir, LOCK_EX) == 0;
-  bool exists = false;
-  const std::string now = read_text(file, &exists);
+  std::optional<std::string> now;
+  std::exception_ptr read_error;
+  try {
+    now = read_file_if_exists(file);
+  } catch (const ReadError&) {
+    read_error = std::current_exception();
+  }
   struct stat st {};
-  const bool same = exists && now == stale.content && ::stat(file.c_str(), &st) == 0 &&
+  const bool same = now && *now == stale.content && ::stat(file.c_str(), &st) == 0 &&
                     st.st_mtim.tv_sec == stale.mtime.tv_sec && st.st_mtim.tv_nsec == stale.mtime.tv_nsec;
   const bool removed = same && ::unlink(file.c_str()) == 0;
   if (locked) ::flock(dir, LOCK_UN);
   if (dir >= 0) ::close(dir);
+  if (read_error) std::rethrow_exception(read_error);
   return removed;
 }
 
-/// Write `content` to a new file `path` (`flag`: O_TRUNC or O_EXCL); the errno of a failure, or 0.
-int write_whole(const fs::path& path, const std::string& content, int flag) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | flag, 0644);
+/// Write `content` to a new file `path` (`flag`: O_TRUNC or O_EXCL), each call retried on EINTR,
+/// a short write continued; the errno of a failure, or 0. `identity` gets the file's device and
+/// inode.
+int write_whole(const fs::path& path, const std::string& content, int flag, FileIdentity& identity) {
+  int fd = -1;
+  do fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | flag, 0644);
+  while (fd < 0 && errno == EINTR);
   if (fd < 0) return errno;
-  const ssize_t n = ::write(fd, content.data(), content.size());
-  int err = n < 0 ? errno : (static_cast<std::size_t>(n) != content.size() ? ENOSPC : 0);
-  if (::close(fd) != 0 && err == 0) err = errno;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0) identity = {st.st_dev, st.st_ino};
+  int err = 0;
+  for (std::size_t done = 0; done < content.size() && err == 0;) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n >= 0) done += static_cast<std::size_t>(n);
+    else if (errno != EINTR) err = errno;
+  }
+  if (::close(fd) != 0 && err == 0 && errno != EINTR) err = errno;
   if (err != 0 && flag == O_EXCL) ::unlink(path.c_str());
   return err;
 }
@@ -151,10 +171,10 @@ int write_whole(const fs::path& path, const std::string& content, int flag) {
 /// linked into place (link fails when the name exists), so the lock is never seen half written.
 /// False when the file exists; `fs_now` gets the file system's time of the attempt. Throws
 /// OutputError when the lock cannot be written.
-bool try_create_lock(const fs::path& file, const std::string& content, timespec& fs_now) {
+bool try_create_lock(const fs::path& file, const std::string& content, timespec& fs_now, FileIdentity& identity) {
   static std::atomic<unsigned> counter{0};
   const fs::path tmp = file.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  int err = write_whole(tmp, content, O_TRUNC);
+  int err = write_whole(tmp, content, O_TRUNC, identity);
   struct stat st {};
   if (err == 0 && ::stat(tmp.c_str(), &st) == 0) fs_now = st.st_mtim;
   else ::clock_gettime(CLOCK_REALTIME, &fs_now);
@@ -164,7 +184,7 @@ bool try_create_lock(const fs::path& file, const std::string& content, timespec&
   if (err == EPERM || err == ENOTSUP || err == ENOSYS) {
     // A file system without hard links: exclusive create, then write (a reader may see it empty
     // for a moment: read_lock then reports it unreadable and the caller says so).
-    err = write_whole(file, content, O_EXCL);
+    err = write_whole(file, content, O_EXCL, identity);
     linked = err == 0;
     if (err == EEXIST) err = 0;
   }
@@ -228,7 +248,7 @@ FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
   int stale_attempts = 0;
   while (true) {
     timespec fs_now{};
-    if (try_create_lock(file_, content_, fs_now)) break;
+    if (try_create_lock(file_, content_, fs_now, identity_)) break;
     const LockReading r = read_lock(file_, fs_now, options.stale_after);
     if (r.state == LockState::kFree) continue;  // released between our attempt and the read
     if (r.state == LockState::kStale) {
@@ -257,8 +277,16 @@ FolderLock::FolderLock(const fs::path& folder, const FolderLockOptions& options)
 
 FolderLock::~FolderLock() {
   heartbeat_.reset();
-  // Only our own lock: never remove one another process took over (wrongly) in the meantime.
-  if (read_text(file_) == content_) ::unlink(file_.c_str());
+  // Only our own lock: never remove one another process took over (wrongly) in the meantime. It
+  // is ours while it is the file we created and holds what we wrote; when it cannot be read (an
+  // I/O error) the file's identity decides, so that a failed read never leaves the lock behind.
+  struct stat st {};
+  if (::stat(file_.c_str(), &st) != 0 || st.st_dev != identity_.device || st.st_ino != identity_.inode) return;
+  try {
+    if (read_file_if_exists(file_) != content_) return;
+  } catch (const ReadError&) {
+  }
+  ::unlink(file_.c_str());
 }
 
 std::optional<LockHolder> live_lock_holder(const fs::path& folder) {

@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <optional>
 #include <set>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/checksum.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
 #include "host_and_time.hpp"
@@ -40,38 +42,75 @@ ShardSelection parse_shard(const std::string& text) {
 
 namespace {
 
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  try {
-    return nlohmann::json::parse(read_file(p));
-  } catch (const std::exception&) {
-    return std::nullopt;  // never trust a file we cannot parse: the run is redone
-  }
+/// A JSON file that carries no checksum (timing/<id>.json): nullopt when it is missing or does not
+/// parse. Throws ReadError when it exists but cannot be read.
+std::optional<nlohmann::json> read_plain_json(const fs::path& p) {
+  std::optional<std::string> text = read_file_if_exists(p);
+  if (!text) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
 }
 
-/// The record of run `id` in `folder` when it is whole and finished for this config: it parses,
-/// carries the config digest and its own id, and, when ok, a numeric mean for every true cost the
-/// tables read from it. Anything else counts as not done: the run is redone, never trusted.
-std::optional<nlohmann::json> finished_record(const fs::path& folder, const std::string& id,
-                                              const std::string& digest,
-                                              const std::vector<std::string>& true_costs) {
-  auto rec = read_json(folder / "runs" / (id + ".json"));
-  if (!rec || !rec->is_object()) return std::nullopt;
+/// The record file of one run, as resume, the tables and merge see it.
+struct RecordFile {
+  enum class State {
+    kNotDone,   ///< absent, or whole but not a finished record of this config: the run is redone
+    kDamaged,   ///< fails its checksum or does not parse: never used (docs/results.md, "Checksums")
+    kFinished,  ///< whole, checked (or written before checksums), finished for this config
+  };
+  State state = State::kNotDone;
+  fs::path file;
+  CheckedJson read;  ///< the file as read and checked
+};
+
+/// The record of run `id` in `folder`: finished when its checksum holds (or it has none, being
+/// older), it carries the config digest and its own id, and, when ok, a numeric mean for every true
+/// cost the tables read from it. Throws ReadError when the file exists but cannot be read.
+RecordFile inspect_record(const fs::path& folder, const std::string& id, const std::string& digest,
+                          const std::vector<std::string>& true_costs) {
+  RecordFile r;
+  r.file = folder / "runs" / (id + ".json");
+  r.read = read_checked_json(r.file);
+  if (r.read.damaged()) {
+    r.state = RecordFile::State::kDamaged;
+    return r;
+  }
+  if (!r.read.usable()) return r;
+  const nlohmann::json& rec = r.read.value;
   try {
-    if (rec->value("config_digest", std::string()) != digest) return std::nullopt;
-    const RunOutcome o = run_outcome_from_json(*rec);
-    if (o.id != id) return std::nullopt;
+    if (rec.value("config_digest", std::string()) != digest) return r;
+    const RunOutcome o = run_outcome_from_json(rec);
+    if (o.id != id) return r;
     if (o.ok) {
-      if (!o.means.is_object()) return std::nullopt;
+      if (!o.means.is_object()) return r;
       for (const std::string& c : true_costs)
         if ((o.true_cost == kAllTrueCosts || o.true_cost == c) && !(o.means.contains(c) && o.means[c].is_number()))
-          return std::nullopt;
+          return r;
     }
   } catch (const std::exception&) {
-    return std::nullopt;
+    return r;
   }
-  return rec;
+  r.state = RecordFile::State::kFinished;
+  return r;
+}
+
+/// The bad-input error of a damaged record (exit 2): the file, what is wrong, how to redo it.
+InputError damaged_record_error(const RecordFile& r) {
+  const bool checksum = r.read.state == CheckedJson::State::kMismatch;
+  return InputError({r.file.string()}, checksum ? kChecksumField : "",
+                    "the run record " + r.read.problem +
+                        "; it is not used (formbench run on this folder runs it again)");
+}
+
+/// One note for the records of `folder` that carry no checksum (docs/results.md, "Checksums").
+void note_unchecked_records(const fs::path& folder, int unchecked) {
+  if (unchecked == 0) return;
+  std::fprintf(stderr,
+               "formbench: note: %s: %d run record(s) carry no checksum (written by a formbench older than "
+               "checksums) and are read unchecked; run the experiment into a new folder to have every "
+               "record checked\n",
+               folder.string().c_str(), unchecked);
 }
 
 std::vector<std::string> names_of(const nlohmann::json& list) {
@@ -92,6 +131,22 @@ void ensure_writable_folder(const fs::path& dir, std::initializer_list<const cha
     if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw OutputError(p, "exists and is not a folder");
     fs::create_directories(p, ec);
     if (ec) throw OutputError(p, "cannot create folder", ec.value());
+  }
+}
+
+/// Remove the temp files of write_file_atomically that a killed formbench left in `folder`, its
+/// runs/ and its timing/ (never renamed, never read). Only while holding the folder's lock: no
+/// other writer can have one in flight. The lock's own temp files are another process's business
+/// (one may be taking the lock right now). Best effort: a file that cannot be removed stays.
+void remove_leftover_temp_files(const fs::path& folder) {
+  for (const fs::path& dir : {folder, folder / "runs", folder / "timing"}) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.find(".tmp.") == std::string::npos || name.rfind(FolderLock::kFileName, 0) == 0) continue;
+      std::error_code ignored;
+      if (entry.is_regular_file(ignored)) fs::remove(entry.path(), ignored);
+    }
   }
 }
 
@@ -136,7 +191,7 @@ Tables build_tables(const FolderRuns& r) { return build_tables(r.true_costs, r.e
 namespace {
 
 /// The runs listed in `manifest` that have a whole record of the same digest, with their wall
-/// times; the ids of the others go to `missing`.
+/// times; the ids of the others go to `missing`. A damaged record is an InputError naming it.
 FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manifest,
                             std::vector<std::string>* missing) {
   FolderRuns out;
@@ -145,22 +200,26 @@ FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manife
   out.methods = names_of(manifest.at("methods"));
   const std::string digest = manifest.at("config_digest");
   out.config_digest = digest;
+  int unchecked = 0;
   // Run ids are safe file names: read_manifest checked a manifest read from disk, and one made
   // by make_manifest holds ids of validated names.
   for (const auto& r : manifest.at("runs")) {
     const std::string id = r.at("id");
-    auto rec = finished_record(folder, id, digest, out.true_costs);
-    if (!rec) {
+    const RecordFile rec = inspect_record(folder, id, digest, out.true_costs);
+    if (rec.state == RecordFile::State::kDamaged) throw damaged_record_error(rec);
+    if (rec.state != RecordFile::State::kFinished) {
       if (missing) missing->push_back(id);
       continue;
     }
-    out.runs.push_back(run_outcome_from_json(*rec));
+    if (rec.read.state == CheckedJson::State::kUnchecked) ++unchecked;
+    out.runs.push_back(run_outcome_from_json(rec.read.value));
     std::optional<double> wall;
-    if (auto timing = read_json(folder / "timing" / (id + ".json"));
+    if (auto timing = read_plain_json(folder / "timing" / (id + ".json"));
         timing && timing->is_object() && timing->contains("wall_s") && (*timing)["wall_s"].is_number())
       wall = (*timing)["wall_s"].get<double>();
     out.wall_s.push_back(wall);
   }
+  note_unchecked_records(folder, unchecked);
   return out;
 }
 
@@ -168,8 +227,15 @@ FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manife
 
 nlohmann::json read_manifest(const fs::path& folder) {
   const fs::path p = folder / "manifest.json";
-  auto m = read_json(p);
-  if (!m) throw InputError({p.string()}, "", "missing or unreadable manifest: not a formbench output folder");
+  const CheckedJson read = read_checked_json(p);
+  if (read.state == CheckedJson::State::kMismatch)
+    throw InputError({p.string()}, kChecksumField,
+                     "the manifest " + read.problem + "; it is not used (formbench run on this folder rewrites it)");
+  if (!read.usable()) throw InputError({p.string()}, "", "missing or unreadable manifest: not a formbench output folder");
+  if (read.state == CheckedJson::State::kUnchecked)
+    std::fprintf(stderr, "formbench: note: %s carries no checksum (written by a formbench older than checksums) "
+                         "and is read unchecked\n", p.string().c_str());
+  const nlohmann::json* m = &read.value;
   for (const char* key : {"config_digest", "runs", "true_costs", "environments", "methods"})
     if (!m->contains(key)) throw InputError({p.string()}, key, "missing in manifest");
   try {
@@ -184,7 +250,7 @@ nlohmann::json read_manifest(const fs::path& folder) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError({p.string()}, "", std::string("malformed manifest: ") + e.what());
   }
-  return *m;
+  return read.value;
 }
 
 RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
@@ -198,10 +264,16 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
   // --force) never replaces the files of a first one still writing.
   ensure_writable_folder(out);
   FolderLock lock(out, o.lock);
-  // Refuse to mix configs in one folder (checked before anything else is written).
-  if (auto old = read_json(out / "manifest.json")) {
-    const bool readable = old->is_object() && old->contains("config_digest") && (*old)["config_digest"].is_string();
-    const std::string old_digest = readable ? (*old)["config_digest"].get<std::string>() : "unreadable";
+  remove_leftover_temp_files(out);
+  // Refuse to mix configs in one folder (checked before anything else is written). The manifest
+  // is rewritten from the config below, so one that fails its checksum but names this config's
+  // digest only costs a warning: every record is checked on its own.
+  if (const CheckedJson old = read_checked_json(out / "manifest.json"); old.state != CheckedJson::State::kMissing) {
+    const bool readable = old.value.is_object() && old.value.contains("config_digest") && old.value["config_digest"].is_string();
+    const std::string old_digest = readable ? old.value["config_digest"].get<std::string>() : "unreadable";
+    if (old.damaged())
+      std::fprintf(stderr, "formbench: warning: %s %s; it is rewritten from the config\n",
+                   (out / "manifest.json").string().c_str(), old.problem.c_str());
     if (old_digest != e.digest) {
       if (!o.force)
         throw InputError({out.string()}, "output",
@@ -220,11 +292,15 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
   for (std::size_t i = 0; i < all_runs.size(); ++i)
     if (in_shard(i, o.shard)) mine.push_back(all_runs[i]);
   const nlohmann::json manifest = make_manifest(e, all_runs, o.shard);
-  write_file_atomically(out / "manifest.json", manifest.dump(1) + "\n");
+  write_file_atomically(out / "manifest.json", with_checksum(manifest).dump(1) + "\n");
 
   std::vector<bool> done(mine.size(), false);
   for (std::size_t i = 0; i < mine.size(); ++i) {
-    done[i] = finished_record(out, mine[i].id, e.digest, e.true_costs).has_value();
+    const RecordFile rec = inspect_record(out, mine[i].id, e.digest, e.true_costs);
+    if (rec.state == RecordFile::State::kDamaged)
+      std::fprintf(stderr, "formbench: warning: %s: the run record %s; running it again\n",
+                   rec.file.string().c_str(), rec.read.problem.c_str());
+    done[i] = rec.state == RecordFile::State::kFinished;
   }
   RunFunction stamped = [&](const RunSpec& spec) {
     nlohmann::json r = run(spec);
@@ -263,7 +339,8 @@ FolderRuns read_folder_runs(const fs::path& folder) {
   if (!missing.empty())
     throw InputError({folder.string()}, "runs",
                      std::to_string(missing.size()) + " run(s) have no finished record, e.g. " +
-                         missing.front() + " (resume with formbench run, or merge the other shards)");
+                         (folder / "runs" / (missing.front() + ".json")).string() +
+                         " (resume with formbench run, or merge the other shards)");
   return runs;
 }
 
@@ -280,16 +357,23 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
       throw InputError({(shards[i] / "manifest.json").string()}, "config_digest",
                        "comes from a different config than " + shards.front().string() + " (" +
                            manifests[i].at("config_digest").get<std::string>() + " vs " + digest + ")");
-  // Find each run's record in whichever shard has it; every run must be somewhere.
+  // Find each run's record in whichever shard has it; every run must be somewhere. The bytes
+  // checked are the bytes copied.
   nlohmann::json merged = manifests.front();
-  std::vector<std::pair<fs::path, std::string>> sources;  // (shard, id)
+  struct Source {
+    fs::path shard;
+    std::string id, text;
+  };
+  std::vector<Source> sources;
   const std::vector<std::string> true_costs = names_of(merged.at("true_costs"));
   for (const auto& r : merged.at("runs")) {
     const std::string id = r.at("id");
     bool found = false;
     for (const auto& s : shards) {
-      if (finished_record(s, id, digest, true_costs)) {
-        sources.push_back({s, id});
+      const RecordFile rec = inspect_record(s, id, digest, true_costs);
+      if (rec.state == RecordFile::State::kDamaged) throw damaged_record_error(rec);
+      if (rec.state == RecordFile::State::kFinished) {
+        sources.push_back({s, id, rec.read.text});
         found = true;
         break;
       }
@@ -298,16 +382,17 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
   }
   ensure_writable_folder(output, {"runs", "timing"});
   FolderLock lock(output, lock_options);
-  for (const auto& [s, id] : sources) {
-    write_file_atomically(output / "runs" / (id + ".json"), read_file(s / "runs" / (id + ".json")));
-    if (fs::exists(s / "timing" / (id + ".json")))
-      write_file_atomically(output / "timing" / (id + ".json"), read_file(s / "timing" / (id + ".json")));
+  remove_leftover_temp_files(output);
+  for (const Source& source : sources) {
+    write_file_atomically(output / "runs" / (source.id + ".json"), source.text);
+    if (auto timing = read_file_if_exists(source.shard / "timing" / (source.id + ".json")))
+      write_file_atomically(output / "timing" / (source.id + ".json"), *timing);
   }
   merged["shard"] = {{"index", 0}, {"count", 1}};
   nlohmann::json from = nlohmann::json::array();
   for (const auto& s : shards) from.push_back(s.string());
   merged["merged_from"] = from;
-  write_file_atomically(output / "manifest.json", merged.dump(1) + "\n");
+  write_file_atomically(output / "manifest.json", with_checksum(merged).dump(1) + "\n");
   const FolderRuns runs = read_folder_runs(output);
   Tables t = build_tables(runs);
   write_tables(output, t, runs);
@@ -324,14 +409,15 @@ RunPlan plan_run(const Experiment& e, const RunExperimentOptions& o) {
   plan.folder_exists = fs::is_directory(plan.output, ec);
   plan.not_a_folder = !plan.folder_exists && fs::exists(plan.output, ec);
   if (plan.folder_exists) {
-    if (auto m = read_json(plan.output / "manifest.json"))
-      plan.folder_digest = m->is_object() && m->contains("config_digest") && (*m)["config_digest"].is_string()
-                               ? (*m)["config_digest"].get<std::string>()
+    if (const CheckedJson m = read_checked_json(plan.output / "manifest.json"); m.state != CheckedJson::State::kMissing)
+      plan.folder_digest = m.value.is_object() && m.value.contains("config_digest") && m.value["config_digest"].is_string()
+                               ? m.value["config_digest"].get<std::string>()
                                : "unreadable";
     plan.busy = live_lock_holder(plan.output);
   }
   for (std::size_t i = 0; i < all_runs.size(); ++i) {
-    const bool done = plan.folder_exists && finished_record(plan.output, all_runs[i].id, e.digest, e.true_costs);
+    const bool done = plan.folder_exists && inspect_record(plan.output, all_runs[i].id, e.digest, e.true_costs).state ==
+                                                RecordFile::State::kFinished;
     plan.done += done ? 1 : 0;
     ++plan.shard_sizes[i % plan.shard_sizes.size()];
     if (in_shard(i, o.shard)) {

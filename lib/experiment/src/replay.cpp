@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/checksum.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
 #include "formbench/core/yaml_reader.hpp"
@@ -168,10 +168,14 @@ ReplayResult replay_run(const fs::path& folder, const std::string& run_id, const
   if (!fs::is_regular_file(record_file, ec))
     throw InputError({record_file.string()}, "--run",
                      "run '" + run_id + "' has no record yet (finish it with formbench run)");
-  nlohmann::json record;
+  const CheckedJson read = read_checked_json(record_file);
+  if (read.state == CheckedJson::State::kMismatch)
+    throw InputError({record_file.string()}, kChecksumField, "the run record " + read.problem);
+  if (!read.usable())
+    throw InputError({record_file.string()}, "", "unreadable run record: " + read.problem);
+  const nlohmann::json& record = read.value;
   RunOutcome recorded;
   try {
-    record = nlohmann::json::parse(read_file(record_file));
     recorded = run_outcome_from_json(record);
   } catch (const std::exception& ex) {
     throw InputError({record_file.string()}, "", std::string("unreadable run record: ") + ex.what());

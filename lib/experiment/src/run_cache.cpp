@@ -1,13 +1,17 @@
 #include "formbench/experiment/run_cache.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <cstring>
+#include <optional>
 #include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/checksum.hpp"
+#include "formbench/core/read_error.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -59,7 +63,59 @@ std::string run_input_digest(const Experiment& e, const RunSpec& spec) {
   return json_digest(inputs);
 }
 
-RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::path& cache_dir) {
+namespace {
+
+/// Move a damaged cache entry to `cache_dir`/corrupt/ (replacing an older copy of the same name),
+/// unless another writer has replaced it meanwhile (then it is no longer the file that was read).
+/// "" when moved, else why not.
+std::string move_aside(const fs::path& cache_dir, const fs::path& entry, const struct stat& read_identity) {
+  struct stat now {};
+  if (::stat(entry.c_str(), &now) != 0) return errno == ENOENT ? "" : std::strerror(errno);
+  if (now.st_dev != read_identity.st_dev || now.st_ino != read_identity.st_ino) return "";
+  const fs::path aside = cache_dir / kCorruptFolder;
+  std::error_code ec;
+  fs::create_directories(aside, ec);
+  if (ec) return aside.string() + ": " + ec.message();
+  if (::rename(entry.c_str(), (aside / entry.filename()).c_str()) != 0 && errno != ENOENT)
+    return std::strerror(errno);
+  return "";
+}
+
+/// The cached record of `file` when it is whole, checked and ok; nullopt (with a warning for a
+/// damaged or unreadable entry, which is moved aside) otherwise.
+std::optional<nlohmann::json> cached_record(const fs::path& cache_dir, const fs::path& file, RunCacheStats* stats) {
+  struct stat identity {};
+  CheckedJson entry;
+  try {
+    if (::stat(file.c_str(), &identity) != 0) return std::nullopt;  // not cached (yet)
+    entry = read_checked_json(file);
+  } catch (const ReadError& error) {
+    std::fprintf(stderr, "formbench: warning: cannot read the cache entry %s; running it\n", error.what());
+    return std::nullopt;
+  }
+  if (entry.state == CheckedJson::State::kMissing) return std::nullopt;
+  if (entry.state == CheckedJson::State::kValid &&
+      entry.value.value("status", std::string()) == to_string(RunStatus::kOk)) {
+    entry.value.erase(kChecksumField);
+    return std::move(entry.value);
+  }
+  // Only ok records with a checksum are ever stored: anything else was damaged after it was written.
+  const std::string problem = entry.state == CheckedJson::State::kUnchecked ? "carries no checksum"
+                              : entry.state == CheckedJson::State::kValid  ? "is not an ok run record"
+                                                                           : entry.problem;
+  if (stats) ++stats->damaged;
+  const std::string not_moved = move_aside(cache_dir, file, identity);
+  const std::string where = not_moved.empty() ? "moved to " + (cache_dir / kCorruptFolder / file.filename()).string()
+                                              : "not moved aside (" + not_moved + ")";
+  std::fprintf(stderr, "formbench: warning: the cache entry %s %s; %s, running it again\n", file.string().c_str(),
+               problem.c_str(), where.c_str());
+  return std::nullopt;
+}
+
+}  // namespace
+
+RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::path& cache_dir,
+                                RunCacheStats* stats) {
   if (build_identity().empty())
     throw InputError({cache_dir.string()}, "--cache",
                      "this build cannot be told apart from others (no git commit stamped, or its "
@@ -68,21 +124,18 @@ RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::
   std::error_code ec;
   fs::create_directories(cache_dir, ec);
   if (ec) throw OutputError(cache_dir, "cannot create the run cache folder", ec.value());
-  return [&e, run = std::move(run), cache_dir](const RunSpec& spec) {
+  return [&e, run = std::move(run), cache_dir, stats](const RunSpec& spec) {
     const fs::path file = cache_dir / (run_input_digest(e, spec) + ".json");
-    if (std::ifstream in{file}) {
-      std::stringstream text;
-      text << in.rdbuf();
-      nlohmann::json record = nlohmann::json::parse(text.str(), nullptr, false);
-      if (record.is_object() && record.value("status", std::string()) == to_string(RunStatus::kOk)) {
-        record.update(to_json(spec));  // this experiment's id, names and indices
-        return record;
-      }
+    if (std::optional<nlohmann::json> record = cached_record(cache_dir, file, stats)) {
+      if (stats) ++stats->read;
+      record->update(to_json(spec));  // this experiment's id, names and indices
+      return std::move(*record);
     }
     nlohmann::json record = run(spec);
     if (record.value("status", std::string()) == to_string(RunStatus::kOk)) {
       try {
-        write_file_atomically(file, record.dump() + "\n");
+        write_file_atomically(file, with_checksum(record).dump() + "\n");
+        if (stats) ++stats->stored;
       } catch (const std::exception& error) {
         // A full or read-only cache must not turn a good run into a failed one.
         std::fprintf(stderr, "formbench: warning: run %s not cached: %s\n", spec.id.c_str(), error.what());

@@ -16,6 +16,11 @@
 
 namespace formbench {
 
+/// A file's device and inode: tells the lock file we created from one made later.
+struct FileIdentity {
+  unsigned long long device = 0, inode = 0;
+};
+
 /// Who holds a folder's lock (the content of formbench.lock).
 struct LockHolder {
   long pid = 0;
@@ -57,7 +62,8 @@ class FolderLock {
 
   /// Take the lock of `folder`, an existing folder. Throws FolderBusyError when a live process
   /// holds it (unless options.wait: then waits, with a note on stderr), OutputError when the lock
-  /// file cannot be written. A stale lock is taken over with a note on stderr.
+  /// file cannot be written, ReadError when an existing one cannot be read. A stale lock is taken
+  /// over with a note on stderr.
   FolderLock(const std::filesystem::path& folder, const FolderLockOptions& options);
   FolderLock(const FolderLock&) = delete;
   FolderLock& operator=(const FolderLock&) = delete;
@@ -70,6 +76,7 @@ class FolderLock {
   class Heartbeat;
   std::filesystem::path file_;
   std::string content_;  ///< what we wrote: the lock is removed only while it holds this
+  FileIdentity identity_;  ///< and while it is the file we created
   std::unique_ptr<Heartbeat> heartbeat_;
 };
 
