@@ -13,7 +13,7 @@ done
 
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev catch2 python3 python3-matplotlib python3-numpy
-          python3-yaml)
+          python3-yaml libfiu-dev fiu-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

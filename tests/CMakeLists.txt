@@ -50,6 +50,14 @@ function(formbench_add_test name)
   set_property(GLOBAL PROPERTY formbench_test_dir_${name} "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 
+# formbench_add_test_definitions(NAME="value"... [DEPENDS target...]): compile definitions of
+# formbench_tests (one executable for every folder), and targets it needs built first.
+function(formbench_add_test_definitions)
+  cmake_parse_arguments(D "" "" "DEPENDS" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY formbench_test_definitions ${D_UNPARSED_ARGUMENTS})
+  set_property(GLOBAL APPEND PROPERTY formbench_test_dependencies ${D_DEPENDS})
+endfunction()
+
 # The tests that check a hot path allocates nothing link the counting allocator
 # (formbench::allocation_hooks), which replaces malloc as the sanitizers also do: with them it is
 # left out, and those tests find it unlinked and say so instead of checking.
@@ -84,6 +92,12 @@ target_compile_options(formbench_tests PRIVATE -Wno-psabi)  # gaussian_sums_test
 target_compile_options(formbench_tests PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-Og>)
 set_target_properties(formbench_tests PROPERTIES UNITY_BUILD_MODE GROUP)
 add_dependencies(formbench_tests formbench)  # the cli tests start it
+get_property(formbench_test_definitions GLOBAL PROPERTY formbench_test_definitions)
+get_property(formbench_test_dependencies GLOBAL PROPERTY formbench_test_dependencies)
+target_compile_definitions(formbench_tests PRIVATE ${formbench_test_definitions})
+if(formbench_test_dependencies)
+  add_dependencies(formbench_tests ${formbench_test_dependencies})
+endif()
 get_property(formbench_test_groups GLOBAL PROPERTY formbench_test_groups)
 foreach(group IN LISTS formbench_test_groups)
   get_property(spec GLOBAL PROPERTY formbench_test_spec_${group})
