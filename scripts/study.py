@@ -11,7 +11,7 @@ reported (the study stops and names it; `--force` makes its runs again).
   scripts/study [--plan FILE] [--out DIR] [--jobs N] [--cells SUBSTRING,...] [--trials-scale F]
   scripts/study --shard K/N [--plan FILE] [--out DIR] [--jobs N]   (runs only, into the cache)
 writes DIR/<world>/<set>/<cell>/ (tables, claims.json; runs/ are not committed), and
-DIR/verdicts.md and DIR/verdicts.json; default DIR = results/study. With --shard, shard K of N
+the verdict tables (verdicts.md, verdicts.json) in DIR; default DIR = results/study. With --shard, shard K of N
 of every cell's runs goes into DIR/cache (and DIR/shards/K/, not reported); a later call
 without --shard reads them from the cache, so the shards of a cluster (scripts/slurm/study.sbatch)
 give the same claims.json byte for byte as one machine.

@@ -37,8 +37,17 @@ def claim_map(claims_json):
     return {c["id"]: c for c in claims_json["claims"]}
 
 
+def claims_digest(plan, args):
+    """The claims file's digest (its bands are the analysis; the plan's digest covers the cells)."""
+    import hashlib
+    path = os.path.join(os.path.dirname(os.path.abspath(args.plan)), plan["claims"])
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()[:16]
+
+
 def write(results, plan, digest, elapsed, args):
     worlds = list(plan["worlds"])
+    claims_sha = claims_digest(plan, args)
     sets = plan["report_sets"]
     first = next(r for r in results if r["sets_results"])
     ids = [c["id"] for c in first["sets_results"][sets[0]]["claims"]["claims"]]
@@ -46,7 +55,7 @@ def write(results, plan, digest, elapsed, args):
              f"Plan digest `{digest}` (in every folder's manifest as `study_plan`). A cell reads: verdict, value,",
              "[trial-level 95% interval] {environment-level 95% interval, scenes resampled then trials};",
              "`?` where the trial-level interval crosses the claim's band. Claims and bands:",
-             f"{plan['claims']} (relative to configs/study/).", ""]
+             f"{plan['claims']} (relative to configs/study/; digest `{claims_sha}`).", ""]
     # The verdict matrix: claim x world x reading class.
     lines += ["## Verdict matrix", ""]
     for set_name in reversed(sets):
@@ -96,5 +105,5 @@ def write(results, plan, digest, elapsed, args):
             for r in results]
     with open(os.path.join(args.out, "verdicts.json"), "w") as f:
         json.dump({"schema": "formbench.study/2", "plan": os.path.relpath(args.plan, os.path.dirname(args.out)),
-                   "plan_digest": digest, "cells": slim, "wall_s": round(elapsed, 1)}, f, indent=1)
+                   "plan_digest": digest, "claims_digest": claims_sha, "cells": slim, "wall_s": round(elapsed, 1)}, f, indent=1)
         f.write("\n")

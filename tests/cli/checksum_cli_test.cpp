@@ -74,13 +74,14 @@ TEST_CASE("a cache entry with one number changed is not used: moved aside, warne
   CHECK(same.out.find("compare: no cell moved") != std::string::npos);
 
   // The change matters: the same entry altered with a checksum recomputed (a deliberate edit,
-  // which a checksum cannot stop) is served, and compare finds the FS cells moved.
+  // which a checksum cannot stop) is served, and compare finds env1's protection row moved (FS's
+  // own cell, or, when FS is the row's best method and stays 1.00, every other method's).
   put_text(entry, formbench::with_checksum(nlohmann::json::parse(altered)).dump() + "\n");
   must_pass(smoke_run(root / "c3", cache));
   const CliResult moved = run_cli({"compare", (root / "c3").string(), (root / "c1").string()});
   INFO(describe(moved));
   CHECK(moved.exit_code == 1);
-  CHECK(moved.out.find("protection,env1,FS:") != std::string::npos);
+  CHECK(moved.out.find("protection,env1,") != std::string::npos);
   put_text(entry, original);
 
   // A cut-short entry and one without a checksum are not used either.

@@ -55,8 +55,9 @@ TEST_CASE("trial --set selects a basis function by index or by name", "[cli][ove
   const nlohmann::json by_name = trial_means({"planner.basis[obstacle].zeta_per_m2=25"});
   CHECK(by_name == by_index);   // bit for bit: the same config
   CHECK(by_index != plain);     // and the override reached the planner
-  const nlohmann::json radius = trial_means({"planner.basis[protection].neighbours.kind=within_radius"});
-  CHECK(radius != plain);
+  // A nested key of a list element by name: the neighbour reading (configs/methods: within_radius).
+  const nlohmann::json nearest = trial_means({"planner.basis[protection].neighbours.kind=nearest"});
+  CHECK(nearest != plain);
 }
 
 TEST_CASE("run --set on a method's list element is in the manifest's config and digest", "[cli][overrides]") {

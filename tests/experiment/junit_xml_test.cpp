@@ -24,7 +24,7 @@ RunOutcome scored_run(const std::string& method, double protection, bool ok = tr
 }
 
 Tables protection_tables(const std::vector<RunOutcome>& runs, const std::vector<std::string>& methods) {
-  return build_tables({"protection"}, {"e1"}, methods, runs);
+  return build_tables({"protection"}, {"e1"}, methods, runs, RelativeRule::lowest_positive());
 }
 
 }  // namespace

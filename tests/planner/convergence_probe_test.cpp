@@ -48,7 +48,8 @@ std::vector<std::string> split(const std::string& line) {
 TEST_CASE("the convergence probe leaves the trial bit-identical and traces its gap", "[planner][probe]") {
   const fs::path dir = fs::temp_directory_path() / ("formbench-probe-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::vector<std::pair<std::string, std::string>> stop = {{"planner.adam.tolerance_m", "0.0005"}};
+  const std::vector<std::pair<std::string, std::string>> stop = {{"planner.adam.tolerance_m", "0.0005"},
+                                                                  {"planner.adam.patience", "3"}};
   std::vector<std::pair<std::string, std::string>> probed = stop;
   probed.emplace_back("planner.convergence_probe_iterations", "100");
   const TrialResult plain = fp_aw_trial(stop);
@@ -93,7 +94,7 @@ TEST_CASE("the convergence probe leaves the trial bit-identical and traces its g
 }
 
 TEST_CASE("the run record gives the Adam steps per plan", "[planner][probe]") {
-  const TrialResult fixed = fp_aw_trial({});
+  const TrialResult fixed = fp_aw_trial({{"planner.adam.tolerance_m", "0"}});
   REQUIRE(fixed.ok());
   const nlohmann::json f = to_json(fixed)["method_summary"]["adam_iterations"];
   CHECK(f["mean"].get<double>() == 100.0);

@@ -100,6 +100,7 @@ Experiment experiment_from_manifest(const nlohmann::json& manifest, const std::s
     (void)r.strings("environments");
     (void)r.strings("methods");
     e.output = r.string("output");
+    e.study_plan = r.string("study_plan", "");  // as load_experiment reads it (issue 26: one field list)
     e.trial = parse_trial_settings(r);
     r.finish();
   }
