@@ -2,7 +2,7 @@
 """The world calibration of issue 24 (docs/calibration.md): which reading of the paper's *world*
 brings the baselines FS and AF to the raw means of the commented-out "Average True Cost" table.
 
-The rule, written and committed before it was run:
+The rule of round 1, written and committed before it was run (its results: results/calibration/round1):
 
   data     FS and AF only (they have no planner settings to favour; FP and FP-AW are never run
            here), on the calibration environments only: the generator's scenes of seeds 3001-3008
@@ -28,12 +28,18 @@ The rule, written and committed before it was run:
            current choice, the incumbent kept on a tie, passes until one changes nothing (at most
            3). The choice is stage 2's last point.
 
-  scripts/calibrate.py [--out DIR] [--trials N] [--jobs N] [--lock FILE] [--smoke]
+Round 2 (written and committed after round 1's results, before it was run; docs/calibration.md
+says why) keeps all of that but two things: every term of D and of D_mid is capped at 1, and its
+grid (GRID_ROUND2) sets the threats' and the obstacles' distance from the route apart, with
+obstacles also 0.5 m or more from it and 2 of them.
+
+  scripts/calibrate.py [--round 1|2] [--out DIR] [--trials N] [--jobs N] [--lock FILE] [--smoke]
 writes calibration.md (every candidate's distance and the choice), candidates.csv (every
-candidate's means) and choice.json (the chosen world) into DIR, default results/calibration.
---smoke runs the mechanics on two scenes of seeds 9001-9002 (never used for anything), 30 steps,
-1 trial and two candidates per coordinate, into DIR (for tests/scripts/calibrate_test.py).
-  scripts/calibrate.py --write-world [--out DIR]
+candidate's means) and choice.json (the chosen world) into DIR, default
+results/calibration/round<N> (round 2 by default). --smoke runs the mechanics on two scenes of
+seeds 9001-9002 (never used for anything), 30 steps, 1 trial and two candidates per coordinate,
+into DIR (for tests/scripts/calibrate_test.py).
+  scripts/calibrate.py --write-world [--round 1|2] [--out DIR]
 then generates environments/calibrated/ from choice.json's generator settings: cenv1-4 (seeds
 3101-3104, the reported set) and ceval01-20 (seeds 3201-3220, the evaluation set).
 """
@@ -109,8 +115,37 @@ STAGE2 = [
     ("leader when agents lag", [("drive", {}, []),
                                 ("wait at 1.0 m", {}, ["leader.lag_policy=wait", "leader.lag_distance_m=1.0"])]),
 ]
-COORDINATES = GRID + STAGE2  # a world: one candidate index per coordinate
-NAMES = [name for name, _ in COORDINATES]
+GRID_ROUND1 = GRID
+# Round 2 (docs/calibration.md, "Round 2"): the threats' and the obstacles' distance from the route
+# apart, obstacles also farther than today and fewer, every distance term capped at 1.
+GRID_ROUND2 = [
+    ("threats", [("3", {"--threats": 3}, []), ("6", {"--threats": 6}, [])]),
+    ("threats' distance from the route", [
+        (">= 0.25 m", {"--clearance": 0.25}, []),
+        (">= 0.05 m", {"--clearance": 0.05}, []),
+        ("0.05-0.3 m", {"--clearance": 0.05, "--threat-max-distance": 0.3}, []),
+    ]),
+    ("obstacles", [("3", {"--obstacles": 3}, []), ("2", {"--obstacles": 2}, []), ("6", {"--obstacles": 6}, [])]),
+    ("obstacles' distance from the route", [
+        (">= 0.25 m", {"--obstacle-clearance": 0.25}, []),
+        (">= 0.5 m", {"--obstacle-clearance": 0.5}, []),
+    ]),
+    ("box half-size", GRID[3][1]),
+    ("leader speed", GRID[4][1]),
+]
+ROUND = 2
+CAP = True  # round 2 caps every term of D and D_mid at 1
+
+
+def select_round(n):
+    global GRID, COORDINATES, NAMES, ROUND, CAP
+    ROUND, CAP = n, n >= 2
+    GRID = GRID_ROUND1 if n == 1 else GRID_ROUND2
+    COORDINATES = GRID + STAGE2  # a world: one candidate index per coordinate
+    NAMES = [name for name, _ in COORDINATES]
+
+
+select_round(2)
 
 
 def binary():
@@ -230,10 +265,11 @@ class Calibration:
         for (m, _), c in sorted(cells.items()):
             x = {"P": c[p_key], "O": c["O"], "V": c["V"]}
             r = []
+            cap = 1.0 if CAP else math.inf
             for cost, (lo, hi) in TARGET.items():
-                r.append((lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0)
+                r.append(min(cap, (lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0))
                 mid = 0.5 * (lo + hi)
-                d_mid.append(abs(x[cost] - mid) / mid)
+                d_mid.append(min(cap, abs(x[cost] - mid) / mid))
             r.append(max(0.0, (FAR_M - c["F"]) / FAR_M))
             d.append(sum(r) / 4.0)
             acc = per_method.setdefault(m, {})
@@ -278,10 +314,11 @@ def better(a, b):
 
 def smoke_coordinates():
     """Two candidates per coordinate (the mechanics, for the script's test)."""
-    global COORDINATES, GRID, STAGE2
+    global COORDINATES, GRID, STAGE2, NAMES
     GRID = [(n, c[:2]) for n, c in GRID]
     STAGE2 = [(n, c[:2]) for n, c in STAGE2]
-    COORDINATES[:] = GRID + STAGE2
+    COORDINATES = GRID + STAGE2
+    NAMES = [name for name, _ in COORDINATES]
 
 
 def table(rows, columns):
@@ -294,13 +331,16 @@ def table(rows, columns):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.join(ROOT, "results/calibration"))
+    parser.add_argument("--round", type=int, choices=(1, 2), default=2)
+    parser.add_argument("--out", default="", help="default results/calibration/round<N>")
     parser.add_argument("--trials", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=0)
     parser.add_argument("--lock", default="", help="hold this flock(1) lock around every formbench run")
     parser.add_argument("--smoke", action="store_true")
     parser.add_argument("--write-world", action="store_true")
     args = parser.parse_args()
+    select_round(args.round)
+    args.out = args.out or os.path.join(ROOT, f"results/calibration/round{args.round}")
     if args.write_world:
         return write_world(args)
     if args.smoke:
@@ -378,13 +418,16 @@ def world_parts(world):
 def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row, args):
     columns = ["D", "D_mid"] + [f"{m} {k}" for m in METHODS for k in ("P", "O", "V", "F")]
     version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
-    report = ["# World calibration (scripts/calibrate.py) on the calibration environments", "",
+    capped = " Every term is capped at 1 (round 2)." if CAP else ""
+    title = ("# World calibration (scripts/calibrate.py) on the calibration environments" if ROUND == 1 else
+             f"# World calibration, round {ROUND} (scripts/calibrate.py --round {ROUND}) on the calibration environments")
+    report = [title, "",
               f"FS and AF only; {len(cal.seeds)} environments (seeds {cal.seeds[0]}-{cal.seeds[-1]}), "
               f"{args.trials} trial(s) each; formbench {version}. The rule: docs/calibration.md and the script's "
               "docstring. Target per step: P 0.40-0.67, O 0.07-0.18, V 2.51-3.69, F (mean farthest agent-leader "
               "distance) >= 0.5 m. D = mean over FS, AF and the environments of (r(P) + r(O) + r(V) + r(F)) / 4, "
               "r the relative distance outside the range (0 inside); D_mid = the mean relative distance of P, O, V "
-              "to the middle of their ranges (the tie-break). Columns: means over the environments.", "",
+              "to the middle of their ranges (the tie-break)." + capped + " Columns: means over the environments.", "",
               "## Stage 0: one coordinate at a time from today's world (chooses nothing)", ""]
     report += table(stage0, ["note"] + columns)
     report += ["", "## Stage 1: the full grid, every candidate", ""]
@@ -427,11 +470,13 @@ def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row,
         writer.writeheader()
         for row in cal.rows:
             writer.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in row.items()})
+    choice = {"world": {name: COORDINATES[i][1][best[i]][0] for i, name in enumerate(NAMES)},
+              "generator_flags": flags, "experiment_overrides": experiment, "method_overrides": methods,
+              "D": best_row["D"], "D_today": stage0[0]["D"], "trials": args.trials, "seeds": cal.seeds}
+    if ROUND > 1:
+        choice["round"] = ROUND
     with open(os.path.join(args.out, "choice.json"), "w") as f:
-        json.dump({"world": {name: COORDINATES[i][1][best[i]][0] for i, name in enumerate(NAMES)},
-                   "generator_flags": flags, "experiment_overrides": experiment, "method_overrides": methods,
-                   "D": best_row["D"], "D_today": stage0[0]["D"], "trials": args.trials,
-                   "seeds": cal.seeds}, f, indent=1)
+        json.dump(choice, f, indent=1)
         f.write("\n")
     print(f"choice: {world_label(best)} (D {best_row['D']:.4f}; today's {stage0[0]['D']:.4f})")
 

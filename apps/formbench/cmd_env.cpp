@@ -1,4 +1,5 @@
 // formbench env validate|show|generate
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -48,6 +49,9 @@ void register_env_commands(CLI::App& app, Action& action) {
   gen->add_option("--waypoints", opts.waypoints, "number of waypoints")->capture_default_str();
   gen->add_option("--clearance", opts.path_clearance_m,
                   "min distance of threats/obstacles to the leader's path [m]")->capture_default_str();
+  static double obstacle_clearance = std::nan("");  // NaN: not given
+  gen->add_option("--obstacle-clearance", obstacle_clearance,
+                  "min distance of the obstacles alone to the leader's path [m] (default: --clearance)");
   gen->add_option("--threat-max-distance", opts.threat_path_max_m,
                   "max distance of the threats to the leader's path [m] (default: no limit)");
   gen->add_option("--obstacle-max-distance", opts.obstacle_path_max_m,
@@ -61,6 +65,7 @@ void register_env_commands(CLI::App& app, Action& action) {
     action = [] {
       SceneGeneratorOptions o = opts;
       o.seed = parse_unsigned_flag("--seed", seed_text);
+      if (!std::isnan(obstacle_clearance)) o.obstacle_path_clearance_m = obstacle_clearance;
       if (o.name == "generated") o.name = std::filesystem::path(out).stem().string();
       if (!is_safe_file_component(o.name))
         throw InputError({}, "--name", "must be a plain name, got '" + o.name + "'");

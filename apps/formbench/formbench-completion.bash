@@ -20,7 +20,7 @@ _formbench_flags() {
     env | "env validate" | "env show") echo "--help -h" ;;
     tables) echo "--help -h --zero-rule --wait" ;;
     merge) echo "--help -h --out --wait" ;;
-    "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --threat-max-distance --obstacle-max-distance --grid-spacing --name --description --out" ;;
+    "env generate") echo "--help -h --seed --agents --threats --obstacles --waypoints --clearance --obstacle-clearance --threat-max-distance --obstacle-max-distance --grid-spacing --name --description --out" ;;
     trial) echo "--help -h --env --method --true-cost --seed --steps --trace --set --experiment --brief --from --run" ;;
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait --cache" ;;
     compare) echo "--help -h --tolerance --junit" ;;

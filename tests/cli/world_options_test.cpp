@@ -156,6 +156,11 @@ TEST_CASE("env generate keeps threats and obstacles within their largest distanc
                                  (dir / "bad.yaml").string()});
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("threats") != std::string::npos);
-  CHECK(bad.err.find("must exceed the clearance 0.25") != std::string::npos);
+  CHECK(bad.err.find("must exceed their clearance 0.25") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "bad.yaml"));
+  const fs::path far = dir / "far.yaml";
+  const CliResult apart = run_cli({"env", "generate", "--seed", "5", "--obstacle-clearance", "0.5", "--out", far.string()});
+  INFO(describe(apart));
+  REQUIRE(apart.exit_code == 0);
+  CHECK(slurp(far).find("\"obstacle_path_clearance_m\":0.5") != std::string::npos);
 }

@@ -80,13 +80,35 @@ TEST_CASE("the generator keeps threats and obstacles within their largest distan
     CHECK(s.generator["obstacle_path_max_m"] == 0.5);
     CHECK(scene_to_yaml(s) == scene_to_yaml(generate_scene(o)));
   }
+  // The obstacles' own clearance: they keep it, the threats keep --clearance.
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.path_clearance_m = 0.05;
+    o.threat_path_max_m = 0.3;
+    o.obstacle_path_clearance_m = 0.6;
+    const Scene s = generate_scene(o);
+    for (const Vec2& p : s.obstacles) CHECK(path_distance(s, p) >= 0.6 - 1e-12);
+    for (const Vec2& p : s.threats) CHECK(path_distance(s, p) <= 0.3 + 1e-12);
+    CHECK(s.generator["obstacle_path_clearance_m"] == 0.6);
+  }
+  SceneGeneratorOptions narrow;
+  narrow.obstacle_path_clearance_m = 0.6;
+  narrow.obstacle_path_max_m = 0.5;  // below the obstacles' own clearance
+  CHECK_THROWS_WITH(generate_scene(narrow), Catch::Contains("obstacles") && Catch::Contains("clearance 0.6"));
+  narrow = SceneGeneratorOptions{};
+  narrow.obstacle_path_clearance_m = -0.1;
+  CHECK_THROWS_WITH(generate_scene(narrow), Catch::Contains("obstacles' clearance"));
   // Unset, the band is not recorded (and the scenes are the first generator's: next test case).
   SceneGeneratorOptions plain;
   CHECK_FALSE(generate_scene(plain).generator.contains("threat_path_max_m"));
+  CHECK_FALSE(generate_scene(plain).generator.contains("obstacle_path_clearance_m"));
+  plain.obstacle_path_clearance_m = plain.path_clearance_m;  // the same as --clearance: the same file
+  CHECK(scene_to_yaml(generate_scene(plain)) == scene_to_yaml(generate_scene(SceneGeneratorOptions{})));
   // A band of width <= 0 (or NaN) is refused, naming what is wrong.
   SceneGeneratorOptions empty_band;
   empty_band.threat_path_max_m = empty_band.path_clearance_m;
-  CHECK_THROWS_WITH(generate_scene(empty_band), Catch::Contains("threats") && Catch::Contains("exceed the clearance"));
+  CHECK_THROWS_WITH(generate_scene(empty_band), Catch::Contains("threats") && Catch::Contains("exceed their clearance"));
   empty_band = SceneGeneratorOptions{};
   empty_band.obstacle_path_max_m = std::nan("");
   CHECK_THROWS_WITH(generate_scene(empty_band), Catch::Contains("obstacles"));

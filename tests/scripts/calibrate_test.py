@@ -43,10 +43,12 @@ def main():
         stages = {r["stage"].split(".")[0] for r in rows}
         if stages != {"0", "1", "2"}:
             failures.append(f"stages in candidates.csv: {sorted(stages)}")
-        # Smoke grid: 2 x 2 x 2 x 2 x 2 scene/box/speed points x 2 normalisations.
+        # Smoke grid of round 2: two candidates of each of its 6 coordinates x 2 normalisations.
         stage1 = [r for r in rows if r["stage"] == "1"]
-        if len(stage1) != 64:
-            failures.append(f"{len(stage1)} stage 1 candidates, expected 64")
+        if len(stage1) != 128:
+            failures.append(f"{len(stage1)} stage 1 candidates, expected 128")
+        if choice.get("round") != 2:
+            failures.append("the default round is not 2")
         best1 = min(float(r["D"]) for r in stage1)
         today = next(float(r["D"]) for r in rows if r["note"] == "today's world")
         if not choice["D"] <= best1 + 1e-12 or not choice["D"] <= today + 1e-12:

@@ -5,6 +5,7 @@
 // from it). Same options, same scene.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "formbench/scene/scene.hpp"
@@ -22,6 +23,11 @@ struct SceneGeneratorOptions {
   /// clearance (the generator's first behaviour). Finite values put them along the route.
   double threat_path_max_m = std::numeric_limits<double>::infinity();
   double obstacle_path_max_m = std::numeric_limits<double>::infinity();
+  /// Min distance of the obstacles alone to the leader's path (and, plus the team's reach, to its
+  /// start); unset: path_clearance_m, as for the threats. Recorded in the scene's `generator` map
+  /// when it differs from path_clearance_m.
+  std::optional<double> obstacle_path_clearance_m;
+  double obstacle_clearance_m() const { return obstacle_path_clearance_m.value_or(path_clearance_m); }
   double wall_margin_m = 0.3;         ///< waypoints and the leader start this far from the walls
   double entity_spacing_m = 0.3;      ///< min distance between threats/obstacles
   double box_half_length_m = 0.25;    ///< agent start box around the leader
