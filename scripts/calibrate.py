@@ -42,6 +42,9 @@ into DIR (for tests/scripts/calibrate_test.py).
   scripts/calibrate.py --write-world [--round 1|2] [--out DIR]
 then generates environments/calibrated/ from choice.json's generator settings: cenv1-4 (seeds
 3101-3104, the reported set) and ceval01-20 (seeds 3201-3220, the evaluation set).
+  scripts/calibrate.py --transfer [--jobs N]
+runs FS and AF of the calibrated world (configs/study/calibrated-*.yaml) on those fresh scenes,
+3 trials, and writes transfer.md into DIR: how far the calibration carries. It chooses nothing.
 """
 import argparse
 import csv
@@ -220,65 +223,13 @@ class Calibration:
             cmd.append(f"--jobs={self.args.jobs}")
         cmd += [f"--set={s}" for s in sets]
         self.command(cmd)
-        threats = {}
-        for f in files:
-            with open(f) as handle:
-                scene = yaml.safe_load(handle)
-            threats[scene["name"]] = len(scene["threats"])
-        sums, failed = {}, []
-        for path in glob.glob(os.path.join(folder, "runs", "*.json")):
-            with open(path) as handle:
-                record = json.load(handle)
-            if record.get("status") != "ok":
-                failed.append(record["id"])
-                continue
-            means, summary = record["means"], record["method_summary"]
-            cell = sums.setdefault((record["method"], record["environment"]), {})
-            values = {"P_mean": means["protection"], "O": means["obstacle_within_radius"],
-                      "V": means["violation"], "F": summary["mean_max_leader_distance_m"],
-                      "O_printed": means["obstacle"], "infeasible": summary["certificate"]["infeasible"],
-                      "collisions": record["safety"]["collision"]}
-            for k, v in values.items():
-                cell[k] = cell.get(k, 0.0) + v
-            cell["n"] = cell.get("n", 0) + 1
-        if failed:
-            sys.exit(f"calibrate.py: {len(failed)} run(s) failed in {folder} (e.g. {failed[0]}): the rule "
-                     "compares complete sets of runs only")
-        cells = {}
-        for (m, e), cell in sums.items():
-            n = cell.pop("n")
-            cells[(m, e)] = {k: v / n for k, v in cell.items()}
-            cells[(m, e)]["P_sum"] = cells[(m, e)]["P_mean"] * threats[e]
-            cells[(m, e)]["T"] = threats[e]
-        expected = len(METHODS) * len(files)
-        if len(cells) != expected:
-            sys.exit(f"calibrate.py: {folder} has {len(cells)} method x environment cells, expected {expected}")
+        cells = read_cells(folder, files)
         self.evaluated[key] = cells
         return cells
 
     def score(self, world):
-        """(D, D_mid, per-method means) of a world."""
-        cells = self.cells(world)
-        norm = self.candidate(world, NORMALISATION[0])[0]
-        p_key = "P_mean" if norm == "mean_over_threats" else "P_sum"
-        d, d_mid, per_method = [], [], {}
-        for (m, _), c in sorted(cells.items()):
-            x = {"P": c[p_key], "O": c["O"], "V": c["V"]}
-            r = []
-            cap = 1.0 if CAP else math.inf
-            for cost, (lo, hi) in TARGET.items():
-                r.append(min(cap, (lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0))
-                mid = 0.5 * (lo + hi)
-                d_mid.append(min(cap, abs(x[cost] - mid) / mid))
-            r.append(max(0.0, (FAR_M - c["F"]) / FAR_M))
-            d.append(sum(r) / 4.0)
-            acc = per_method.setdefault(m, {})
-            for k, v in {**x, "F": c["F"], "O_printed": c["O_printed"], "infeasible": c["infeasible"],
-                         "collisions": c["collisions"]}.items():
-                acc.setdefault(k, []).append(v)
-        means = {m: {k: sum(v) / len(v) for k, v in acc.items()} for m, acc in per_method.items()}
-        ranges = {m: {k: (min(v), max(v)) for k, v in acc.items()} for m, acc in per_method.items()}
-        return sum(d) / len(d), sum(d_mid) / len(d_mid), means, ranges
+        """(D, D_mid, per-method means, per-method ranges) of a world."""
+        return score_cells(self.cells(world), self.candidate(world, NORMALISATION[0])[0])
 
     def record(self, stage, world, note=""):
         d, d_mid, means, ranges = self.score(world)
@@ -296,6 +247,67 @@ class Calibration:
               "  ".join(f"{m} P {means[m]['P']:.3f} O {means[m]['O']:.3f} V {means[m]['V']:.2f} F {means[m]['F']:.2f}"
                         for m in METHODS) + "  " + world_label(world), flush=True)
         return row
+
+
+def read_cells(folder, files):
+    """{(method, env): {"P_mean", "P_sum", "O", "V", "F", ...}} means over trials, from the run records."""
+    threats = {}
+    for f in files:
+        with open(f) as handle:
+            scene = yaml.safe_load(handle)
+        threats[scene["name"]] = len(scene["threats"])
+    sums, failed = {}, []
+    for path in glob.glob(os.path.join(folder, "runs", "*.json")):
+        with open(path) as handle:
+            record = json.load(handle)
+        if record.get("status") != "ok":
+            failed.append(record["id"])
+            continue
+        means, summary = record["means"], record["method_summary"]
+        cell = sums.setdefault((record["method"], record["environment"]), {})
+        values = {"P_mean": means["protection"], "O": means["obstacle_within_radius"],
+                  "V": means["violation"], "F": summary["mean_max_leader_distance_m"],
+                  "O_printed": means["obstacle"], "infeasible": summary["certificate"]["infeasible"],
+                  "collisions": record["safety"]["collision"]}
+        for k, v in values.items():
+            cell[k] = cell.get(k, 0.0) + v
+        cell["n"] = cell.get("n", 0) + 1
+    if failed:
+        sys.exit(f"calibrate.py: {len(failed)} run(s) failed in {folder} (e.g. {failed[0]}): the rule "
+                 "compares complete sets of runs only")
+    cells = {}
+    for (m, e), cell in sums.items():
+        n = cell.pop("n")
+        cells[(m, e)] = {k: v / n for k, v in cell.items()}
+        cells[(m, e)]["P_sum"] = cells[(m, e)]["P_mean"] * threats[e]
+        cells[(m, e)]["T"] = threats[e]
+    expected = len(METHODS) * len(files)
+    if len(cells) != expected:
+        sys.exit(f"calibrate.py: {folder} has {len(cells)} method x environment cells, expected {expected}")
+    return cells
+
+
+def score_cells(cells, normalisation):
+    """(D, D_mid, per-method means, per-method ranges over the environments) of the cells."""
+    p_key = "P_mean" if normalisation == "mean_over_threats" else "P_sum"
+    d, d_mid, per_method = [], [], {}
+    for (m, _), c in sorted(cells.items()):
+        x = {"P": c[p_key], "O": c["O"], "V": c["V"]}
+        r = []
+        cap = 1.0 if CAP else math.inf
+        for cost, (lo, hi) in TARGET.items():
+            r.append(min(cap, (lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0))
+            mid = 0.5 * (lo + hi)
+            d_mid.append(min(cap, abs(x[cost] - mid) / mid))
+        r.append(max(0.0, (FAR_M - c["F"]) / FAR_M))
+        d.append(sum(r) / 4.0)
+        acc = per_method.setdefault(m, {})
+        for k, v in {**x, "F": c["F"], "O_printed": c["O_printed"], "infeasible": c["infeasible"],
+                     "collisions": c["collisions"]}.items():
+            acc.setdefault(k, []).append(v)
+    means = {m: {k: sum(v) / len(v) for k, v in acc.items()} for m, acc in per_method.items()}
+    ranges = {m: {k: (min(v), max(v)) for k, v in acc.items()} for m, acc in per_method.items()}
+    return sum(d) / len(d), sum(d_mid) / len(d_mid), means, ranges
 
 
 def world_label(world):
@@ -338,11 +350,14 @@ def main():
     parser.add_argument("--lock", default="", help="hold this flock(1) lock around every formbench run")
     parser.add_argument("--smoke", action="store_true")
     parser.add_argument("--write-world", action="store_true")
+    parser.add_argument("--transfer", action="store_true")
     args = parser.parse_args()
     select_round(args.round)
     args.out = args.out or os.path.join(ROOT, f"results/calibration/round{args.round}")
     if args.write_world:
         return write_world(args)
+    if args.transfer:
+        return transfer(args)
     if args.smoke:
         smoke_coordinates()
         args.trials = 1
@@ -479,6 +494,40 @@ def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row,
         json.dump(choice, f, indent=1)
         f.write("\n")
     print(f"choice: {world_label(best)} (D {best_row['D']:.4f}; today's {stage0[0]['D']:.4f})")
+
+
+def transfer(args):
+    """FS and AF of the calibrated world on its own fresh scenes (configs/study/calibrated-*.yaml):
+    how far the calibration carries beyond the calibration environments. Chooses nothing."""
+    with open(os.path.join(args.out, "choice.json")) as f:
+        choice = json.load(f)
+    methods = "[" + ", ".join(os.path.join(ROOT, f"configs/methods/calibrated/{m}.yaml") for m in ("fs", "af")) + "]"
+    version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
+    report = ["# The calibrated world's FS and AF on fresh scenes (scripts/calibrate.py --transfer)", "",
+              f"configs/study/calibrated-paper.yaml and calibrated-evaluation.yaml with FS and AF only, {args.trials} "
+              f"trial(s); formbench {version}. Chooses nothing: the world was chosen on the calibration environments "
+              "(calibration.md). D as in the rule of this round; columns: means over the environments, ranges over them.", "",
+              "| scenes | D | method | P | O | V | F [m] | P range | V range | collisions |",
+              "|---|---:|---|---:|---:|---:|---:|---|---|---:|"]
+    for name in ("calibrated-paper", "calibrated-evaluation"):
+        config = os.path.join(ROOT, f"configs/study/{name}.yaml")
+        with open(config) as f:
+            files = [os.path.normpath(os.path.join(os.path.dirname(config), e)) for e in yaml.safe_load(f)["environments"]]
+        folder = os.path.join(args.out, "transfer", name)
+        cmd = [binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
+               f"--set=trials={args.trials}", f"--set=methods={methods}"]
+        if args.jobs:
+            cmd.append(f"--jobs={args.jobs}")
+        Calibration(args).command(cmd)
+        d, _, means, ranges = score_cells(read_cells(folder, files), choice["world"][NORMALISATION[0]])
+        for m in METHODS:
+            report.append(f"| {name} ({len(files)}) | {d:.3f} | {m} | {means[m]['P']:.3f} | {means[m]['O']:.3f} | "
+                          f"{means[m]['V']:.3f} | {means[m]['F']:.3f} | {ranges[m]['P'][0]:.3f}-{ranges[m]['P'][1]:.3f} | "
+                          f"{ranges[m]['V'][0]:.3f}-{ranges[m]['V'][1]:.3f} | {means[m]['collisions']:.1f} |")
+    report.append("")
+    with open(os.path.join(args.out, "transfer.md"), "w") as f:
+        f.write("\n".join(report))
+    print("\n".join(report))
 
 
 def write_world(args):

@@ -33,3 +33,9 @@ add_test(NAME calibrate_script
          COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.py
                  --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
 set_tests_properties(calibrate_script PROPERTIES LABELS scripts TIMEOUT 180)
+# The calibrated world's method files, study configs and scenes are exactly what
+# results/calibration/round2/choice.json says, on top of the shipped files (no drift).
+add_test(NAME calibrated_world
+         COMMAND ${FORMBENCH_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/calibrated_world_test.py
+                 --formbench $<TARGET_FILE:formbench> --source ${formbench_repo_root})
+set_tests_properties(calibrated_world PROPERTIES LABELS scripts TIMEOUT 120)

@@ -1,0 +1,27 @@
+# The calibrated world (docs/calibration.md, results/calibration/round2/choice.json): configs/methods/fp-aw.yaml
+# with the world's Lyapunov controller gain, which every method with that controller shares.
+# tests/scripts/calibrated_world_test.py checks that nothing else differs.
+name: FP-AW
+kind: fp-aw
+description: surrogate of five basis functions, weights fitted online, planned with Adam, Lyapunov controller
+planner:
+  basis:
+    - {name: proximity}
+    - {name: protection, neighbours: {kind: assigned}}     # tuned (literal: all)
+    - {name: obstacle, zeta_per_m2: 10}
+    - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
+    - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
+  adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
+  arena_margin_m: 0.1
+adaptive_weights:
+  fit: affine
+  weights_solver: exact
+  weight_lower_bound: 0.05   # tuned (literal: 0.001)
+  tau_c: 0.0001
+  tau_x_m: 0.005
+  tau_e: 0.01
+  forgetting: 0.99
+  forgetting_range: [0.95, 1.0]
+  tau_x_range_m: [0.001, 0.01]
+  validation: next_state     # tuned (literal: plan)
+controller: {gain_per_s: 0.5, speed_limit_m_s: 0.2, agent_agent_edges: true}
