@@ -9,6 +9,6 @@ steps: 3000
 trials: 3
 environments: [../environments/calibration/cal1.yaml, ../environments/calibration/cal2.yaml, ../environments/calibration/cal3.yaml, ../environments/calibration/cal4.yaml, ../environments/calibration/cal5.yaml, ../environments/calibration/cal6.yaml, ../environments/calibration/cal7.yaml, ../environments/calibration/cal8.yaml]
 methods: [methods/fs.yaml, methods/af.yaml]
-# The study's costs (configs/paper.yaml); the printed obstacle sum is recorded in every run too.
+# O is read as obstacle_within_radius (docs/calibration.md); the printed obstacle sum is recorded in every run too.
 true_costs: [protection, obstacle_within_radius, violation]
 output: ../results/calibration/runs/today

@@ -13,7 +13,7 @@ The rule of round 1, written and committed before it was run (its results: resul
            F = the mean over steps of the largest agent-leader distance (method_summary
            mean_max_leader_distance_m), which must be at least 0.5 m;
   measures P = protection under the candidate's protection normalisation, O =
-           obstacle_within_radius (the study's obstacle cost; the printed sum cannot be below
+           obstacle_within_radius (then the study's obstacle cost; the printed sum cannot be below
            0.265 per agent-obstacle pair in this arena, so the table's O is not it), V = violation;
   distance r(x) = (lo - x) / lo below a range, (x - hi) / hi above it, 0 inside; for F,
            max(0, (0.5 - F) / 0.5). D = the mean over FS and AF and the 8 environments of

@@ -11,6 +11,6 @@ steps: 3000
 trials: 20
 environments: [../../environments/calibrated/ceval01.yaml, ../../environments/calibrated/ceval02.yaml, ../../environments/calibrated/ceval03.yaml, ../../environments/calibrated/ceval04.yaml, ../../environments/calibrated/ceval05.yaml, ../../environments/calibrated/ceval06.yaml, ../../environments/calibrated/ceval07.yaml, ../../environments/calibrated/ceval08.yaml, ../../environments/calibrated/ceval09.yaml, ../../environments/calibrated/ceval10.yaml, ../../environments/calibrated/ceval11.yaml, ../../environments/calibrated/ceval12.yaml, ../../environments/calibrated/ceval13.yaml, ../../environments/calibrated/ceval14.yaml, ../../environments/calibrated/ceval15.yaml, ../../environments/calibrated/ceval16.yaml, ../../environments/calibrated/ceval17.yaml, ../../environments/calibrated/ceval18.yaml, ../../environments/calibrated/ceval19.yaml, ../../environments/calibrated/ceval20.yaml]
 methods: [../methods/calibrated/fp-aw.yaml, ../methods/calibrated/fp.yaml, ../methods/calibrated/fs.yaml, ../methods/calibrated/af.yaml]
-true_costs: [protection, obstacle_within_radius, violation]
+true_costs: [protection, obstacle, violation]
 leader: {speed_limit_m_s: 0.2}
 output: ../../results/study/calibrated-evaluation

@@ -11,6 +11,6 @@ steps: 3000
 trials: 20
 environments: [../../environments/calibrated/cenv1.yaml, ../../environments/calibrated/cenv2.yaml, ../../environments/calibrated/cenv3.yaml, ../../environments/calibrated/cenv4.yaml]
 methods: [../methods/calibrated/fp-aw.yaml, ../methods/calibrated/fp.yaml, ../methods/calibrated/fs.yaml, ../methods/calibrated/af.yaml]
-true_costs: [protection, obstacle_within_radius, violation]
+true_costs: [protection, obstacle, violation]
 leader: {speed_limit_m_s: 0.2}
 output: ../../results/study/calibrated-paper

@@ -7,14 +7,16 @@ description: surrogate of five basis functions, weights fitted online, planned w
 planner:
   basis:
     - {name: proximity}
-    - {name: protection, neighbours: {kind: assigned}}     # tuned (literal: all)
+    # tuned among text-consistent readings (literal: all; the privileged `assigned` is the study's oracle)
+    - {name: protection, neighbours: {kind: within_radius, radius_m: 0.5, cutoff_width_m: 0.2}}
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
     - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
-  adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
+  # tuned: stop once 3 steps in a row move < 0.5 mm (docs/notes/adam_stopping.md; fixed count: tolerance_m: 0)
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
   arena_margin_m: 0.1
 adaptive_weights:
-  fit: affine
+  fit: simplex               # tuned (the printed simplex problem, as the literal config)
   weights_solver: exact
   weight_lower_bound: 0.05   # tuned (literal: 0.001)
   tau_c: 0.0001

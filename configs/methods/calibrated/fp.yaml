@@ -7,11 +7,13 @@ description: surrogate of five basis functions with random static weights, plann
 planner:
   basis:
     - {name: proximity}
-    - {name: protection, neighbours: {kind: assigned}}     # tuned (literal: all)
+    # tuned among text-consistent readings (literal: all; the privileged `assigned` is the study's oracle)
+    - {name: protection, neighbours: {kind: within_radius, radius_m: 0.5, cutoff_width_m: 0.2}}
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
     - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
-  adam: {learning_rate: 0.005, iterations: 100, warm_start: previous_plan}
+  # tuned: stop once 3 steps in a row move < 0.5 mm (docs/notes/adam_stopping.md; fixed count: tolerance_m: 0)
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
   arena_margin_m: 0.1
 static_weights: {weights: uniform_simplex}
 controller: {gain_per_s: 0.5, speed_limit_m_s: 0.2, agent_agent_edges: true}
