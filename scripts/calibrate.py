@@ -2,7 +2,7 @@
 """The world calibration of issue 24 (docs/calibration.md): which reading of the paper's *world*
 brings the baselines FS and AF to the raw means of the commented-out "Average True Cost" table.
 
-The rule, written and committed before it was run:
+The rule of round 1, written and committed before it was run (its results: results/calibration/round1):
 
   data     FS and AF only (they have no planner settings to favour; FP and FP-AW are never run
            here), on the calibration environments only: the generator's scenes of seeds 3001-3008
@@ -13,7 +13,7 @@ The rule, written and committed before it was run:
            F = the mean over steps of the largest agent-leader distance (method_summary
            mean_max_leader_distance_m), which must be at least 0.5 m;
   measures P = protection under the candidate's protection normalisation, O =
-           obstacle_within_radius (the study's obstacle cost; the printed sum cannot be below
+           obstacle_within_radius (then the study's obstacle cost; the printed sum cannot be below
            0.265 per agent-obstacle pair in this arena, so the table's O is not it), V = violation;
   distance r(x) = (lo - x) / lo below a range, (x - hi) / hi above it, 0 inside; for F,
            max(0, (0.5 - F) / 0.5). D = the mean over FS and AF and the 8 environments of
@@ -28,14 +28,23 @@ The rule, written and committed before it was run:
            current choice, the incumbent kept on a tie, passes until one changes nothing (at most
            3). The choice is stage 2's last point.
 
-  scripts/calibrate.py [--out DIR] [--trials N] [--jobs N] [--lock FILE] [--smoke]
+Round 2 (written and committed after round 1's results, before it was run; docs/calibration.md
+says why) keeps all of that but two things: every term of D and of D_mid is capped at 1, and its
+grid (GRID_ROUND2) sets the threats' and the obstacles' distance from the route apart, with
+obstacles also 0.5 m or more from it and 2 of them.
+
+  scripts/calibrate.py [--round 1|2] [--out DIR] [--trials N] [--jobs N] [--lock FILE] [--smoke]
 writes calibration.md (every candidate's distance and the choice), candidates.csv (every
-candidate's means) and choice.json (the chosen world) into DIR, default results/calibration.
---smoke runs the mechanics on two scenes of seeds 9001-9002 (never used for anything), 30 steps,
-1 trial and two candidates per coordinate, into DIR (for tests/scripts/calibrate_test.py).
-  scripts/calibrate.py --write-world [--out DIR]
+candidate's means) and choice.json (the chosen world) into DIR, default
+results/calibration/round<N> (round 2 by default). --smoke runs the mechanics on two scenes of
+seeds 9001-9002 (never used for anything), 30 steps, 1 trial and two candidates per coordinate,
+into DIR (for tests/scripts/calibrate_test.py).
+  scripts/calibrate.py --write-world [--round 1|2] [--out DIR]
 then generates environments/calibrated/ from choice.json's generator settings: cenv1-4 (seeds
 3101-3104, the reported set) and ceval01-20 (seeds 3201-3220, the evaluation set).
+  scripts/calibrate.py --transfer [--jobs N]
+runs FS and AF of the calibrated world (configs/study/calibrated-*.yaml) on those fresh scenes,
+3 trials, and writes transfer.md into DIR: how far the calibration carries. It chooses nothing.
 """
 import argparse
 import csv
@@ -109,8 +118,37 @@ STAGE2 = [
     ("leader when agents lag", [("drive", {}, []),
                                 ("wait at 1.0 m", {}, ["leader.lag_policy=wait", "leader.lag_distance_m=1.0"])]),
 ]
-COORDINATES = GRID + STAGE2  # a world: one candidate index per coordinate
-NAMES = [name for name, _ in COORDINATES]
+GRID_ROUND1 = GRID
+# Round 2 (docs/calibration.md, "Round 2"): the threats' and the obstacles' distance from the route
+# apart, obstacles also farther than today and fewer, every distance term capped at 1.
+GRID_ROUND2 = [
+    ("threats", [("3", {"--threats": 3}, []), ("6", {"--threats": 6}, [])]),
+    ("threats' distance from the route", [
+        (">= 0.25 m", {"--clearance": 0.25}, []),
+        (">= 0.05 m", {"--clearance": 0.05}, []),
+        ("0.05-0.3 m", {"--clearance": 0.05, "--threat-max-distance": 0.3}, []),
+    ]),
+    ("obstacles", [("3", {"--obstacles": 3}, []), ("2", {"--obstacles": 2}, []), ("6", {"--obstacles": 6}, [])]),
+    ("obstacles' distance from the route", [
+        (">= 0.25 m", {"--obstacle-clearance": 0.25}, []),
+        (">= 0.5 m", {"--obstacle-clearance": 0.5}, []),
+    ]),
+    ("box half-size", GRID[3][1]),
+    ("leader speed", GRID[4][1]),
+]
+ROUND = 2
+CAP = True  # round 2 caps every term of D and D_mid at 1
+
+
+def select_round(n):
+    global GRID, COORDINATES, NAMES, ROUND, CAP
+    ROUND, CAP = n, n >= 2
+    GRID = GRID_ROUND1 if n == 1 else GRID_ROUND2
+    COORDINATES = GRID + STAGE2  # a world: one candidate index per coordinate
+    NAMES = [name for name, _ in COORDINATES]
+
+
+select_round(2)
 
 
 def binary():
@@ -185,64 +223,13 @@ class Calibration:
             cmd.append(f"--jobs={self.args.jobs}")
         cmd += [f"--set={s}" for s in sets]
         self.command(cmd)
-        threats = {}
-        for f in files:
-            with open(f) as handle:
-                scene = yaml.safe_load(handle)
-            threats[scene["name"]] = len(scene["threats"])
-        sums, failed = {}, []
-        for path in glob.glob(os.path.join(folder, "runs", "*.json")):
-            with open(path) as handle:
-                record = json.load(handle)
-            if record.get("status") != "ok":
-                failed.append(record["id"])
-                continue
-            means, summary = record["means"], record["method_summary"]
-            cell = sums.setdefault((record["method"], record["environment"]), {})
-            values = {"P_mean": means["protection"], "O": means["obstacle_within_radius"],
-                      "V": means["violation"], "F": summary["mean_max_leader_distance_m"],
-                      "O_printed": means["obstacle"], "infeasible": summary["certificate"]["infeasible"],
-                      "collisions": record["safety"]["collision"]}
-            for k, v in values.items():
-                cell[k] = cell.get(k, 0.0) + v
-            cell["n"] = cell.get("n", 0) + 1
-        if failed:
-            sys.exit(f"calibrate.py: {len(failed)} run(s) failed in {folder} (e.g. {failed[0]}): the rule "
-                     "compares complete sets of runs only")
-        cells = {}
-        for (m, e), cell in sums.items():
-            n = cell.pop("n")
-            cells[(m, e)] = {k: v / n for k, v in cell.items()}
-            cells[(m, e)]["P_sum"] = cells[(m, e)]["P_mean"] * threats[e]
-            cells[(m, e)]["T"] = threats[e]
-        expected = len(METHODS) * len(files)
-        if len(cells) != expected:
-            sys.exit(f"calibrate.py: {folder} has {len(cells)} method x environment cells, expected {expected}")
+        cells = read_cells(folder, files)
         self.evaluated[key] = cells
         return cells
 
     def score(self, world):
-        """(D, D_mid, per-method means) of a world."""
-        cells = self.cells(world)
-        norm = self.candidate(world, NORMALISATION[0])[0]
-        p_key = "P_mean" if norm == "mean_over_threats" else "P_sum"
-        d, d_mid, per_method = [], [], {}
-        for (m, _), c in sorted(cells.items()):
-            x = {"P": c[p_key], "O": c["O"], "V": c["V"]}
-            r = []
-            for cost, (lo, hi) in TARGET.items():
-                r.append((lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0)
-                mid = 0.5 * (lo + hi)
-                d_mid.append(abs(x[cost] - mid) / mid)
-            r.append(max(0.0, (FAR_M - c["F"]) / FAR_M))
-            d.append(sum(r) / 4.0)
-            acc = per_method.setdefault(m, {})
-            for k, v in {**x, "F": c["F"], "O_printed": c["O_printed"], "infeasible": c["infeasible"],
-                         "collisions": c["collisions"]}.items():
-                acc.setdefault(k, []).append(v)
-        means = {m: {k: sum(v) / len(v) for k, v in acc.items()} for m, acc in per_method.items()}
-        ranges = {m: {k: (min(v), max(v)) for k, v in acc.items()} for m, acc in per_method.items()}
-        return sum(d) / len(d), sum(d_mid) / len(d_mid), means, ranges
+        """(D, D_mid, per-method means, per-method ranges) of a world."""
+        return score_cells(self.cells(world), self.candidate(world, NORMALISATION[0])[0])
 
     def record(self, stage, world, note=""):
         d, d_mid, means, ranges = self.score(world)
@@ -262,6 +249,67 @@ class Calibration:
         return row
 
 
+def read_cells(folder, files):
+    """{(method, env): {"P_mean", "P_sum", "O", "V", "F", ...}} means over trials, from the run records."""
+    threats = {}
+    for f in files:
+        with open(f) as handle:
+            scene = yaml.safe_load(handle)
+        threats[scene["name"]] = len(scene["threats"])
+    sums, failed = {}, []
+    for path in glob.glob(os.path.join(folder, "runs", "*.json")):
+        with open(path) as handle:
+            record = json.load(handle)
+        if record.get("status") != "ok":
+            failed.append(record["id"])
+            continue
+        means, summary = record["means"], record["method_summary"]
+        cell = sums.setdefault((record["method"], record["environment"]), {})
+        values = {"P_mean": means["protection"], "O": means["obstacle_within_radius"],
+                  "V": means["violation"], "F": summary["mean_max_leader_distance_m"],
+                  "O_printed": means["obstacle"], "infeasible": summary["certificate"]["infeasible"],
+                  "collisions": record["safety"]["collision"]}
+        for k, v in values.items():
+            cell[k] = cell.get(k, 0.0) + v
+        cell["n"] = cell.get("n", 0) + 1
+    if failed:
+        sys.exit(f"calibrate.py: {len(failed)} run(s) failed in {folder} (e.g. {failed[0]}): the rule "
+                 "compares complete sets of runs only")
+    cells = {}
+    for (m, e), cell in sums.items():
+        n = cell.pop("n")
+        cells[(m, e)] = {k: v / n for k, v in cell.items()}
+        cells[(m, e)]["P_sum"] = cells[(m, e)]["P_mean"] * threats[e]
+        cells[(m, e)]["T"] = threats[e]
+    expected = len(METHODS) * len(files)
+    if len(cells) != expected:
+        sys.exit(f"calibrate.py: {folder} has {len(cells)} method x environment cells, expected {expected}")
+    return cells
+
+
+def score_cells(cells, normalisation):
+    """(D, D_mid, per-method means, per-method ranges over the environments) of the cells."""
+    p_key = "P_mean" if normalisation == "mean_over_threats" else "P_sum"
+    d, d_mid, per_method = [], [], {}
+    for (m, _), c in sorted(cells.items()):
+        x = {"P": c[p_key], "O": c["O"], "V": c["V"]}
+        r = []
+        cap = 1.0 if CAP else math.inf
+        for cost, (lo, hi) in TARGET.items():
+            r.append(min(cap, (lo - x[cost]) / lo if x[cost] < lo else (x[cost] - hi) / hi if x[cost] > hi else 0.0))
+            mid = 0.5 * (lo + hi)
+            d_mid.append(min(cap, abs(x[cost] - mid) / mid))
+        r.append(max(0.0, (FAR_M - c["F"]) / FAR_M))
+        d.append(sum(r) / 4.0)
+        acc = per_method.setdefault(m, {})
+        for k, v in {**x, "F": c["F"], "O_printed": c["O_printed"], "infeasible": c["infeasible"],
+                     "collisions": c["collisions"]}.items():
+            acc.setdefault(k, []).append(v)
+    means = {m: {k: sum(v) / len(v) for k, v in acc.items()} for m, acc in per_method.items()}
+    ranges = {m: {k: (min(v), max(v)) for k, v in acc.items()} for m, acc in per_method.items()}
+    return sum(d) / len(d), sum(d_mid) / len(d_mid), means, ranges
+
+
 def world_label(world):
     return "; ".join(f"{name} {COORDINATES[i][1][world[i]][0]}" for i, name in enumerate(NAMES) if world[i] != 0) \
         or "today's world"
@@ -278,10 +326,11 @@ def better(a, b):
 
 def smoke_coordinates():
     """Two candidates per coordinate (the mechanics, for the script's test)."""
-    global COORDINATES, GRID, STAGE2
+    global COORDINATES, GRID, STAGE2, NAMES
     GRID = [(n, c[:2]) for n, c in GRID]
     STAGE2 = [(n, c[:2]) for n, c in STAGE2]
-    COORDINATES[:] = GRID + STAGE2
+    COORDINATES = GRID + STAGE2
+    NAMES = [name for name, _ in COORDINATES]
 
 
 def table(rows, columns):
@@ -294,15 +343,21 @@ def table(rows, columns):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.join(ROOT, "results/calibration"))
+    parser.add_argument("--round", type=int, choices=(1, 2), default=2)
+    parser.add_argument("--out", default="", help="default results/calibration/round<N>")
     parser.add_argument("--trials", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=0)
     parser.add_argument("--lock", default="", help="hold this flock(1) lock around every formbench run")
     parser.add_argument("--smoke", action="store_true")
     parser.add_argument("--write-world", action="store_true")
+    parser.add_argument("--transfer", action="store_true")
     args = parser.parse_args()
+    select_round(args.round)
+    args.out = args.out or os.path.join(ROOT, f"results/calibration/round{args.round}")
     if args.write_world:
         return write_world(args)
+    if args.transfer:
+        return transfer(args)
     if args.smoke:
         smoke_coordinates()
         args.trials = 1
@@ -378,13 +433,16 @@ def world_parts(world):
 def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row, args):
     columns = ["D", "D_mid"] + [f"{m} {k}" for m in METHODS for k in ("P", "O", "V", "F")]
     version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
-    report = ["# World calibration (scripts/calibrate.py) on the calibration environments", "",
+    capped = " Every term is capped at 1 (round 2)." if CAP else ""
+    title = ("# World calibration (scripts/calibrate.py) on the calibration environments" if ROUND == 1 else
+             f"# World calibration, round {ROUND} (scripts/calibrate.py --round {ROUND}) on the calibration environments")
+    report = [title, "",
               f"FS and AF only; {len(cal.seeds)} environments (seeds {cal.seeds[0]}-{cal.seeds[-1]}), "
               f"{args.trials} trial(s) each; formbench {version}. The rule: docs/calibration.md and the script's "
               "docstring. Target per step: P 0.40-0.67, O 0.07-0.18, V 2.51-3.69, F (mean farthest agent-leader "
               "distance) >= 0.5 m. D = mean over FS, AF and the environments of (r(P) + r(O) + r(V) + r(F)) / 4, "
               "r the relative distance outside the range (0 inside); D_mid = the mean relative distance of P, O, V "
-              "to the middle of their ranges (the tie-break). Columns: means over the environments.", "",
+              "to the middle of their ranges (the tie-break)." + capped + " Columns: means over the environments.", "",
               "## Stage 0: one coordinate at a time from today's world (chooses nothing)", ""]
     report += table(stage0, ["note"] + columns)
     report += ["", "## Stage 1: the full grid, every candidate", ""]
@@ -427,13 +485,49 @@ def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row,
         writer.writeheader()
         for row in cal.rows:
             writer.writerow({k: (repr(v) if isinstance(v, float) else v) for k, v in row.items()})
+    choice = {"world": {name: COORDINATES[i][1][best[i]][0] for i, name in enumerate(NAMES)},
+              "generator_flags": flags, "experiment_overrides": experiment, "method_overrides": methods,
+              "D": best_row["D"], "D_today": stage0[0]["D"], "trials": args.trials, "seeds": cal.seeds}
+    if ROUND > 1:
+        choice["round"] = ROUND
     with open(os.path.join(args.out, "choice.json"), "w") as f:
-        json.dump({"world": {name: COORDINATES[i][1][best[i]][0] for i, name in enumerate(NAMES)},
-                   "generator_flags": flags, "experiment_overrides": experiment, "method_overrides": methods,
-                   "D": best_row["D"], "D_today": stage0[0]["D"], "trials": args.trials,
-                   "seeds": cal.seeds}, f, indent=1)
+        json.dump(choice, f, indent=1)
         f.write("\n")
     print(f"choice: {world_label(best)} (D {best_row['D']:.4f}; today's {stage0[0]['D']:.4f})")
+
+
+def transfer(args):
+    """FS and AF of the calibrated world on its own fresh scenes (configs/study/calibrated-*.yaml):
+    how far the calibration carries beyond the calibration environments. Chooses nothing."""
+    with open(os.path.join(args.out, "choice.json")) as f:
+        choice = json.load(f)
+    methods = "[" + ", ".join(os.path.join(ROOT, f"configs/methods/calibrated/{m}.yaml") for m in ("fs", "af")) + "]"
+    version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
+    report = ["# The calibrated world's FS and AF on fresh scenes (scripts/calibrate.py --transfer)", "",
+              f"configs/study/calibrated-paper.yaml and calibrated-evaluation.yaml with FS and AF only, {args.trials} "
+              f"trial(s); formbench {version}. Chooses nothing: the world was chosen on the calibration environments "
+              "(calibration.md). D as in the rule of this round; columns: means over the environments, ranges over them.", "",
+              "| scenes | D | method | P | O | V | F [m] | P range | V range | collisions |",
+              "|---|---:|---|---:|---:|---:|---:|---|---|---:|"]
+    for name in ("calibrated-paper", "calibrated-evaluation"):
+        config = os.path.join(ROOT, f"configs/study/{name}.yaml")
+        with open(config) as f:
+            files = [os.path.normpath(os.path.join(os.path.dirname(config), e)) for e in yaml.safe_load(f)["environments"]]
+        folder = os.path.join(args.out, "transfer", name)
+        cmd = [binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
+               f"--set=trials={args.trials}", f"--set=methods={methods}"]
+        if args.jobs:
+            cmd.append(f"--jobs={args.jobs}")
+        Calibration(args).command(cmd)
+        d, _, means, ranges = score_cells(read_cells(folder, files), choice["world"][NORMALISATION[0]])
+        for m in METHODS:
+            report.append(f"| {name} ({len(files)}) | {d:.3f} | {m} | {means[m]['P']:.3f} | {means[m]['O']:.3f} | "
+                          f"{means[m]['V']:.3f} | {means[m]['F']:.3f} | {ranges[m]['P'][0]:.3f}-{ranges[m]['P'][1]:.3f} | "
+                          f"{ranges[m]['V'][0]:.3f}-{ranges[m]['V'][1]:.3f} | {means[m]['collisions']:.1f} |")
+    report.append("")
+    with open(os.path.join(args.out, "transfer.md"), "w") as f:
+        f.write("\n".join(report))
+    print("\n".join(report))
 
 
 def write_world(args):

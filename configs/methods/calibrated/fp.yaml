@@ -1,0 +1,19 @@
+# The calibrated world (docs/calibration.md, results/calibration/round2/choice.json): configs/methods/fp.yaml
+# with the world's Lyapunov controller gain, which every method with that controller shares.
+# tests/scripts/calibrated_world_test.py checks that nothing else differs.
+name: FP
+kind: fp
+description: surrogate of five basis functions with random static weights, planned with Adam, Lyapunov controller
+planner:
+  basis:
+    - {name: proximity}
+    # tuned among text-consistent readings (literal: all; the privileged `assigned` is the study's oracle)
+    - {name: protection, neighbours: {kind: within_radius, radius_m: 0.5, cutoff_width_m: 0.2}}
+    - {name: obstacle, zeta_per_m2: 10}
+    - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
+    - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
+  # tuned: stop once 3 steps in a row move < 0.5 mm (docs/notes/adam_stopping.md; fixed count: tolerance_m: 0)
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
+  arena_margin_m: 0.1
+static_weights: {weights: uniform_simplex}
+controller: {gain_per_s: 0.5, speed_limit_m_s: 0.2, agent_agent_edges: true}
