@@ -136,6 +136,8 @@ def main():
     parser.add_argument("--jobs", type=int, default=0)
     parser.add_argument("--cells", default="", help="comma-separated substrings of cell labels (default: all)")
     parser.add_argument("--worlds", default="", help="comma-separated worlds (default: all)")
+    parser.add_argument("--kinds", default="",
+                        help="comma-separated cell kinds: factorial, default, oracle, literal, one-at-a-time (default: all)")
     parser.add_argument("--shard", default="", help="K/N: run shard K of N of every cell into the cache only")
     parser.add_argument("--trials-scale", type=float, default=1.0,
                         help="scale the plan's trials (a quick look; such folders are not the plan's)")
@@ -154,7 +156,8 @@ def main():
         digest += f"-x{args.trials_scale:g}"  # not the plan's trials: never the plan's verdicts
     selected = [c for c in cells(plan)
                 if (not args.cells or any(s in c["label"] for s in args.cells.split(",")))
-                and (not args.worlds or c["world"] in args.worlds.split(","))]
+                and (not args.worlds or c["world"] in args.worlds.split(","))
+                and (not args.kinds or c["kind"] in args.kinds.split(","))]
     for world in {c["world"] for c in selected}:
         for set_name in plan["report_sets"]:
             config = os.path.join(plan_dir, plan["worlds"][world][set_name])
@@ -171,7 +174,9 @@ def main():
             if args.report_only:
                 folder = os.path.join(args.out, cell["world"], set_name, slug(cell["label"]))
                 if not os.path.exists(os.path.join(folder, "manifest.json")):
-                    sys.exit(f"study: --report-only, but {folder} holds no runs")
+                    # A cell not run yet is reported as not run (verdicts.md shows '-'), never guessed.
+                    print(f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} not run", flush=True)
+                    continue
             else:
                 folder = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
             if args.shard or args.runs_only:
