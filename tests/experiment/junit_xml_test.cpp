@@ -23,8 +23,9 @@ RunOutcome scored_run(const std::string& method, double protection, bool ok = tr
   return r;
 }
 
+// The relative costs below are mean / lowest mean: the rule that needs no resolution.
 Tables protection_tables(const std::vector<RunOutcome>& runs, const std::vector<std::string>& methods) {
-  return build_tables({"protection"}, {"e1"}, methods, runs);
+  return build_tables({"protection"}, {"e1"}, methods, runs, RelativeRule::lowest_positive());
 }
 
 }  // namespace
