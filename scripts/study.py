@@ -14,9 +14,12 @@ writes DIR/<world>/<set>/<cell>/ (tables, claims.json; runs/ are not committed),
 the verdict tables (verdicts.md, verdicts.json) in DIR; default DIR = results/study. With --shard, shard K of N
 of every cell's runs goes into DIR/cache (and DIR/shards/K/, not reported); a later call
 without --shard reads them from the cache, so the shards of a cluster (scripts/slurm/study.sbatch)
-give the same claims.json byte for byte as one machine.
+give the same claims.json byte for byte as one machine. A call on a subset (--cells, --worlds,
+--kinds) runs only those cells but reports every cell of the plan: the others from their existing
+folders (claims checked again, nothing simulated), or as not run.
 """
 import argparse
+import concurrent.futures
 import hashlib
 import itertools
 import json
@@ -101,17 +104,26 @@ def run_cell(cell, set_name, plan, plan_dir, digest, args, shard=None):
     if args.force:
         cmd.append("--force")
     cmd += [f"--set={s}" for s in cell["sets"]]
-    subprocess.run(cmd, check=True)
-    return folder
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"study: {' '.join(cmd)} exited {done.returncode}:\n{done.stdout}{done.stderr}")
+    return folder, done.stdout + done.stderr
+
+
+def made_under(folder):
+    """The plan digest a folder's runs were made under: '' without one, None without a manifest."""
+    manifest = os.path.join(folder, "manifest.json")
+    if not os.path.exists(manifest):
+        return None
+    with open(manifest) as f:
+        return json.load(f).get("config", {}).get("experiment", {}).get("study_plan", "")
 
 
 def check_folder(folder, digest, force):
     """A folder made under another plan is never reported (nor silently replaced)."""
-    manifest = os.path.join(folder, "manifest.json")
-    if not os.path.exists(manifest):
+    made = made_under(folder)
+    if made is None:
         return
-    with open(manifest) as f:
-        made = json.load(f).get("config", {}).get("experiment", {}).get("study_plan", "")
     if made != digest:
         if force:
             return
@@ -133,7 +145,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--plan", default=os.path.join(ROOT, "configs/study/plan.yaml"))
     parser.add_argument("--out", default=os.path.join(ROOT, "results/study"))
-    parser.add_argument("--jobs", type=int, default=0)
+    parser.add_argument("--jobs", type=int, default=0, help="threads of each formbench run (default: all cores)")
+    parser.add_argument("--folders", type=int, default=2,
+                        help="result folders made or checked at once (default 2; results do not depend on it)")
     parser.add_argument("--cells", default="", help="comma-separated substrings of cell labels (default: all)")
     parser.add_argument("--worlds", default="", help="comma-separated worlds (default: all)")
     parser.add_argument("--kinds", default="",
@@ -166,31 +180,43 @@ def main():
     print(f"study: plan {args.plan} (digest {digest}), {len(selected)} cells x {len(plan['report_sets'])} sets",
           flush=True)
     started = time.time()
-    results = []
-    for cell in selected:
-        entry = dict(cell, sets_results={})
-        for set_name in plan["report_sets"]:
-            t0 = time.time()
-            if args.report_only:
-                folder = os.path.join(args.out, cell["world"], set_name, slug(cell["label"]))
-                if not os.path.exists(os.path.join(folder, "manifest.json")):
-                    # A cell not run yet is reported as not run (verdicts.md shows '-'), never guessed.
-                    print(f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} not run", flush=True)
-                    continue
-            else:
-                folder = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
-            if args.shard or args.runs_only:
-                print(f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s (runs only)",
-                      flush=True)
-                continue
-            claims = claims_of(folder, plan, plan_dir, digest)
-            entry["sets_results"][set_name] = {"folder": os.path.relpath(folder, args.out), "claims": claims,
-                                               "wall_s": round(time.time() - t0, 1)}
-            print(f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s", flush=True)
-        results.append(entry)
+    # Cells outside the selection are reported from their existing folders (claims checked
+    # again, nothing simulated), so verdicts.md always covers the whole plan.
+    every = cells(plan)
+    keys = {(c["world"], c["kind"], c["label"]) for c in selected}
+    units = [(i, set_name) for i, c in enumerate(every) for set_name in plan["report_sets"]
+             if (c["world"], c["kind"], c["label"]) in keys or not (args.shard or args.runs_only)]
+    results = [dict(c, sets_results={}) for c in every]
+
+    def unit(i, set_name):
+        cell, t0 = every[i], time.time()
+        if args.report_only or (cell["world"], cell["kind"], cell["label"]) not in keys:
+            folder = os.path.join(args.out, cell["world"], set_name, slug(cell["label"]))
+            if made_under(folder) != digest:
+                # A cell not run yet (or under another plan) is reported as not run (verdicts.md
+                # shows '-'), never guessed.
+                return f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} not run", None
+            log = ""
+        else:
+            folder, log = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
+        if args.shard or args.runs_only:
+            return log + f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s (runs only)", None
+        claims = claims_of(folder, plan, plan_dir, digest)
+        result = {"folder": os.path.relpath(folder, args.out), "claims": claims, "wall_s": round(time.time() - t0, 1)}
+        return log + f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s", result
+
+    # Folders are independent (the run cache takes concurrent writers): --folders of them at once.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.folders)) as pool:
+        futures = {pool.submit(unit, i, set_name): (i, set_name) for i, set_name in units}
+        for future in concurrent.futures.as_completed(futures):
+            i, set_name = futures[future]
+            line, result = future.result()
+            print(line, flush=True)
+            if result is not None:
+                results[i]["sets_results"][set_name] = result
     elapsed = time.time() - started
     if args.shard or args.runs_only:
-        print(f"study: runs of {len(results)} cells in {elapsed:.0f} s")
+        print(f"study: runs of {len(selected)} cells in {elapsed:.0f} s")
         return
     import study_report  # noqa: E402  (the verdict tables)
     study_report.write(results, plan, digest, elapsed, args)

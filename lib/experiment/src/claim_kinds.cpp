@@ -215,12 +215,19 @@ std::vector<std::string> claim_kind_names() {
 double relative_total(const Tables& t, const std::string& method, const ClaimParameters& p) {
   // Per true cost over the environments, then over the true costs: the order of the tables'
   // TOTAL and ALL rows, so T2 over every environment is the ALL total bit for bit.
+  auto position = [](const std::vector<std::string>& names, const std::string& name, std::size_t guess) {
+    if (guess < names.size() && names[guess] == name) return guess;  // a resample's slots: the claim's order
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t mi = position(t.methods, method, 0);
+  std::vector<std::size_t> eis(p.environments.size());
+  for (std::size_t j = 0; j < eis.size(); ++j) eis[j] = position(t.environments, p.environments[j], j);
   double sum = 0;
-  for (const std::string& c : t.true_costs) {
-    if (p.true_cost != "ALL" && p.true_cost != c) continue;
+  for (std::size_t ci = 0; ci < t.true_costs.size(); ++ci) {
+    if (p.true_cost != "ALL" && p.true_cost != t.true_costs[ci]) continue;
     double per_cost = 0;
-    for (const std::string& e : p.environments)
-      if (const TableCell* cell = t.find(c, e, method); cell && cell->relative) per_cost += *cell->relative;
+    for (std::size_t ei : eis)
+      if (const TableCell* cell = t.find_at(ci, ei, mi); cell && cell->relative) per_cost += *cell->relative;
     sum += per_cost;
   }
   return sum;

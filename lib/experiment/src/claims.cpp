@@ -8,6 +8,7 @@
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/parallel_for.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/experiment/output_folder.hpp"
 
@@ -223,22 +224,26 @@ ClaimsReport check_claims(const ClaimsFile& file, const Tables& tables, const st
   const std::size_t n = file.claims.size();
   const int resamples = file.bootstrap.resamples;
 
-  std::vector<std::vector<double>> trial_samples(n), environment_samples(n);
+  // Resample k is seeded by k alone and writes only slot k: the threads change no value.
+  const std::size_t count = static_cast<std::size_t>(std::max(resamples, 0));
+  std::vector<std::vector<double>> trial_samples(n, std::vector<double>(trials_recorded ? count : 0)),
+      environment_samples(n, std::vector<double>(count));
   if (trials_recorded)
-    for (int k = 0; k < resamples; ++k) {
-      const Tables resampled = bootstrap_resample(tables, trials, file.bootstrap.seed, k);
+    parallel_for(count, 0, [&](std::size_t k) {
+      const Tables resampled = bootstrap_resample(tables, trials, file.bootstrap.seed, static_cast<int>(k));
       for (std::size_t i = 0; i < n; ++i)
-        trial_samples[i].push_back(file.claims[i].kind->value(resampled, file.claims[i].parameters));
-    }
+        trial_samples[i][k] = file.claims[i].kind->value(resampled, file.claims[i].parameters);
+    });
   // Claims over the same environments share their environment-level resamples.
   std::map<std::vector<std::string>, std::vector<std::size_t>> by_environments;
   for (std::size_t i = 0; i < n; ++i) by_environments[file.claims[i].parameters.environments].push_back(i);
   for (const auto& [environments, members] : by_environments)
-    for (int k = 0; k < resamples; ++k) {
-      const Tables resampled = bootstrap_resample_environments(tables, trials, environments, file.bootstrap.seed, k);
+    parallel_for(count, 0, [&](std::size_t k) {
+      const Tables resampled =
+          bootstrap_resample_environments(tables, trials, environments, file.bootstrap.seed, static_cast<int>(k));
       for (std::size_t i : members)
-        environment_samples[i].push_back(file.claims[i].kind->value(resampled, file.claims[i].parameters));
-    }
+        environment_samples[i][k] = file.claims[i].kind->value(resampled, file.claims[i].parameters);
+    });
 
   for (std::size_t i = 0; i < n; ++i) {
     const Claim& c = file.claims[i];

@@ -49,6 +49,17 @@ const TableCell* Tables::find(const std::string& c, const std::string& e, const 
   return scan(overall);
 }
 
+const TableCell* Tables::find_at(std::size_t ci, std::size_t ei, std::size_t mi) const {
+  if (ci >= true_costs.size() || ei >= environments.size() || mi >= methods.size()) return nullptr;
+  const std::size_t k = (ci * environments.size() + ei) * methods.size() + mi;
+  if (k < cells.size()) {
+    const TableCell& cell = cells[k];
+    if (cell.method == methods[mi] && cell.environment == environments[ei] && cell.true_cost == true_costs[ci])
+      return &cell;
+  }
+  return find(true_costs[ci], environments[ei], methods[mi]);
+}
+
 std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
                                             const std::vector<std::string>& environments,
                                             const std::vector<std::string>& methods,
@@ -135,30 +146,49 @@ void derive_relative_costs(Tables& t) {
   };
   t.totals.clear();
   t.overall.clear();
-  for (const std::string& c : t.true_costs)
-    for (const std::string& m : t.methods) {
-      TableCell total{c, "TOTAL", m, {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+  // Cells are in (true cost, environment, method) order when the tables were built from trials
+  // (the claims' bootstrap does that thousands of times): sum by index there, in the same order
+  // as the scan by name, which a parsed tables.csv that may lack cells still needs.
+  const std::size_t n_costs = t.true_costs.size(), n_envs = t.environments.size();
+  const bool laid_out = t.cells.size() == n_costs * n_envs * n_methods && [&] {
+    for (std::size_t k = 0; k < t.cells.size(); ++k)
+      if (t.cells[k].true_cost != t.true_costs[k / (n_envs * n_methods)] ||
+          t.cells[k].method != t.methods[k % n_methods])
+        return false;
+    return true;
+  }();
+  for (std::size_t c = 0; c < n_costs; ++c)
+    for (std::size_t m = 0; m < n_methods; ++m) {
+      TableCell total{t.true_costs[c], "TOTAL", t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
       int ranked = 0;
-      for (const auto& cell : t.cells)
-        if (cell.true_cost == c && cell.method == m) sum_into(total, cell, ranked);
+      if (laid_out) {
+        for (std::size_t e = 0; e < n_envs; ++e) sum_into(total, t.cells[(c * n_envs + e) * n_methods + m], ranked);
+      } else {
+        for (const auto& cell : t.cells)
+          if (cell.true_cost == total.true_cost && cell.method == total.method) sum_into(total, cell, ranked);
+      }
       finish(total, ranked);
-      t.totals.push_back(total);
+      t.totals.push_back(std::move(total));
     }
   // ALL sums the TOTAL rows (not the cells directly): the float order of the first version.
-  for (const std::string& m : t.methods) {
-    TableCell all{"ALL", "TOTAL", m, {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+  for (std::size_t m = 0; m < n_methods; ++m) {
+    TableCell all{"ALL", "TOTAL", t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
     int ranked = 0;
-    for (const auto& total : t.totals)
-      if (total.method == m) {
-        *all.relative += *total.relative;
-        *all.rank += *total.rank;
-        all.trials += total.trials;
-        all.failed += total.failed;
-      }
-    for (const auto& cell : t.cells)
-      if (cell.method == m && cell.rank) ++ranked;
+    for (std::size_t c = 0; c < n_costs; ++c) {
+      const TableCell& total = t.totals[c * n_methods + m];
+      *all.relative += *total.relative;
+      *all.rank += *total.rank;
+      all.trials += total.trials;
+      all.failed += total.failed;
+    }
+    if (laid_out) {
+      for (std::size_t k = m; k < t.cells.size(); k += n_methods) ranked += t.cells[k].rank ? 1 : 0;
+    } else {
+      for (const auto& cell : t.cells)
+        if (cell.method == all.method && cell.rank) ++ranked;
+    }
     finish(all, ranked);
-    t.overall.push_back(all);
+    t.overall.push_back(std::move(all));
   }
 }
 

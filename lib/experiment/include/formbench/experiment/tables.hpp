@@ -45,6 +45,9 @@ struct Tables {
   RelativeRule relative_rule;     ///< how `relative` was derived (unknown for a parsed tables.csv)
   const TableCell* find(const std::string& true_cost, const std::string& env,
                         const std::string& method) const;
+  /// The cell of true_costs[ci], environments[ei], methods[mi] (positions found once by the
+  /// caller: the claims' bootstrap asks for thousands of cells per resample); null when absent.
+  const TableCell* find_at(std::size_t ci, std::size_t ei, std::size_t mi) const;
 };
 
 /// The ok trials of one cell: their means in trial order, and how many trials failed.
