@@ -2,6 +2,7 @@
 # checksummed JSON files.
 formbench_library(core
   SOURCES src/input_error.cpp src/output_error.cpp src/read_error.cpp src/yaml_reader.cpp src/random.cpp
+          src/value_range.cpp src/field_error.cpp
           src/atomic_file.cpp src/sha256.cpp src/checksum.cpp
   DEPENDS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 

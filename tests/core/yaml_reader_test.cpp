@@ -2,12 +2,30 @@
 #include <filesystem>
 #include <fstream>
 
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "formbench/core/fields.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
 using namespace formbench;
 
 namespace {
 YamlReader reader(const std::string& text) { return YamlReader(YAML::Load(text), "cfg.yaml"); }
+
+/// A field list with ranges of every kind the reader checks.
+struct RangedConfig {
+  double gain = 1;
+  int count = 2;
+  std::array<double, 2> band{0.1, 0.2};
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("gain", gain, kPositive);
+    a.field("count", count, ValueRange::between(1, 10));
+    a.field("band", band, ValueRange::above(0).at_most(1));
+  }
+};
 }  // namespace
 
 TEST_CASE("YamlReader reads values, fills defaults and records the resolved config", "[core][yaml]") {
@@ -120,18 +138,116 @@ TEST_CASE("override values get the same key and text checks", "[core][yaml]") {
   CHECK(root["controller"]["gain_per_s"].as<int>() == 1);  // nothing was applied
 }
 
-TEST_CASE("a section check points at the --set override of the field it names, and only that one",
+TEST_CASE("a validate() error points at the key it names: its --set override, its line, or the section",
           "[core][yaml]") {
   auto overridden = std::make_shared<std::set<std::string>>(
-      std::set<std::string>{"aw.fit", "aw.forgetting", "aw.gain_per_s"});
-  YamlReader r(YAML::Load("aw:\n  fit: scaled\n"), "m.yaml", "", overridden);
+      std::set<std::string>{"aw.fit", "aw.forgetting", "aw.inner.k"});
+  YamlReader r(YAML::Load("aw:\n  fit: scaled\n  tau_c: 1\n  inner:\n    k: 3\n    h: 4\n  list: [{a: 1}, {a: 2}]\n"),
+               "m.yaml", "", overridden);
   const YamlReader aw = r.child("aw");
-  CHECK_THROWS_WITH(aw.fail_section("lyapunov controller: gain_per_s must be > 0"),
-                    Catch::StartsWith("--set aw.gain_per_s: field 'aw.gain_per_s'"));
-  // "fit" is in the prefix and "forgetting" is only a prefix of the field: the file's section.
-  CHECK_THROWS_WITH(aw.fail_section("weight fit: min_scale must be > 0"), Catch::StartsWith("m.yaml:2:3: field 'aw'"));
-  CHECK_THROWS_WITH(aw.fail_section("forgetting_range must satisfy low <= high"),
-                    Catch::StartsWith("m.yaml:2:3: field 'aw'"));
+  // One key: its override, else its line, else (not in the file) the section.
+  CHECK_THROWS_WITH(aw.fail(FieldError("fit", "must be simplex")), "--set aw.fit: field 'aw.fit': must be simplex");
+  CHECK_THROWS_WITH(aw.fail(FieldError("tau_c", "must be >= 0, got -1")), "m.yaml:3:10: field 'aw.tau_c': must be >= 0, got -1");
+  CHECK_THROWS_WITH(aw.fail(FieldError("tau_e", "must be > 0")), "m.yaml:2:3: field 'aw.tau_e': must be > 0");
+  // A key below the section, by its path.
+  CHECK_THROWS_WITH(aw.fail(FieldError("inner.h", "x")), Catch::StartsWith("m.yaml:6:8: field 'aw.inner.h'"));
+  CHECK_THROWS_WITH(aw.fail(FieldError("inner.k", "x")), Catch::StartsWith("--set aw.inner.k: field 'aw.inner.k'"));
+  CHECK_THROWS_WITH(aw.fail(FieldError("list[1].a", "x")), Catch::StartsWith("m.yaml:7:22: field 'aw.list[1].a'"));
+  CHECK_THROWS_WITH(aw.fail(FieldError("list[5].a", "x")), Catch::StartsWith("m.yaml:2:3: field 'aw.list[5].a'"));
+  // Several keys: the one given by --set, whichever position it has; else the first in the file.
+  CHECK_THROWS_WITH(aw.fail(FieldError(std::vector<std::string>{"inner.h", "inner.k"}, "h 4 must be below k 3")),
+                    "--set aw.inner.k: field 'aw.inner.k': h 4 must be below k 3");
+  CHECK_THROWS_WITH(aw.fail(FieldError(std::vector<std::string>{"tau_e", "tau_c"}, "tau_e must exceed tau_c")),
+                    Catch::StartsWith("m.yaml:3:10: field 'aw.tau_c'"));
+  // A prefix of a key is not the key: "forgetting" is overridden, "forgetting_range" is not.
+  CHECK_THROWS_WITH(aw.fail(FieldError("forgetting_range", "x")), Catch::StartsWith("m.yaml:2:3: field 'aw.forgetting_range'"));
+}
+
+TEST_CASE("FieldError names keys relative to the struct and takes the holder's prefix", "[core][yaml]") {
+  const FieldError one("learning_rate", "must be > 0, got 0");
+  CHECK(std::string(one.what()) == "learning_rate must be > 0, got 0");
+  CHECK(std::string(one.within("adam").what()) == "adam.learning_rate must be > 0, got 0");
+  CHECK(one.within("basis[2]").keys() == std::vector<std::string>{"basis[2].learning_rate"});
+  CHECK(one.within("adam").reason() == "must be > 0, got 0");
+  const FieldError two(std::vector<std::string>{"cutoff_width_m", "radius_m"}, "cutoff_width_m 0.3 must be below radius_m 0.2");
+  CHECK(std::string(two.within("neighbours").what()) == "cutoff_width_m 0.3 must be below radius_m 0.2");
+  CHECK(two.within("neighbours").keys() == std::vector<std::string>{"neighbours.cutoff_width_m", "neighbours.radius_m"});
+}
+
+TEST_CASE("value ranges say what they accept in the words of the error", "[core][yaml]") {
+  CHECK(kPositive.violation(-1) == "must be > 0, got -1");
+  CHECK(kNonNegative.violation(-0.5) == "must be >= 0, got -0.5");
+  CHECK(ValueRange::at_least(0).below(1).violation(1) == "must lie in [0, 1), got 1");
+  CHECK(ValueRange::above(0).at_most(1).violation(0) == "must lie in (0, 1], got 0");
+  CHECK(ValueRange::between(-1, 1).because("a cosine").violation(2) == "must lie in [-1, 1] (a cosine), got 2");
+  CHECK(ValueRange{}.at_most(3).violation(4) == "must be <= 3, got 4");
+  CHECK(kPositive.violation(std::numeric_limits<double>::infinity()) == "must be a finite number > 0, got inf");
+  CHECK(ValueRange{}.violation(std::nan("")) == "must be a finite number, got nan");
+  CHECK(ValueRange::above(0).below(1).contains(0.5));
+  CHECK_FALSE(ValueRange::above(0).below(1).contains(0));
+  CHECK_FALSE(ValueRange::above(0).below(1).contains(1));
+  CHECK(ValueRange::between(0, 1).contains(0));
+  CHECK(ValueRange::between(0, 1).contains(1));
+  CHECK_FALSE(ValueRange{}.contains(std::numeric_limits<double>::infinity()));
+  CHECK(format_value(0.1) == "0.1");
+  CHECK(format_value(-5) == "-5");
+  CHECK(format_value(1e-8) == "1e-08");
+}
+
+TEST_CASE("a field list's range is checked where the value is read", "[core][yaml]") {
+  auto error = [](const std::string& text, const std::vector<std::pair<std::string, std::string>>& sets = {}) {
+    YAML::Node root = YAML::Load(text);
+    auto overridden = std::make_shared<std::set<std::string>>();
+    for (const auto& [k, v] : sets) overridden->insert(apply_yaml_override(root, k, v));
+    YamlReader r(root, "c.yaml", "", overridden);
+    RangedConfig c;
+    try {
+      FieldReader::read_into(r, c);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(error("gain: 2\ncount: 3\nband: [0.5, 1]\n") == "no error");
+  CHECK(error("gain: 0\n") == "c.yaml:1:7: field 'gain': must be > 0, got 0");
+  CHECK(error("count: 11\n") == "c.yaml:1:8: field 'count': must lie in [1, 10], got 11");
+  CHECK(error("band: [0.5, 0]\n") == "c.yaml:1:13: field 'band[1]': must lie in (0, 1], got 0");
+  CHECK(error("gain: 1\n", {{"gain", "-3"}}) == "--set gain: field 'gain': must be > 0, got -3");
+  CHECK(error("{}", {{"band", "[2, 0.5]"}}) == "--set band: field 'band[0]': must lie in (0, 1], got 2");
+  // A struct built in code: validate()'s check_fields says the same, by the key.
+  RangedConfig c;
+  c.count = 0;
+  CHECK_THROWS_WITH(check_fields(c), "count must lie in [1, 10], got 0");
+  c = RangedConfig{};
+  c.band[1] = 3;
+  CHECK_THROWS_WITH(check_fields(c), "band[1] must lie in (0, 1], got 3");
+}
+
+TEST_CASE("a key log records what each reader read, with the ranges it checked", "[core][yaml]") {
+  YamlReader r(YAML::Load("a: 1\ns: {b: 2, l: [1, 2]}\n"), "k.yaml");
+  KeyLog log;
+  r.number_in("a", 0, 5);
+  YamlReader s = r.child("s");
+  s.integer("b", 0, 9);
+  s.numbers("l", 2, std::nullopt, kPositive);
+  r.string("absent", "default");
+  REQUIRE(log.keys().size() == 5);
+  CHECK(log.keys()[0].path == "a");
+  CHECK(log.keys()[0].file == "k.yaml");
+  REQUIRE(log.keys()[0].ranges.size() == 1);
+  CHECK(log.keys()[0].ranges[0].high == 5);
+  CHECK(log.keys()[1].path == "s");
+  CHECK(log.keys()[2].path == "s.b");
+  CHECK(log.keys()[3].path == "s.l");
+  CHECK(log.keys()[3].list_size == 2);
+  CHECK(log.keys()[4].path == "absent");
+  {
+    KeyLog inner;  // a nested log takes over, then gives back
+    r.boolean("flag", true);
+    CHECK(inner.keys().size() == 1);
+  }
+  CHECK(KeyLog::active() == &log);
+  CHECK(log.keys().size() == 5);
 }
 
 TEST_CASE("overrides select list elements by index and by name and return the index form",
@@ -201,14 +317,14 @@ TEST_CASE("an error inside a list element or map set by --set points at the over
   // The value set at one field ...
   CHECK_THROWS_WITH(basis[1].number_in("zeta_per_m2", 0, 100),
                     Catch::StartsWith("--set planner.basis[1].zeta_per_m2: field 'planner.basis[1].zeta_per_m2'"));
-  CHECK_THROWS_WITH(basis[1].fail_section("basis 'protection': zeta_per_m2 must be > 0"),
+  CHECK_THROWS_WITH(basis[1].fail(FieldError("zeta_per_m2", "must be > 0")),
                     Catch::StartsWith("--set planner.basis[1].zeta_per_m2: "));
   // ... a field of the file next to it still points at the file ...
   CHECK_THROWS_WITH(basis[1].fail("name", "x"), Catch::StartsWith("m.yaml:4:"));
   // ... and anything inside a whole element given by --set points at that override.
   basis[0].string("name");
   CHECK_THROWS_WITH(basis[0].finish(), Catch::StartsWith("--set planner.basis[0]: field 'planner.basis[0].typo': unknown key"));
-  CHECK_THROWS_WITH(basis[0].fail_section("something is wrong"), Catch::StartsWith("--set planner.basis[0]: "));
+  CHECK_THROWS_WITH(basis[0].fail(FieldError("", "something is wrong")), Catch::StartsWith("--set planner.basis[0]: "));
   // basis[1] is not inside an override of "planner.basis[1" + "0]" and the like: whole components only.
   auto other = std::make_shared<std::set<std::string>>(std::set<std::string>{"planner.bas", "planner.basis[10]"});
   YamlReader r2(root, "m.yaml", "", other);

@@ -370,7 +370,7 @@ TEST_CASE("basis registry and spec validation", "[basis]") {
   spec.temperature = INFINITY;
   CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("temperature"));
   spec = spec_named("protection_softmin", NeighbourKind::assigned);
-  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.kind must be all"));
+  CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("name protection_softmin takes neighbours.kind all"));
 }
 
 TEST_CASE("the allocation counter sees heap allocations", "[basis][allocation]") {

@@ -264,20 +264,20 @@ TEST_CASE("true cost registry by name", "[true_costs]") {
   CHECK_THROWS_AS(register_true_cost({"nothing", "1", "no value", {}, true, nullptr}), std::invalid_argument);
 }
 
-TEST_CASE("true cost config validation names the field", "[true_costs]") {
+TEST_CASE("true cost config validation names the YAML key, not the member", "[true_costs]") {
   TrueCostConfig config;
   CHECK_NOTHROW(config.validate());
   config.obstacle_distance_floor_m = 0.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_distance_floor_m"));
+  CHECK_THROWS_WITH(config.validate(), "obstacle_distance_floor_m must be > 0 (1/d needs a floor), got 0");
   config = TrueCostConfig{};
   config.protection_threshold_tau_p = -1.5;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("protection_threshold_tau_p"));
+  CHECK_THROWS_WITH(config.validate(), "tau_p must lie in [-1, 1] (a cosine), got -1.5");
   config = TrueCostConfig{};
   config.obstacle_threshold_tau_o_m = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("obstacle_threshold_tau_o_m"));
+  CHECK_THROWS_WITH(config.validate(), "tau_o_m must be a finite number >= 0, got nan");
   config = TrueCostConfig{};
   config.los_epsilon_m = -1.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("los_epsilon_m"));
+  CHECK_THROWS_WITH(config.validate(), "los_epsilon_m must be >= 0, got -1");
 }
 
 TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {

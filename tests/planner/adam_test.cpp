@@ -88,33 +88,37 @@ TEST_CASE("Adam converges to the minimiser of random convex quadratics", "[adam]
               "max |x - x*| %.2e\n", worst_final);
 }
 
-TEST_CASE("Adam config validation names the field", "[adam]") {
+TEST_CASE("Adam config validation names the YAML key and the range", "[adam]") {
   AdamConfig config;
   CHECK_NOTHROW(config.validate());
   config.learning_rate = 0.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.learning_rate"));
+  CHECK_THROWS_WITH(config.validate(), "learning_rate must be > 0, got 0");
   config = AdamConfig{};
   config.beta1 = 1.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.beta1"));
+  CHECK_THROWS_WITH(config.validate(), "beta1 must lie in [0, 1), got 1");
   config = AdamConfig{};
   config.beta2 = -0.1;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.beta2"));
+  CHECK_THROWS_WITH(config.validate(), "beta2 must lie in [0, 1), got -0.1");
   config = AdamConfig{};
   config.epsilon = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.epsilon"));
+  CHECK_THROWS_WITH(config.validate(), "epsilon must be a finite number > 0, got nan");
   config = AdamConfig{};
   config.tolerance_m = -1e-4;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.tolerance_m"));
+  CHECK_THROWS_WITH(config.validate(), "tolerance_m must be >= 0 (0: a fixed count), got -1e-04");
   config = AdamConfig{};
   config.tolerance_m = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.tolerance_m"));
+  CHECK_THROWS_WITH(config.validate(), Catch::StartsWith("tolerance_m must be a finite number"));
   config = AdamConfig{};
   config.patience = 0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.patience"));
+  CHECK_THROWS_WITH(config.validate(), "patience must be >= 1, got 0");
   config = AdamConfig{};
   config.iterations = 0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("adam.iterations"));
-  CHECK_THROWS_AS(Adam(config), std::invalid_argument);
+  CHECK_THROWS_WITH(config.validate(), "iterations must be >= 1, got 0");
+  CHECK_THROWS_AS(Adam(config), FieldError);
+  // Held by the planner's config, the key is the planner section's: adam.iterations.
+  FormationPlannerConfig planner;
+  planner.adam = config;
+  CHECK_THROWS_WITH(planner.validate(), "adam.iterations must be >= 1, got 0");
 }
 
 TEST_CASE("Adam's step reports its largest coordinate move", "[adam]") {

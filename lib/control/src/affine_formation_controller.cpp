@@ -24,19 +24,7 @@ AffineLeaderFrame affine_leader_frame_from_string(std::string_view name) {
 }
 
 void AffineFormationConfig::validate() const {
-  const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (!positive(follower_gain_per_s)) {
-    throw std::invalid_argument("affine formation: follower_gain_per_s must be finite and > 0, got " +
-                                std::to_string(follower_gain_per_s));
-  }
-  if (!positive(leader_gain_per_s)) {
-    throw std::invalid_argument("affine formation: leader_gain_per_s must be finite and > 0, got " +
-                                std::to_string(leader_gain_per_s));
-  }
-  if (!positive(speed_limit_m_s)) {
-    throw std::invalid_argument("affine formation: speed_limit_m_s must be finite and > 0, got " +
-                                std::to_string(speed_limit_m_s));
-  }
+  check_fields(*this);
   if (informed_leaders.empty()) {
     throw std::invalid_argument("affine formation: informed_leaders must not be empty");
   }

@@ -25,25 +25,6 @@ BoxOrientation box_orientation_from_string(std::string_view name) {
   throw std::invalid_argument("box orientation: unknown name '" + std::string(name) + "' (known: " + known + ")");
 }
 
-void BoxShapeConfig::validate() const {
-  if (!(std::isfinite(half_length_m) && half_length_m > 0.0)) {
-    throw std::invalid_argument("box shape: half_length_m must be finite and > 0, got " +
-                                std::to_string(half_length_m));
-  }
-  if (!(std::isfinite(half_width_m) && half_width_m > 0.0)) {
-    throw std::invalid_argument("box shape: half_width_m must be finite and > 0, got " +
-                                std::to_string(half_width_m));
-  }
-  if (!(std::isfinite(heading_min_speed_m_s) && heading_min_speed_m_s >= 0.0)) {
-    throw std::invalid_argument("box shape: heading_min_speed_m_s must be finite and >= 0, got " +
-                                std::to_string(heading_min_speed_m_s));
-  }
-  if (!(std::isfinite(heading_time_constant_s) && heading_time_constant_s >= 0.0)) {
-    throw std::invalid_argument("box shape: heading_time_constant_s must be finite and >= 0, got " +
-                                std::to_string(heading_time_constant_s));
-  }
-}
-
 double BoxShapeConfig::min_slot_separation_m() const {
   return std::min({2.0 * half_length_m, 2.0 * half_width_m, std::hypot(half_length_m, half_width_m)});
 }

@@ -8,13 +8,6 @@
 
 namespace formbench {
 
-void FormationShapeConfig::validate() const {
-  if (!(std::isfinite(ring_radius_m) && ring_radius_m > 0.0))
-    throw std::invalid_argument("shape: ring_radius_m must be finite and > 0, got " + std::to_string(ring_radius_m));
-  if (!(std::isfinite(grid_spacing_m) && grid_spacing_m > 0.0))
-    throw std::invalid_argument("shape: grid_spacing_m must be finite and > 0, got " + std::to_string(grid_spacing_m));
-}
-
 Eigen::Matrix2Xd shape_offsets(const FormationShapeConfig& shape, const BoxShapeConfig& box, int agents) {
   if (agents < 1) throw std::invalid_argument("shape: needs at least 1 agent, got " + std::to_string(agents));
   switch (shape.kind) {

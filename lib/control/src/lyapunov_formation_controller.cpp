@@ -6,18 +6,6 @@
 
 namespace formbench {
 
-void LyapunovControllerConfig::validate() const {
-  if (!(std::isfinite(gain_per_s) && gain_per_s > 0.0)) {
-    throw std::invalid_argument("lyapunov controller: gain_per_s must be finite and > 0, got " +
-                                std::to_string(gain_per_s));
-  }
-  if (!(std::isfinite(speed_limit_m_s) && speed_limit_m_s > 0.0)) {
-    throw std::invalid_argument(
-        "lyapunov controller: speed_limit_m_s must be finite and > 0, got " +
-        std::to_string(speed_limit_m_s));
-  }
-}
-
 namespace {
 
 std::vector<FormationEdge> edges_for(int num_agents, int num_extra_entities,

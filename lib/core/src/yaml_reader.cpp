@@ -1,10 +1,10 @@
 #include "formbench/core/yaml_reader.hpp"
 
-#include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
-#include <sstream>
 #include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
@@ -356,54 +356,67 @@ const std::string* YamlReader::override_of(const std::string& full) const {
   return best;
 }
 
+YAML::Node YamlReader::find(const std::string& relative) const {
+  // Never reassign a YAML::Node: operator= writes through to the referenced node; reset() rebinds.
+  YAML::Node cur;
+  cur.reset(node_);
+  std::size_t i = 0;
+  while (i < relative.size()) {
+    const YAML::Node& at = cur;  // const access: never inserts a key
+    if (relative[i] == '.') {
+      ++i;
+    } else if (relative[i] == '[') {
+      const std::size_t close = relative.find(']', i);
+      if (close == std::string::npos || !at.IsSequence()) return YAML::Node(YAML::NodeType::Undefined);
+      const std::size_t index = std::strtoul(relative.c_str() + i + 1, nullptr, 10);
+      if (index >= at.size()) return YAML::Node(YAML::NodeType::Undefined);
+      cur.reset(at[index]);
+      i = close + 1;
+    } else {
+      const std::size_t end = std::min(relative.find_first_of(".[", i), relative.size());
+      const std::string key = relative.substr(i, end - i);
+      if (!at.IsMap() || !at[key].IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+      cur.reset(at[key]);
+      i = end;
+    }
+  }
+  return cur;
+}
+
 SourceLocation YamlReader::location(const std::string& key) const {
   if (const std::string* o = override_of(path(key))) return {"--set " + *o, 0, 0};
-  // Never reassign a YAML::Node: operator= writes through to the referenced node.
-  const YAML::Node& map = node_;
-  YAML::Mark mark = node_.Mark();
-  if (!key.empty() && map.IsMap() && map[key].IsDefined()) mark = map[key].Mark();
-  return source_location(file_, mark);
+  const YAML::Node at = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : find(key);
+  return source_location(file_, at.IsDefined() ? at.Mark() : node_.Mark());
 }
 
 void YamlReader::fail(const std::string& key, const std::string& reason) const {
   throw InputError(location(key), path(key), reason);
 }
 
-void YamlReader::fail_section(const std::string& reason) const {
-  // A validate() message names its field first, after an optional "what: " prefix
-  // ("lyapunov controller: gain_per_s must be > 0", "adam.beta1 must lie in [0, 1)").
-  std::string_view rest(reason);
-  if (const auto colon = rest.find(": "); colon != std::string_view::npos) rest.remove_prefix(colon + 2);
-  std::size_t n = 0;
-  while (n < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[n])) || rest[n] == '_' || rest[n] == '.')) ++n;
-  std::string_view named = rest.substr(0, n);
-  if (const auto dot = named.rfind('.'); dot != std::string_view::npos) named.remove_prefix(dot + 1);
-  if (overridden_ && !named.empty()) {
-    const std::string prefix = prefix_.empty() ? "" : prefix_ + ".";
-    for (const std::string& full : *overridden_) {
-      if (full.rfind(prefix, 0) != 0) continue;
-      const auto dot = full.rfind('.');
-      const std::string_view leaf = std::string_view(full).substr(dot == std::string::npos ? 0 : dot + 1);
-      if (leaf == named) throw InputError({"--set " + full, 0, 0}, full, reason);
-    }
-  }
-  // Point at the named field's line when this section has it.
-  if (!named.empty() && has(std::string(named))) fail(std::string(named), reason);
-  fail("", reason);
+void YamlReader::fail(const FieldError& error) const {
+  const std::vector<std::string>& keys = error.keys();
+  for (const std::string& key : keys)
+    if (override_of(path(key))) fail(key, error.reason());
+  for (const std::string& key : keys)
+    if (find(key).IsDefined()) fail(key, error.reason());
+  fail(keys.empty() ? std::string() : keys.front(), error.reason());
 }
 
 bool YamlReader::has(const std::string& key) const {
+  if (KeyLog* log = KeyLog::active()) log->at(file_, path(key));  // an optional key is a key
   const YAML::Node& map = node_;
   return map.IsMap() && map[key].IsDefined() && !map[key].IsNull();
 }
 
 bool YamlReader::has_map(const std::string& key) const {
+  if (KeyLog* log = KeyLog::active()) log->at(file_, path(key));
   const YAML::Node& map = node_;
   return map.IsMap() && map[key].IsDefined() && map[key].IsMap();
 }
 
 YAML::Node YamlReader::get(const std::string& key) {
   used_.insert(key);
+  if (KeyLog* log = KeyLog::active()) log->at(file_, path(key));
   if (!node_.IsMap()) return YAML::Node();
   const YAML::Node& map = node_;  // const access: never inserts the key
   YAML::Node n = map[key];
@@ -448,12 +461,13 @@ double YamlReader::number(const std::string& key, std::optional<double> fallback
 double YamlReader::number_in(const std::string& key, double lo, double hi,
                              std::optional<double> fallback) {
   const double v = number(key, fallback);
-  if (v < lo || v > hi) {
-    std::ostringstream os;
-    os << "must lie in [" << lo << ", " << hi << "], got " << v;
-    fail(key, os.str());
-  }
+  check_range(key, v, ValueRange::between(lo, hi));
   return v;
+}
+
+void YamlReader::check_range(const std::string& key, double value, const ValueRange& range) {
+  if (KeyLog* log = KeyLog::active()) log->at(file_, path(key)).ranges.push_back(range);
+  if (!range.contains(value)) fail(key, range.violation(value));
 }
 
 long long YamlReader::integer(const std::string& key, long long lo, long long hi,
@@ -471,6 +485,11 @@ long long YamlReader::integer(const std::string& key, long long lo, long long hi
     v = std::strtoll(s.c_str(), &end, 10);
     if (s.empty() || !end || *end != '\0' || errno == ERANGE)
       fail(key, "expected an integer, got '" + s + "'");
+  }
+  if (KeyLog* log = KeyLog::active()) {
+    KeyLog::Key& logged = log->at(file_, path(key));
+    logged.integer = true;
+    logged.ranges.push_back(ValueRange::between(static_cast<double>(lo), static_cast<double>(hi)));
   }
   if (v < lo || v > hi)
     fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
@@ -511,6 +530,7 @@ std::string YamlReader::string(const std::string& key, std::optional<std::string
 
 std::string YamlReader::choice(const std::string& key, const std::vector<std::string>& choices,
                                std::optional<std::string> fallback) {
+  if (KeyLog* log = KeyLog::active()) log->at(file_, path(key)).choices = choices;
   const std::string v = string(key, fallback);
   for (const auto& c : choices)
     if (c == v) return v;
@@ -520,8 +540,14 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
 }
 
 std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size,
-                                        std::optional<std::vector<double>> fallback) {
+                                        std::optional<std::vector<double>> fallback, const ValueRange& each) {
   YAML::Node n = get(key);
+  if (KeyLog* log = KeyLog::active()) {
+    KeyLog::Key& logged = log->at(file_, path(key));
+    logged.numbers = true;
+    logged.list_size = size;
+    if (each.has_low() || each.has_high()) logged.ranges.push_back(each);
+  }
   std::vector<double> v;
   if (!n.IsDefined()) {
     if (!fallback) fail(key, "missing required list of numbers");
@@ -541,6 +567,8 @@ std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size
   }
   if (size != 0 && v.size() != size)
     fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!each.contains(v[i])) fail(key + "[" + std::to_string(i) + "]", each.violation(v[i]));
   record(key, v);
   return v;
 }
@@ -611,6 +639,21 @@ void YamlReader::finish() {
     if (const std::string* o = override_of(path(key))) loc = {"--set " + *o, 0, 0};
     throw InputError(loc, path(key), "unknown key (known keys here: " + known + ")");
   }
+}
+
+namespace {
+thread_local KeyLog* active_key_log = nullptr;
+}  // namespace
+
+KeyLog::KeyLog() : previous_(active_key_log) { active_key_log = this; }
+KeyLog::~KeyLog() { active_key_log = previous_; }
+KeyLog* KeyLog::active() { return active_key_log; }
+
+KeyLog::Key& KeyLog::at(const std::string& file, const std::string& path) {
+  for (Key& k : keys_)
+    if (k.path == path && k.file == file) return k;
+  keys_.push_back({file, path});
+  return keys_.back();
 }
 
 nlohmann::json yaml_to_json(const YAML::Node& node) {

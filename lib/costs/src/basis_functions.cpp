@@ -449,30 +449,11 @@ std::string known_basis_names() {
 }  // namespace
 
 void BasisSpec::validate() const {
-  if (!std::isfinite(zeta_per_m2) || zeta_per_m2 <= 0.0) {
-    throw std::invalid_argument("basis '" + name +
-                                "': zeta_per_m2 must be a finite value > 0, got " +
-                                std::to_string(zeta_per_m2));
-  }
-  if (!std::isfinite(los_epsilon_m) || los_epsilon_m <= 0.0) {
-    throw std::invalid_argument("basis '" + name +
-                                "': los_epsilon_m must be a finite length > 0 (it keeps the "
-                                "protection basis smooth), got " + std::to_string(los_epsilon_m));
-  }
-  try {
-    neighbours.validate();
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument("basis '" + name + "': " + error.what());
-  }
-  if (!std::isfinite(temperature) || temperature <= 0.0) {
-    throw std::invalid_argument("basis '" + name + "': temperature must be a finite value > 0, got " +
-                                std::to_string(temperature));
-  }
-  if (name == "protection_softmin" && neighbours.kind != NeighbourKind::all) {
-    throw std::invalid_argument(
-        "basis 'protection_softmin': neighbours.kind must be all (it takes a smooth min over "
-        "every agent for every threat), got " + to_string(neighbours.kind));
-  }
+  check_fields(*this);
+  if (name == "protection_softmin" && neighbours.kind != NeighbourKind::all)
+    throw FieldError(std::vector<std::string>{"neighbours.kind", "name"},
+                     "name protection_softmin takes neighbours.kind all (it takes a smooth min over every agent "
+                     "for every threat), got " + to_string(neighbours.kind));
 }
 
 const std::vector<std::string>& basis_function_names() {

@@ -27,25 +27,11 @@ bool chosen_per_plan(NeighbourKind kind) {
 }
 
 void NeighbourSpec::validate() const {
-  if (kind == NeighbourKind::nearest && (nearest_count < 1 || nearest_count > 1000)) {
-    throw std::invalid_argument("neighbours.k must lie in [1, 1000] for nearest, got " +
-                                std::to_string(nearest_count));
-  }
-  if (chosen_per_plan(kind) && (!std::isfinite(hysteresis) || hysteresis < 0.0)) {
-    throw std::invalid_argument("neighbours.hysteresis must be a finite value >= 0, got " +
-                                std::to_string(hysteresis));
-  }
-  if (kind != NeighbourKind::within_radius) return;
-  if (!std::isfinite(radius_m) || radius_m <= 0.0) {
-    throw std::invalid_argument("neighbours.radius_m must be a finite value > 0, got " +
-                                std::to_string(radius_m));
-  }
-  if (!std::isfinite(cutoff_width_m) || cutoff_width_m <= 0.0 || cutoff_width_m >= radius_m) {
-    throw std::invalid_argument(
-        "neighbours.cutoff_width_m must satisfy 0 < cutoff_width_m < radius_m (a hard cut makes "
-        "the basis function discontinuous), got " + std::to_string(cutoff_width_m) +
-        " with radius_m " + std::to_string(radius_m));
-  }
+  check_fields(*this);
+  if (kind == NeighbourKind::within_radius && !(cutoff_width_m < radius_m))
+    throw FieldError(std::vector<std::string>{"cutoff_width_m", "radius_m"},
+                     "cutoff_width_m " + format_value(cutoff_width_m) + " must be below radius_m " +
+                         format_value(radius_m) + " (a hard cut makes the basis function discontinuous)");
 }
 
 NeighbourWeight neighbour_weight(const NeighbourSpec& spec, double distance_m) {

@@ -54,32 +54,6 @@ std::string known_true_cost_names() {
 
 }  // namespace
 
-void TrueCostConfig::validate() const {
-  if (!std::isfinite(protection_threshold_tau_p) || protection_threshold_tau_p < -1.0 ||
-      protection_threshold_tau_p > 1.0) {
-    throw std::invalid_argument(
-        "protection_threshold_tau_p is a cosine and must lie in [-1, 1], got " +
-        std::to_string(protection_threshold_tau_p));
-  }
-  if (!std::isfinite(obstacle_threshold_tau_o_m) || obstacle_threshold_tau_o_m < 0.0) {
-    throw std::invalid_argument("obstacle_threshold_tau_o_m must be a finite distance >= 0, got " +
-                                std::to_string(obstacle_threshold_tau_o_m));
-  }
-  if (!std::isfinite(obstacle_distance_floor_m) || obstacle_distance_floor_m <= 0.0) {
-    throw std::invalid_argument(
-        "obstacle_distance_floor_m must be a finite distance > 0 (1/d needs a floor), got " +
-        std::to_string(obstacle_distance_floor_m));
-  }
-  if (!std::isfinite(obstacle_radius_m) || obstacle_radius_m <= 0.0) {
-    throw std::invalid_argument("obstacle_radius_m must be a finite distance > 0, got " +
-                                std::to_string(obstacle_radius_m));
-  }
-  if (!std::isfinite(los_epsilon_m) || los_epsilon_m < 0.0) {
-    throw std::invalid_argument("los_epsilon_m must be a finite length >= 0, got " +
-                                std::to_string(los_epsilon_m));
-  }
-}
-
 TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
                               const CostContext& context, const TrueCostConfig& config) {
   TrueCostTerms terms;

@@ -9,15 +9,6 @@
 
 namespace formbench {
 
-void FaultInjection::validate() const {
-  for (const auto& [name, step] : {std::pair{"nan_basis_at_step", nan_basis_at_step},
-                                   std::pair{"throw_at_step", throw_at_step},
-                                   std::pair{"infeasible_certificate_at_step", infeasible_certificate_at_step}})
-    if (step < -1)
-      throw std::invalid_argument(std::string(name) + " must be a step >= 0, or -1 for never, got " +
-                                  std::to_string(step));
-}
-
 MethodConfig parse_method_config(const YAML::Node& root, const std::string& file,
                                  std::shared_ptr<const std::set<std::string>> overridden) {
   YamlReader r(root, file, "", std::move(overridden));

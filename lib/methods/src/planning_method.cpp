@@ -140,11 +140,10 @@ std::shared_ptr<MethodParameters> parse_planning(YamlReader& r, bool adaptive) {
     p->adaptive.fit.ipopt = read_ipopt_options(aw, p->adaptive.fit.ipopt);
     p->initial_weights = read_weights(aw, "initial_weights", n, "uniform");
     validate_at(p->adaptive, aw);
-    try {
-      p->adaptive.fit.validate_for(static_cast<int>(n));
-    } catch (const std::invalid_argument& e) {
-      aw.fail_section(e.what());
-    }
+    if (n > static_cast<std::size_t>(kMaxWeightBasis))
+      planner.fail("basis", "fp-aw's weight fit takes at most " + std::to_string(kMaxWeightBasis) +
+                                " basis functions, got " + std::to_string(n));
+    check_at(aw, [&] { p->adaptive.fit.validate_for(static_cast<int>(n)); });
     aw.finish();
   } else {
     YamlReader sw = r.child("static_weights", true);
@@ -177,14 +176,8 @@ std::unique_ptr<FormationMethod> make_fp(const MethodParameters& parameters, con
 }  // namespace
 
 void PlannerSettings::validate() const {
-  if (basis.empty()) throw std::invalid_argument("basis needs at least one basis function");
-  planner.validate();
-  if (replan_every_steps < 1 || replan_every_steps > 100000)
-    throw std::invalid_argument("replan_every_steps must lie in [1, 100000], got " +
-                                std::to_string(replan_every_steps));
-  if (convergence_probe_iterations < 0 || convergence_probe_iterations > 100000)
-    throw std::invalid_argument("convergence_probe_iterations must lie in [0, 100000] (0: off), got " +
-                                std::to_string(convergence_probe_iterations));
+  if (basis.empty()) throw FieldError("basis", "needs at least one basis function");
+  check_fields(*this);
 }
 
 MethodKind fp_aw_method_kind() {

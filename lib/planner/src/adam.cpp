@@ -8,33 +8,6 @@
 
 namespace formbench {
 
-void AdamConfig::validate() const {
-  if (!std::isfinite(learning_rate) || learning_rate <= 0.0) {
-    throw std::invalid_argument("adam.learning_rate must be a finite value > 0, got " +
-                                std::to_string(learning_rate));
-  }
-  if (!std::isfinite(beta1) || beta1 < 0.0 || beta1 >= 1.0) {
-    throw std::invalid_argument("adam.beta1 must lie in [0, 1), got " + std::to_string(beta1));
-  }
-  if (!std::isfinite(beta2) || beta2 < 0.0 || beta2 >= 1.0) {
-    throw std::invalid_argument("adam.beta2 must lie in [0, 1), got " + std::to_string(beta2));
-  }
-  if (!std::isfinite(epsilon) || epsilon <= 0.0) {
-    throw std::invalid_argument("adam.epsilon must be a finite value > 0, got " +
-                                std::to_string(epsilon));
-  }
-  if (iterations < 1) {
-    throw std::invalid_argument("adam.iterations must be >= 1, got " + std::to_string(iterations));
-  }
-  if (!std::isfinite(tolerance_m) || tolerance_m < 0.0) {
-    throw std::invalid_argument("adam.tolerance_m must be a finite distance >= 0 (0: fixed count), got " +
-                                std::to_string(tolerance_m));
-  }
-  if (patience < 1) {
-    throw std::invalid_argument("adam.patience must be >= 1, got " + std::to_string(patience));
-  }
-}
-
 Adam::Adam(const AdamConfig& config) : config_(config) { config_.validate(); }
 
 void Adam::reset(Eigen::Index n) {

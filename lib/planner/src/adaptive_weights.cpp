@@ -16,18 +16,11 @@ std::optional<ValidationPoint> validation_point_from_string(std::string_view nam
 }
 
 void AdaptiveWeightsConfig::validate() const {
-  fit.validate();
-  auto need = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(what);
-  };
-  need(tau_c >= 0 && std::isfinite(tau_c), "tau_c must be >= 0");
-  need(tau_x_m >= 0 && std::isfinite(tau_x_m), "tau_x_m must be >= 0");
-  need(tau_e > 0 && std::isfinite(tau_e), "tau_e must be > 0");
-  need(forgetting > 0 && forgetting <= 1, "forgetting must lie in (0, 1]");
-  need(forgetting_range[0] > 0 && forgetting_range[0] <= forgetting_range[1] && forgetting_range[1] <= 1,
-       "forgetting_range must satisfy 0 < low <= high <= 1");
-  need(tau_x_range_m[0] >= 0 && tau_x_range_m[0] <= tau_x_range_m[1],
-       "tau_x_range_m must satisfy 0 <= low <= high");
+  check_fields(*this);
+  for (const auto& [key, range] : {std::pair{"forgetting_range", forgetting_range}, std::pair{"tau_x_range_m", tau_x_range_m}})
+    if (!(range[0] <= range[1]))
+      throw FieldError(key, "must satisfy low <= high, got [" + format_value(range[0]) + ", " +
+                                format_value(range[1]) + "]");
 }
 
 AdaptiveWeights::AdaptiveWeights(Eigen::VectorXd initial_weights, AdaptiveWeightsConfig config)

@@ -9,14 +9,6 @@
 
 namespace formbench {
 
-void FormationPlannerConfig::validate() const {
-  adam.validate();
-  if (!std::isfinite(arena_margin_m) || arena_margin_m < 0.0) {
-    throw std::invalid_argument("arena_margin_m must be a finite distance >= 0, got " +
-                                std::to_string(arena_margin_m));
-  }
-}
-
 FormationPlanner::FormationPlanner(const FormationPlannerConfig& config, BasisSet basis,
                                    const Arena& arena, int num_agents)
     : config_(config),

@@ -266,18 +266,6 @@ IpoptOptions default_weight_fit_ipopt_options() {
   return options;
 }
 
-void WeightFitConfig::validate() const {
-  if (!(weight_lower_bound > 0.0 && weight_lower_bound < 1.0))
-    throw std::invalid_argument("weight fit: weight_lower_bound must be in (0, 1), got " +
-                                std::to_string(weight_lower_bound));
-  if (!(min_scale > 0.0 && std::isfinite(min_scale)))
-    throw std::invalid_argument("weight fit: min_scale must be positive and finite, got " +
-                                std::to_string(min_scale));
-  if (!(regularization >= 0.0 && regularization < 1.0))
-    throw std::invalid_argument("weight fit: regularization must be in [0, 1), got " +
-                                std::to_string(regularization));
-}
-
 void WeightFitConfig::validate_for(int num_basis) const {
   validate();
   if (num_basis < 1 || num_basis > kMaxWeightBasis)
@@ -285,10 +273,9 @@ void WeightFitConfig::validate_for(int num_basis) const {
                                 std::to_string(kMaxWeightBasis) + "], got " +
                                 std::to_string(num_basis));
   if (num_basis * weight_lower_bound >= 1.0)
-    throw std::invalid_argument("weight fit: weight_lower_bound " +
-                                std::to_string(weight_lower_bound) + " times " +
-                                std::to_string(num_basis) +
-                                " basis functions must be below 1 (the simplex would be empty)");
+    throw FieldError("weight_lower_bound", "times " + std::to_string(num_basis) +
+                                               " basis functions must be below 1 (the simplex would be empty), got " +
+                                               format_value(weight_lower_bound));
 }
 
 namespace {

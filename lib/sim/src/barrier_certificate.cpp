@@ -29,18 +29,7 @@ const char* to_string(CertificateStatus status) {
 }
 
 void BarrierCertificateConfig::validate() const {
-  auto positive = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value > 0.0))
-      throw std::invalid_argument(std::string("BarrierCertificateConfig.") + name +
-                                  " must be positive and finite, got " + std::to_string(value));
-  };
-  positive(barrier_gain, "barrier_gain");
-  positive(safety_radius_m, "safety_radius_m");
-  positive(magnitude_limit_m_s, "magnitude_limit_m_s");
-  positive(boundary_gain_factor, "boundary_gain_factor");
-  positive(obstacle_gain, "obstacle_gain");
-  if (!(std::isfinite(obstacle_safety_radius_m) && obstacle_safety_radius_m >= 0.0))
-    throw std::invalid_argument("BarrierCertificateConfig.obstacle_safety_radius_m must be >= 0 and finite");
+  check_fields(*this);
   qp.validate();
 }
 

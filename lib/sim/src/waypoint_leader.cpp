@@ -8,18 +8,6 @@
 
 namespace formbench {
 
-void WaypointLeaderConfig::validate() const {
-  auto positive = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value > 0.0))
-      throw std::invalid_argument(std::string("WaypointLeaderConfig.") + name +
-                                  " must be positive and finite, got " + std::to_string(value));
-  };
-  positive(gain, "gain");
-  positive(speed_limit_m_s, "speed_limit_m_s");
-  positive(switch_radius_m, "switch_radius_m");
-  positive(lag_distance_m, "lag_distance_m");
-}
-
 WaypointLeader::WaypointLeader(std::vector<Vec2> waypoints, WaypointLeaderConfig cfg)
     : waypoints_(std::move(waypoints)), cfg_(cfg) {
   cfg_.validate();

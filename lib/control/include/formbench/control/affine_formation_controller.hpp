@@ -42,14 +42,14 @@ struct AffineFormationConfig {
   /// Node indices (1..M; 0 is the physical leader) of the informed leaders: for the box FL, FR.
   /// Two adjacent corners: opposite ones are collinear with L and make Omega_ff singular.
   std::vector<int> informed_leaders = {1, 2};
-  /// Throws std::invalid_argument naming the bad field.
+  /// Throws FieldError naming the bad key (std::invalid_argument for informed_leaders).
   void validate() const;
   /// The YAML fields (informed_leaders is fixed by the box design, not configurable).
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("follower_gain_per_s", follower_gain_per_s);
-    a.field("leader_gain_per_s", leader_gain_per_s);
-    a.field("speed_limit_m_s", speed_limit_m_s);
+    a.field("follower_gain_per_s", follower_gain_per_s, kPositive);
+    a.field("leader_gain_per_s", leader_gain_per_s, kPositive);
+    a.field("speed_limit_m_s", speed_limit_m_s, kPositive);
     a.field("leader_frame", leader_frame);
   }
 };

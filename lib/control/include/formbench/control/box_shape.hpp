@@ -39,15 +39,15 @@ struct BoxShapeConfig {
   /// at once. Smoothing stops the box from snapping round when the leader switches waypoints.
   double heading_time_constant_s = 0.5;
 
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("half_length_m", half_length_m);
-    a.field("half_width_m", half_width_m);
+    a.field("half_length_m", half_length_m, kPositive);
+    a.field("half_width_m", half_width_m, kPositive);
     a.field("orientation", orientation);
-    a.field("heading_min_speed_m_s", heading_min_speed_m_s);
-    a.field("heading_time_constant_s", heading_time_constant_s);
+    a.field("heading_min_speed_m_s", heading_min_speed_m_s, kNonNegative);
+    a.field("heading_time_constant_s", heading_time_constant_s, kNonNegative);
   }
   /// The smallest distance between two slots or between a slot and the leader [m]; compare it
   /// with the barrier certificate's safety radius.

@@ -30,13 +30,13 @@ struct FormationShapeConfig {
   /// pair rows slack, where at 0.2 m most neighbour rows sit near their bound (for 50 agents
   /// the certificate then takes 3x longer per step, docs/performance.md).
   double grid_spacing_m = 0.25;
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
     a.field("kind", kind);
-    a.field("ring_radius_m", ring_radius_m);
-    a.field("grid_spacing_m", grid_spacing_m);
+    a.field("ring_radius_m", ring_radius_m, kPositive);
+    a.field("grid_spacing_m", grid_spacing_m, kPositive);
   }
 };
 

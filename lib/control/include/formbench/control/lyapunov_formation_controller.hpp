@@ -35,13 +35,13 @@ struct LyapunovControllerConfig {
   double speed_limit_m_s = kRobotariumSpeedLimitMS;
   bool agent_agent_edges = true;    ///< complete agent-agent graph; false: none
   bool agent_entity_edges = false;  ///< edges from every agent to every extra entity
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   /// The YAML fields (agent_entity_edges is set by code, not by configs).
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("gain_per_s", gain_per_s);
-    a.field("speed_limit_m_s", speed_limit_m_s);
+    a.field("gain_per_s", gain_per_s, kPositive);
+    a.field("speed_limit_m_s", speed_limit_m_s, kPositive);
     a.field("agent_agent_edges", agent_agent_edges);
   }
 };

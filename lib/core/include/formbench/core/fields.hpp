@@ -7,11 +7,15 @@
 //     a.field("adam", adam);                 // a nested struct with its own serialize()
 //   }
 //
-// (after Drake's Serialize(Archive*)). The same list reads YAML strictly (FieldReader: types,
-// unknown keys, located errors, every value recorded into the resolved config; a struct's
-// member initialisers are its defaults) and writes a struct as JSON (FieldWriter: e.g. the
-// defaults of a default-built struct). Range checks live only in the struct's validate(), which
-// the reader runs once the struct's fields are read.
+// (after Drake's Serialize(Archive*)). A numeric field may declare its range there too,
+//
+//     a.field("learning_rate", learning_rate, kPositive);   // formbench/core/value_range.hpp
+//
+// The same list reads YAML strictly (FieldReader: types, ranges, unknown keys, located errors,
+// every value recorded into the resolved config; a struct's member initialisers are its
+// defaults), writes a struct as JSON (FieldWriter: e.g. the defaults of a default-built struct)
+// and checks the ranges of a struct built in code (check_fields, which validate() calls). A
+// struct's validate() adds only the checks across fields, throwing FieldError with the keys.
 #include <array>
 #include <climits>
 #include <concepts>
@@ -24,6 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "formbench/core/field_error.hpp"
+#include "formbench/core/value_range.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
 namespace formbench {
@@ -73,15 +79,25 @@ concept Serializable = requires(T& t, Archive& a) { t.serialize(a); };
 template <class T>
 concept Validatable = requires(const T& t) { t.validate(); };
 
-/// Run `config.validate()`, turning its std::invalid_argument into an InputError located in
-/// `reader`'s section (or at the --set override of the field the message names).
-template <class Config>
-void validate_at(const Config& config, const YamlReader& reader) {
+/// Run `check` (a struct's validate(), or another check of what `reader` read), turning a
+/// FieldError into an InputError at the key it names (YamlReader::fail(const FieldError&)) and any
+/// other std::invalid_argument into one at `reader`'s section.
+template <class Check>
+  requires std::invocable<Check&>
+void check_at(const YamlReader& reader, Check&& check) {
   try {
-    config.validate();
+    check();
+  } catch (const FieldError& e) {
+    reader.fail(e);
   } catch (const std::invalid_argument& e) {
-    reader.fail_section(e.what());
+    reader.fail("", e.what());
   }
+}
+
+/// check_at() of `config.validate()`.
+template <Validatable Config>
+void validate_at(const Config& config, const YamlReader& reader) {
+  check_at(reader, [&] { config.validate(); });
 }
 
 /// Reads a struct's fields from one YAML map, the struct's current values as defaults.
@@ -91,10 +107,20 @@ class FieldReader {
 
   void field(const char* key, double& v) { v = r_.number(key, v); }
   void field(const char* key, int& v) { v = static_cast<int>(r_.integer(key, INT_MIN, INT_MAX, v)); }
+  /// A number that must lie in `range`, checked where it is read.
+  void field(const char* key, double& v, const ValueRange& range) {
+    field(key, v);
+    r_.check_range(key, v, range);
+  }
+  void field(const char* key, int& v, const ValueRange& range) {
+    field(key, v);
+    r_.check_range(key, v, range);
+  }
   void field(const char* key, bool& v) { v = r_.boolean(key, v); }
   void field(const char* key, std::string& v) { v = r_.string(key, v); }
-  void field(const char* key, std::array<double, 2>& v) {
-    const std::vector<double> read = r_.numbers(key, 2, std::vector<double>{v[0], v[1]});
+  /// Two numbers, each inside `each`.
+  void field(const char* key, std::array<double, 2>& v, const ValueRange& each = {}) {
+    const std::vector<double> read = r_.numbers(key, 2, std::vector<double>{v[0], v[1]}, each);
     v = {read[0], read[1]};
   }
   /// A string that must be one of `choices` (e.g. a registry's names).
@@ -170,6 +196,10 @@ class FieldWriter {
       j_[key] = v;
     }
   }
+  template <class T>
+  void field(const char* key, T& v, const ValueRange&) {
+    field(key, v);
+  }
   void field(const char* key, std::string& v, const std::vector<std::string>&) { j_[key] = v; }
   void field(const char* key, bool& v, const char* true_name, const char* false_name) {
     j_[key] = v ? true_name : false_name;
@@ -192,5 +222,70 @@ class FieldWriter {
  private:
   nlohmann::json& j_;
 };
+
+template <class T>
+void check_fields(const T& v);
+
+/// Checks a struct's field list on a struct built in code: every declared range, and each
+/// nested struct by its own validate() (its FieldError's keys prefixed with the nested key).
+/// Allocates nothing unless a check fails (hot paths validate their configs).
+class FieldChecker {
+ public:
+  void field(const char* key, const double& v, const ValueRange& range) const { check_range(key, v, range); }
+  void field(const char* key, const int& v, const ValueRange& range) const { check_range(key, v, range); }
+  void field(const char* key, const std::array<double, 2>& v, const ValueRange& each) const {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!each.contains(v[i])) throw FieldError(element(key, i), each.violation(v[i]));
+  }
+  /// A field without a range: a nested struct or list of structs is checked, anything else is
+  /// whatever its type allows.
+  template <class T>
+  void field(const char* key, const T& v) const {
+    if constexpr (Serializable<T, FieldChecker>) {
+      try {
+        check(v);
+      } catch (const FieldError& e) {
+        throw e.within(key);
+      }
+    } else if constexpr (requires { v.begin(); requires Serializable<std::remove_cvref_t<decltype(v[0])>, FieldChecker>; }) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        try {
+          check(v[i]);
+        } catch (const FieldError& e) {
+          throw e.within(element(key, i));
+        }
+      }
+    }
+  }
+  void field(const char*, const std::string&, const std::vector<std::string>&) const {}
+  void field(const char*, const bool&, const char*, const char*) const {}
+  template <class T>
+  void inline_fields(const T& v) const {
+    check(v);
+  }
+  /// Checking visits every field, optional ones included.
+  bool has(const char*) const { return true; }
+
+  /// `v.validate()` when it has one, else the ranges of its field list.
+  template <class T>
+  static void check(const T& v) {
+    if constexpr (Validatable<T>) {
+      v.validate();
+    } else {
+      check_fields(v);
+    }
+  }
+
+ private:
+  static std::string element(const char* key, std::size_t i) { return std::string(key) + "[" + std::to_string(i) + "]"; }
+};
+
+/// The ranges of `v`'s field list and its nested structs' validate(): what a validate() runs
+/// before its own checks across fields. Throws FieldError naming the key.
+template <class T>
+void check_fields(const T& v) {
+  FieldChecker checker;
+  const_cast<T&>(v).serialize(checker);  // serialize() also reads, so it is not const; this archive only looks
+}
 
 }  // namespace formbench

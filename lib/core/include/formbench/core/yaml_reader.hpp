@@ -14,7 +14,9 @@
 #include <string_view>
 #include <vector>
 
+#include "formbench/core/field_error.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/value_range.hpp"
 
 namespace formbench {
 
@@ -64,6 +66,8 @@ class YamlReader {
   /// number() that must lie in [lo, hi].
   double number_in(const std::string& key, double lo, double hi,
                    std::optional<double> fallback = std::nullopt);
+  /// Fails at `key` when `value` (read from it) lies outside `range`: a field list's range.
+  void check_range(const std::string& key, double value, const ValueRange& range);
   long long integer(const std::string& key, long long lo, long long hi,
                     std::optional<long long> fallback = std::nullopt);
   bool boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
@@ -71,9 +75,10 @@ class YamlReader {
   /// A string that must be one of `choices`.
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
                      std::optional<std::string> fallback = std::nullopt);
-  /// A fixed-length list of finite numbers (size 0 = any length).
+  /// A fixed-length list of finite numbers (size 0 = any length), each inside `each`.
   std::vector<double> numbers(const std::string& key, std::size_t size = 0,
-                              std::optional<std::vector<double>> fallback = std::nullopt);
+                              std::optional<std::vector<double>> fallback = std::nullopt,
+                              const ValueRange& each = {});
   std::vector<std::string> strings(const std::string& key,
                                    std::optional<std::vector<std::string>> fallback = std::nullopt);
 
@@ -88,13 +93,13 @@ class YamlReader {
   /// Throws InputError for the first key that was never read.
   void finish();
 
-  /// Throws InputError located at `key` (or at this node when the key is absent).
+  /// Throws InputError located at `key` (or at this node when the key is absent). `key` may be
+  /// a path below this node ("adam.beta1", "basis[2].zeta_per_m2").
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
-  /// As fail("", reason) for a whole-section check (a config's validate()), except that when the
-  /// field `reason` opens with (after an optional "what: " prefix) was set by a --set override of
-  /// this section, the error points at the override: that is what the user has to change.
-  [[noreturn]] void fail_section(const std::string& reason) const;
-  /// The location of `key`, or of this node.
+  /// A struct's validate() error, located at the first of its keys a --set override gave (that
+  /// is what the user has to change), else at the first this node's document gives, else here.
+  [[noreturn]] void fail(const FieldError& error) const;
+  /// The location of `key` (a path below this node, as for fail()), or of this node.
   SourceLocation location(const std::string& key = "") const;
   std::string path(const std::string& key) const;
   const std::string& file() const { return file_; }
@@ -107,6 +112,8 @@ class YamlReader {
              std::shared_ptr<const std::set<std::string>> overridden,
              std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at);
   YAML::Node get(const std::string& key);
+  /// The node at `relative` ("a.b[2].c") below this one, or an undefined node.
+  YAML::Node find(const std::string& relative) const;
   /// The override that set `full_path` or a map or list element holding it, or nullptr.
   const std::string* override_of(const std::string& full_path) const;
   void record(const std::string& key, nlohmann::json value);
@@ -118,6 +125,39 @@ class YamlReader {
   std::shared_ptr<nlohmann::json> resolved_;
   nlohmann::json::json_pointer at_;
   std::set<std::string> used_;
+};
+
+/// Every key the YamlReaders of this thread read, or asked whether it is given, while a KeyLog is
+/// alive: its document, its path, what it takes and the ranges checked on it. The test that breaks
+/// every key of every shipped config one at a time (tests/experiment/located_errors_test.cpp)
+/// learns from it what there is to break; while no log is alive, reading records nothing.
+class KeyLog {
+ public:
+  struct Key {
+    std::string file;                ///< the document, as its reader names it in errors
+    std::string path;                ///< as errors write it: "planner.basis[1].zeta_per_m2"
+    std::vector<ValueRange> ranges;  ///< checked on the value (on each element of a list)
+    bool integer = false;            ///< read as an integer
+    bool numbers = false;            ///< read as a list of numbers ...
+    std::size_t list_size = 0;       ///< ... of this size; 0 = any
+    std::vector<std::string> choices;  ///< read as one of these words
+  };
+  /// Becomes this thread's log until destroyed (then the one before it is again).
+  KeyLog();
+  ~KeyLog();
+  KeyLog(const KeyLog&) = delete;
+  KeyLog& operator=(const KeyLog&) = delete;
+
+  /// Keys in the order first read, each once per document.
+  const std::vector<Key>& keys() const { return keys_; }
+  /// This thread's log, or nullptr.
+  static KeyLog* active();
+  /// The entry of `path` in `file`, added when new.
+  Key& at(const std::string& file, const std::string& path);
+
+ private:
+  std::vector<Key> keys_;
+  KeyLog* previous_;
 };
 
 /// Convert a YAML node to JSON (scalars become numbers/bools where they parse as such).

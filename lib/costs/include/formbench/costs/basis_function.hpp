@@ -60,17 +60,17 @@ struct BasisSpec {
   double los_epsilon_m = kDefaultLosEpsilonM;
   NeighbourSpec neighbours;
   double temperature = kDefaultSoftminTemperature;  ///< T of protection_softmin
-  /// Throws std::invalid_argument naming the bad field (the name is checked by the factory).
+  /// Throws FieldError naming the bad key (the name is checked by the factory).
   /// protection_softmin takes no neighbour set: its kind must stay "all".
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
     a.field("name", name, basis_function_names());
-    a.field("zeta_per_m2", zeta_per_m2);
-    a.field("los_epsilon_m", los_epsilon_m);
+    a.field("zeta_per_m2", zeta_per_m2, kPositive);
+    a.field("los_epsilon_m", los_epsilon_m, kPositive.because("it keeps the protection basis smooth"));
     a.field("neighbours", neighbours);
     // Read only where it applies, so configs without it resolve (and digest) as before.
-    if (name == "protection_softmin") a.field("temperature", temperature);
+    if (name == "protection_softmin") a.field("temperature", temperature, kPositive);
   }
 };
 

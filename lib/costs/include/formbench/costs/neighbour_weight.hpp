@@ -45,18 +45,17 @@ struct NeighbourSpec {
   /// units of the selection cost: metres for distances, cosine units for protection's
   /// line-of-sight cost (docs/notes/readings.md).
   double hysteresis = 0.05;
-  /// Throws std::invalid_argument when, for within_radius, not 0 < h < r (finite); for nearest,
-  /// k < 1; for assigned and nearest, a hysteresis that is not finite and >= 0.
+  /// Throws FieldError naming the key: the ranges below, and for within_radius h < r.
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
     a.field("kind", kind);
-    a.field("radius_m", radius_m);
-    a.field("cutoff_width_m", cutoff_width_m);
+    a.field("radius_m", radius_m, kPositive);
+    a.field("cutoff_width_m", cutoff_width_m, kPositive);
     // The newer readings' keys are read only where they apply, so configs without them
     // resolve (and digest) exactly as before.
-    if (kind == NeighbourKind::nearest) a.field("k", nearest_count);
-    if (chosen_per_plan(kind)) a.field("hysteresis", hysteresis);
+    if (kind == NeighbourKind::nearest) a.field("k", nearest_count, ValueRange::between(1, 1000));
+    if (chosen_per_plan(kind)) a.field("hysteresis", hysteresis, kNonNegative);
   }
 };
 

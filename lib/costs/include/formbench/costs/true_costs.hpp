@@ -55,18 +55,18 @@ struct TrueCostConfig {
   double los_epsilon_m = 0.0;                ///< smoothing of los in c1 and c3 (0 = exact cosine)
   double obstacle_radius_m = 0.5;  ///< r of obstacle_within_radius
   ProtectionNormalisation protection_normalisation = ProtectionNormalisation::kMeanOverThreats;
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
 
-  /// The field list: YAML keys, resolved config and defaults (formbench/core/fields.hpp).
+  /// The field list: YAML keys, ranges, resolved config and defaults (formbench/core/fields.hpp).
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("tau_p", protection_threshold_tau_p);
-    a.field("tau_o_m", obstacle_threshold_tau_o_m);
-    a.field("obstacle_distance_floor_m", obstacle_distance_floor_m);
-    a.field("los_epsilon_m", los_epsilon_m);
+    a.field("tau_p", protection_threshold_tau_p, ValueRange::between(-1, 1).because("a cosine"));
+    a.field("tau_o_m", obstacle_threshold_tau_o_m, kNonNegative);
+    a.field("obstacle_distance_floor_m", obstacle_distance_floor_m, kPositive.because("1/d needs a floor"));
+    a.field("los_epsilon_m", los_epsilon_m, kNonNegative);
     // Read only when given: experiments without it resolve (and digest) as before.
-    if (a.has("obstacle_radius_m")) a.field("obstacle_radius_m", obstacle_radius_m);
+    if (a.has("obstacle_radius_m")) a.field("obstacle_radius_m", obstacle_radius_m, kPositive);
     if (a.has("protection_normalisation")) a.field("protection_normalisation", protection_normalisation);
   }
 };

@@ -11,7 +11,7 @@ struct CertificateSettings {
   bool obstacle_rows = true;        ///< rows keeping look-ahead points off the obstacles
   bool fail_on_infeasible = false;  ///< fail the run instead of applying on_infeasible
   BarrierCertificateConfig certificate;
-  void validate() const { certificate.validate(); }
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
     a.field("enabled", enabled);

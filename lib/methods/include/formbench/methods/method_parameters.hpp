@@ -4,6 +4,8 @@
 // common is here.
 #include <memory>
 
+#include "formbench/core/fields.hpp"
+
 namespace formbench {
 
 /// Test-only switches that make a run fail on purpose (docs/reliability.md); all off by default.
@@ -14,13 +16,14 @@ struct FaultInjection {
   bool any() const {
     return nan_basis_at_step >= 0 || throw_at_step >= 0 || infeasible_certificate_at_step >= 0;
   }
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("nan_basis_at_step", nan_basis_at_step);
-    a.field("throw_at_step", throw_at_step);
-    a.field("infeasible_certificate_at_step", infeasible_certificate_at_step);
+    constexpr ValueRange kStep = ValueRange::at_least(-1).because("a step >= 0, or -1 for never");
+    a.field("nan_basis_at_step", nan_basis_at_step, kStep);
+    a.field("throw_at_step", throw_at_step, kStep);
+    a.field("infeasible_certificate_at_step", infeasible_certificate_at_step, kStep);
   }
 };
 

@@ -23,14 +23,15 @@ struct PlannerSettings {
   /// Adam steps (no early stop), and the trace gets the two plans' distance and surrogate gap.
   /// It does not change the plan the robots follow; it doubles the planner's cost or more.
   int convergence_probe_iterations = 0;
+  /// Throws FieldError naming the key.
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
     a.field("basis", basis);
-    a.field("adam", planner.adam);
-    a.field("arena_margin_m", planner.arena_margin_m);
-    a.field("replan_every_steps", replan_every_steps);
-    a.field("convergence_probe_iterations", convergence_probe_iterations);
+    a.inline_fields(planner);  // adam, arena_margin_m
+    a.field("replan_every_steps", replan_every_steps, ValueRange::between(1, 100000));
+    a.field("convergence_probe_iterations", convergence_probe_iterations,
+            ValueRange::between(0, 100000).because("0: off"));
   }
 };
 

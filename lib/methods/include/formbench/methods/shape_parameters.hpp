@@ -29,7 +29,7 @@ UndirectedGraph affine_graph(AffineGraphKind kind, const FormationShapeConfig& s
 struct AffineSettings {
   AffineFormationConfig control;
   AffineGraphKind graph = AffineGraphKind::kComplete;
-  void validate() const { control.validate(); }
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
     a.inline_fields(control);

@@ -14,11 +14,12 @@ namespace formbench {
 struct InitialPerturbation {
   double position_m = 0.02;   ///< uniform in [-p, p] per coordinate of each agent, p <= 0.05
   double heading_rad = 0.1;   ///< uniform in [-h, h] on each agent's heading, h <= 3.2
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("position_m", position_m);
-    a.field("heading_rad", heading_rad);
+    a.field("position_m", position_m, ValueRange::between(0, 0.05));
+    a.field("heading_rad", heading_rad, ValueRange::between(0, 3.2));
   }
 };
 

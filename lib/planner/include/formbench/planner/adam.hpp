@@ -33,17 +33,17 @@ struct AdamConfig {
   /// Start each planning call from the previous plan (true) or from the agents' current
   /// positions (false). Warm starts carry the optimisation across simulation steps.
   bool warm_start_from_previous_plan = true;
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("learning_rate", learning_rate);
-    a.field("beta1", beta1);
-    a.field("beta2", beta2);
-    a.field("epsilon", epsilon);
-    a.field("iterations", iterations);
-    a.field("tolerance_m", tolerance_m);
-    a.field("patience", patience);
+    a.field("learning_rate", learning_rate, kPositive);
+    a.field("beta1", beta1, ValueRange::at_least(0).below(1));
+    a.field("beta2", beta2, ValueRange::at_least(0).below(1));
+    a.field("epsilon", epsilon, kPositive);
+    a.field("iterations", iterations, ValueRange::at_least(1));
+    a.field("tolerance_m", tolerance_m, kNonNegative.because("0: a fixed count"));
+    a.field("patience", patience, ValueRange::at_least(1));
     a.field("warm_start", warm_start_from_previous_plan, "previous_plan", "current_positions");
   }
 };

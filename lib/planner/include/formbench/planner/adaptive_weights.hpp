@@ -56,16 +56,16 @@ struct AdaptiveWeightsConfig {
   std::array<double, 2> tau_x_range_m{0.001, 0.01};   ///< (l_tau_x, u_tau_x) of the redraw
   bool fail_on_solver_failure = true;  ///< a failed fit fails the run (else: keep the weights)
   ValidationPoint validation = ValidationPoint::kPlan;  ///< where line 11 observes c*_{t+1}
-  void validate() const;               ///< throws std::invalid_argument naming the field
+  void validate() const;               ///< throws FieldError naming the key
   template <class Archive>
   void serialize(Archive& a) {
     a.inline_fields(fit);
-    a.field("tau_c", tau_c);
-    a.field("tau_x_m", tau_x_m);
-    a.field("tau_e", tau_e);
-    a.field("forgetting", forgetting);
-    a.field("forgetting_range", forgetting_range);
-    a.field("tau_x_range_m", tau_x_range_m);
+    a.field("tau_c", tau_c, kNonNegative);
+    a.field("tau_x_m", tau_x_m, kNonNegative);
+    a.field("tau_e", tau_e, kPositive);
+    a.field("forgetting", forgetting, ValueRange::above(0).at_most(1));
+    a.field("forgetting_range", forgetting_range, ValueRange::above(0).at_most(1));  // each end
+    a.field("tau_x_range_m", tau_x_range_m, kNonNegative);
     a.field("fail_on_solver_failure", fail_on_solver_failure);
     // Read only when given: configs without it resolve (and digest) as before.
     if (a.has("validation")) a.field("validation", validation);

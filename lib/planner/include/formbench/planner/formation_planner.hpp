@@ -22,8 +22,14 @@ struct FormationPlannerConfig {
   /// (0.055 m) plus room for the controller's overshoot, so a robot tracking the plan keeps
   /// its centre inside the arena.
   double arena_margin_m = 0.1;
-  /// Throws std::invalid_argument naming the bad field.
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
+  /// The keys, written flat in a method's `planner` section (PlannerSettings).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("adam", adam);
+    a.field("arena_margin_m", arena_margin_m, kNonNegative);
+  }
 };
 
 struct FormationPlan {

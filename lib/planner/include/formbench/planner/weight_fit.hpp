@@ -76,18 +76,19 @@ struct WeightFitConfig {
   /// Options for weights_solver: ipopt (default_weight_fit_ipopt_options()).
   IpoptOptions ipopt = default_weight_fit_ipopt_options();
 
-  /// Throws std::invalid_argument saying which field is wrong.
-  void validate() const;
-  /// validate() plus the checks that need the basis count: 1 <= N <= kMaxWeightBasis, N l < 1.
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
+  /// validate() plus the checks that need the basis count N: 1 <= N <= kMaxWeightBasis
+  /// (std::invalid_argument) and N l < 1 (FieldError at weight_lower_bound).
   void validate_for(int num_basis) const;
   /// The YAML fields, written flat in `adaptive_weights` (ipopt is a free-form map read apart).
   template <class Archive>
   void serialize(Archive& a) {
     a.field("fit", fit);
     a.field("weights_solver", solver);
-    a.field("weight_lower_bound", weight_lower_bound);
-    a.field("min_scale", min_scale);
-    a.field("regularization", regularization);
+    a.field("weight_lower_bound", weight_lower_bound, ValueRange::above(0).below(1));
+    a.field("min_scale", min_scale, kPositive);
+    a.field("regularization", regularization, ValueRange::at_least(0).below(1));
   }
 };
 

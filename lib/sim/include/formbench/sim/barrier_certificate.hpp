@@ -52,17 +52,18 @@ struct BarrierCertificateConfig {
   InfeasibleCertificatePolicy on_infeasible = InfeasibleCertificatePolicy::kStop;
   bool warm_start = true;               ///< try the previous call's active rows first
   ProjectionQpOptions qp;
+  /// Throws FieldError naming the bad key (std::invalid_argument for qp's options).
   void validate() const;
   /// The YAML fields (qp keeps its defaults).
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("barrier_gain", barrier_gain);
-    a.field("safety_radius_m", safety_radius_m);
-    a.field("magnitude_limit_m_s", magnitude_limit_m_s);
-    a.field("boundary_gain_factor", boundary_gain_factor);
+    a.field("barrier_gain", barrier_gain, kPositive);
+    a.field("safety_radius_m", safety_radius_m, kPositive);
+    a.field("magnitude_limit_m_s", magnitude_limit_m_s, kPositive);
+    a.field("boundary_gain_factor", boundary_gain_factor, kPositive);
     a.field("boundary", boundary);
-    a.field("obstacle_safety_radius_m", obstacle_safety_radius_m);
-    a.field("obstacle_gain", obstacle_gain);
+    a.field("obstacle_safety_radius_m", obstacle_safety_radius_m, kNonNegative);
+    a.field("obstacle_gain", obstacle_gain, kPositive);
     a.field("on_infeasible", on_infeasible);
     a.field("warm_start", warm_start);
   }

@@ -21,7 +21,8 @@ struct RobotariumConstants {
   double collision_diameter_m = 0.135;    ///< two check points this close (or closer) collide
   double robot_radius_m = 0.055;          ///< physical radius (drawing, scene checks)
 
-  /// Throws std::invalid_argument naming the first constant that is not positive and finite.
+  /// Throws FieldError naming the first constant that is not positive and finite (collision_offset_m:
+  /// not >= 0). The constants are fixed (no config sets them), so they have no field list.
   void validate() const;
 };
 

@@ -30,15 +30,16 @@ struct WaypointLeaderConfig {
   double switch_radius_m = 0.05;   ///< a waypoint counts as reached within this distance
   LeaderLagPolicy lag_policy = LeaderLagPolicy::kDrive;
   double lag_distance_m = 1.0;     ///< `wait`: farthest agent-leader distance the leader waits at
-  void validate() const;
+  /// Throws FieldError naming the bad key.
+  void validate() const { check_fields(*this); }
   template <class Archive>
   void serialize(Archive& a) {
-    a.field("gain", gain);
-    a.field("speed_limit_m_s", speed_limit_m_s);
-    a.field("switch_radius_m", switch_radius_m);
+    a.field("gain", gain, kPositive);
+    a.field("speed_limit_m_s", speed_limit_m_s, kPositive);
+    a.field("switch_radius_m", switch_radius_m, kPositive);
     // Read only when given: experiments without them resolve (and digest) as before.
     if (a.has("lag_policy")) a.field("lag_policy", lag_policy);
-    if (a.has("lag_distance_m")) a.field("lag_distance_m", lag_distance_m);
+    if (a.has("lag_distance_m")) a.field("lag_distance_m", lag_distance_m, kPositive);
   }
 };
 
