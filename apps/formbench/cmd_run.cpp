@@ -11,7 +11,6 @@
 #include "commands.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
-#include "formbench/core/read_error.hpp"
 #include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/folder_lock.hpp"
@@ -196,22 +195,8 @@ void register_run_commands(CLI::App& app, Action& action) {
   compare->add_option("--junit", compare_junit, "also write a JUnit XML report, one test case per row (docs/ci.md)");
   compare->callback([&action] {
     action = [] {
-      auto load = [](const std::string& p) {
-        std::filesystem::path f(p);
-        if (std::filesystem::is_directory(f)) f /= "tables.csv";
-        if (!std::filesystem::is_regular_file(f)) throw InputError({f.string()}, "", "no tables.csv here");
-        try {
-          return tables_from_csv(read_file(f));
-        } catch (const InputError&) {
-          throw;
-        } catch (const ReadError&) {
-          throw;
-        } catch (const std::exception& e) {
-          throw InputError({f.string()}, "", e.what());
-        }
-      };
       if (!(tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");
-      const TablesComparison comparison = compare_cells(load(current), load(baseline), tolerance);
+      const TablesComparison comparison = compare_cells(read_compared_tables(current), read_compared_tables(baseline), tolerance);
       if (!compare_junit.empty()) write_file_atomically(compare_junit, junit_to_xml(comparison_to_junit(comparison)));
       std::size_t moves = 0;
       for (const CellComparison& row : comparison.cells)

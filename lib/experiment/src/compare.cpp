@@ -3,7 +3,26 @@
 #include <cmath>
 #include <sstream>
 
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/core/read_error.hpp"
+
 namespace formbench {
+
+Tables read_compared_tables(const std::filesystem::path& folder_or_file) {
+  std::filesystem::path f = folder_or_file;
+  if (std::filesystem::is_directory(f)) f /= "tables.csv";
+  if (!std::filesystem::is_regular_file(f)) throw InputError({f.string()}, "", "no tables.csv here");
+  try {
+    return tables_from_csv(read_file(f));
+  } catch (const InputError&) {
+    throw;
+  } catch (const ReadError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError({f.string()}, "", e.what());
+  }
+}
 
 TablesComparison compare_cells(const Tables& current, const Tables& baseline, double tolerance) {
   TablesComparison out;

@@ -2,6 +2,7 @@
 // Regression check between two table sets: every relative cost and total of CURRENT is compared
 // with BASELINE. A cell "moved" when |current - baseline| > tolerance * max(1, |baseline|), when it
 // exists in one and not the other, or when its failed count changed.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct TablesComparison {
 };
 
 TablesComparison compare_cells(const Tables& current, const Tables& baseline, double tolerance);
+
+/// What `formbench compare` (and `formbench report --baseline`) compares: FOLDER/tables.csv, or
+/// the file itself. Throws InputError (no tables.csv there, a malformed file) or ReadError.
+Tables read_compared_tables(const std::filesystem::path& folder_or_file);
 
 struct CellDrift {
   std::string true_cost, environment, method;
