@@ -31,7 +31,7 @@ include(cmake/BuildStamp.cmake)
 
 # Libraries in dependency order; one target per concern (docs/architecture.md).
 include(cmake/FormbenchLibrary.cmake)
-foreach(unit core solvers scene sim costs planner control methods experiment bench)
+foreach(unit core solvers scene sim costs planner control methods experiment report bench)
   add_subdirectory(lib/${unit})
 endforeach()
 

@@ -20,6 +20,7 @@ int run_cli(int argc, char** argv) {
   register_trial_command(app, action);
   register_run_commands(app, action);
   register_claims_command(app, action);
+  register_report_command(app, action);
   register_bench_command(app, action);
   try {
     app.parse(argc, argv);

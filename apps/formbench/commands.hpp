@@ -14,5 +14,6 @@ void register_trial_command(CLI::App& app, Action& action);
 void register_run_commands(CLI::App& app, Action& action);
 void register_bench_command(CLI::App& app, Action& action);
 void register_claims_command(CLI::App& app, Action& action);
+void register_report_command(CLI::App& app, Action& action);
 
 }  // namespace formbench::cli

@@ -8,7 +8,7 @@
 # Subcommands of a command path ("" is the top level).
 _formbench_subcommands() {
   case $1 in
-    "") echo "env trial run merge tables compare claims bench" ;;
+    "") echo "env trial run merge tables compare claims report bench" ;;
     env) echo "validate show generate" ;;
   esac
 }
@@ -25,6 +25,7 @@ _formbench_flags() {
     run) echo "--help -h --jobs -j --set --out --shard --force --quiet -q --dry-run --wait --cache" ;;
     compare) echo "--help -h --tolerance --junit" ;;
     claims) echo "--help -h --junit" ;;
+    report) echo "--help -h --out --baseline --tolerance --claims" ;;
     bench) echo "--help -h --quick --json --repeats --root --only" ;;
   esac
 }
@@ -33,7 +34,7 @@ _formbench_flags() {
 _formbench_positional() {
   case $1 in
     "env validate" | "env show" | run) echo yaml ;;
-    merge | tables) echo folder ;;
+    merge | tables | report) echo folder ;;
     compare) echo path ;;  # an output folder or its tables.csv
     claims) echo path ;;   # a result folder, then a claims YAML
     *) echo none ;;
@@ -44,16 +45,17 @@ _formbench_positional() {
 _formbench_flag_value() {
   local path=$1 flag=$2 cur=$3
   case "$path:$flag" in
-    "trial:--env" | "trial:--method") _formbench_complete yaml "$cur" ;;
+    "trial:--env" | "trial:--method" | "report:--claims") _formbench_complete yaml "$cur" ;;
     "env generate:--out" | "trial:--trace" | "trial:--experiment" | "bench:--json" | \
-      "compare:--junit" | "claims:--junit") _formbench_complete file "$cur" ;;
+      "compare:--junit" | "claims:--junit" | "report:--out") _formbench_complete file "$cur" ;;
+    "report:--baseline") _formbench_complete path "$cur" ;;
     "run:--out" | "merge:--out" | "bench:--root" | "trial:--from") _formbench_complete folder "$cur" ;;
     "trial:--true-cost") mapfile -t COMPREPLY < <(compgen -W "protection obstacle violation" -- "$cur") ;;
     "bench:--only") mapfile -t COMPREPLY < <(compgen -W "methods allocations certificate planner scaling experiment" -- "$cur") ;;
     "tables:--zero-rule") mapfile -t COMPREPLY < <(compgen -W "resolution_floor lowest_positive" -- "$cur") ;;
     # Free values (numbers, names, key.path=value): nothing to offer.
     "env generate:--"* | trial:--seed | trial:--steps | trial:--set | trial:--run | run:--jobs | run:-j | run:--set | \
-      run:--shard | compare:--tolerance | bench:--repeats) COMPREPLY=() ;;
+      run:--shard | compare:--tolerance | report:--tolerance | bench:--repeats) COMPREPLY=() ;;
     *) return 1 ;;
   esac
 }

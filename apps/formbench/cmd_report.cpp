@@ -1,0 +1,53 @@
+// formbench report DIR [--out FILE] [--baseline B]: the HTML page of a result folder (report.hpp).
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "commands.hpp"
+#include "formbench/core/atomic_file.hpp"
+#include "formbench/core/input_error.hpp"
+#include "formbench/experiment/folder_lock.hpp"
+#include "formbench/report/report.hpp"
+#include "shipped_data.hpp"
+
+namespace formbench::cli {
+
+void register_report_command(CLI::App& app, Action& action) {
+  auto* report = app.add_subcommand(
+      "report", "write one self-contained HTML page of a result folder: claims, tables beside the paper's, spread, "
+                "figures, provenance");
+  static std::string folder, out, baseline, claims_file;
+  static double tolerance = 0.05;
+  report->add_option("folder", folder, "result folder (complete: every run has its record)")->required();
+  report->add_option("--out", out, "the page to write (default: FOLDER/report.html)");
+  report->add_option("--baseline", baseline, "mark every cell that moved against this folder or tables.csv, as compare does");
+  report->add_option("--tolerance", tolerance, "compare's tolerance for --baseline: |cur - base| <= tol * max(1, |base|)")
+      ->capture_default_str();
+  report->add_option("--claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)");
+  report->callback([&action] {
+    action = [] {
+      namespace fs = std::filesystem;
+      ReportOptions options;
+      options.folder = folder;
+      options.claims_file = claims_file.empty() ? shipped_file("configs/claims/paper.yaml", "--claims") : fs::path(claims_file);
+      if (!baseline.empty()) options.baseline = baseline;
+      options.tolerance = tolerance;
+      const fs::path page = out.empty() ? fs::path(folder) / "report.html" : fs::path(out);
+      std::error_code ec;
+      if (!fs::is_directory(folder, ec))
+        throw InputError({folder}, "DIR", fs::exists(folder, ec) ? "is not a folder" : "no such folder");
+      if (!out.empty() && !fs::is_directory(fs::absolute(page).parent_path(), ec))
+        throw InputError({out}, "--out", "the folder of the page does not exist");
+      // Written into the folder: one writer at a time, and no run changing it while it is read
+      // (folder_lock.hpp). Everything is read before the page is written, whole (atomic_file.hpp).
+      std::optional<FolderLock> lock;
+      if (fs::equivalent(fs::absolute(page).parent_path(), folder, ec)) lock.emplace(folder, FolderLockOptions{"formbench report"});
+      const std::string html = report_to_html(read_report_input(options));
+      write_file_atomically(page, html);
+      std::cout << "wrote " << page.string() << " (" << html.size() / 1024 << " KiB)\n";
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace formbench::cli
