@@ -13,10 +13,12 @@ done
 
 # libxml2-utils: xmllint checks the JUnit reports (tests/ci); help2man writes the man page at
 # build time; lintian and python3-debian check the Debian package (tests/install); libfiu-dev and
-# fiu-utils fail system calls for the I/O fault test (tests/cli).
+# fiu-utils fail system calls for the I/O fault test (tests/cli); chromium-headless-shell loads
+# the HTML report in the browser test (tests/report).
 packages=(build-essential cmake pkg-config libeigen3-dev coinor-libipopt-dev libyaml-cpp-dev
           nlohmann-json3-dev libcli11-dev catch2 python3 python3-matplotlib python3-numpy
-          python3-yaml libxml2-utils help2man lintian python3-debian libfiu-dev fiu-utils)
+          python3-yaml libxml2-utils help2man lintian python3-debian libfiu-dev fiu-utils
+          chromium-headless-shell)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

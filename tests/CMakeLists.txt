@@ -69,7 +69,7 @@ endif()
 # formbench_tests compiles as two translation units in a unity build (cmake/BuildSpeed.cmake),
 # one per list, of about equal compile time, so both cores have one to the end of a cold build.
 set(formbench_test_units_a core scene sim solvers costs planner)
-set(formbench_test_units_b control experiment bench cli)
+set(formbench_test_units_b control experiment report bench cli)
 foreach(FORMBENCH_TEST_UNITY_GROUP a b)
   foreach(unit IN LISTS formbench_test_units_${FORMBENCH_TEST_UNITY_GROUP})
     add_subdirectory(${unit})
