@@ -12,6 +12,7 @@
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/experiment/experiment_config.hpp"
 #include "formbench/experiment/replay.hpp"
+#include "formbench/experiment/run_record.hpp"
 #include "formbench/methods/trial.hpp"
 #include "formbench/scene/scene_io.hpp"
 
@@ -101,10 +102,14 @@ void register_trial_command(CLI::App& app, Action& action) {
       if (brief) {
         std::cout << scene.name << " " << m.name << " seed " << seed << ": " << result.brief() << "\n";
       } else {
-        nlohmann::json out = {{"environment", scene.name}, {"method", m.name}, {"kind", m.kind},
-                              {"true_cost", request.observed_true_cost.empty() ? "all" : request.observed_true_cost},
-                              {"seed", seed}};
-        out.update(to_json(result));
+        // The fields of a run record (run_record.hpp; this trial has no run id or config digest).
+        RunSpec spec;
+        spec.environment_name = scene.name;
+        spec.method_name = m.name;
+        spec.true_cost = request.observed_true_cost.empty() ? kAllTrueCosts : request.observed_true_cost;
+        spec.seed = seed;
+        nlohmann::json out = to_json(make_run_record(spec, result));
+        out["kind"] = m.kind;
         out["wall_s"] = wall;
         out["steps_per_s"] = wall > 0 ? steps / wall : 0.0;
         std::cout << out.dump(2) << "\n";

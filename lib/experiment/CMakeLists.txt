@@ -1,7 +1,7 @@
 # formbench::experiment: experiment files, run enumeration, the batch, output folders, tables,
 # claims.
 formbench_library(experiment
-  SOURCES src/run_record.cpp src/relative_rule.cpp src/tables.cpp src/runs_table.cpp src/claim_kinds.cpp src/bootstrap.cpp
+  SOURCES src/run_record.cpp src/manifest.cpp src/relative_rule.cpp src/tables.cpp src/runs_table.cpp src/claim_kinds.cpp src/bootstrap.cpp
           src/claims.cpp src/paper_tables.cpp src/paper_comparison.cpp src/compare.cpp src/batch_runner.cpp src/experiment_config.cpp
           src/output_folder.cpp src/folder_lock.cpp src/trial_runner.cpp src/run_cache.cpp
           src/replay.cpp src/junit.cpp src/junit_reports.cpp

@@ -50,7 +50,7 @@ TEST_CASE("claims: exit codes, claims.json and the default claims file", "[cli][
     CHECK(holds.out.find("fs-vs-af") != std::string::npos);
     CHECK(holds.out.find("required claims holding: 1 of 1") != std::string::npos);
     const auto j = nlohmann::json::parse(slurp(folder / "claims.json"));
-    CHECK(j["schema"] == "formbench.claims/2");
+    CHECK(j["schema"] == "formbench.claims/2.1");
     CHECK(j["claims"][0]["verdict"] == "holds");
     CHECK(j["required_hold"] == true);
 

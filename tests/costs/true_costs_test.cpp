@@ -125,17 +125,18 @@ TEST_CASE("protection_normalisation sum_over_threats is T times mean_over_threat
   CHECK(evaluate_true_costs(agents_at({Vec2(0.3, 0.2)}), empty, sum).at("protection") == 0.0);
 }
 
-TEST_CASE("protection_normalisation is read only when given, by its YAML names", "[true_costs]") {
-  const nlohmann::json defaults = FieldWriter::to_json_fields(TrueCostConfig{});
-  CHECK(defaults["protection_normalisation"] == "mean_over_threats");
+TEST_CASE("protection_normalisation is read by its YAML names and written with its default", "[true_costs]") {
   auto read = [](const std::string& text, TrueCostConfig& out) {
     YamlReader reader(YAML::Load(text), "parameters.yaml");
     FieldReader::read_into(reader, out);
-    return reader.resolved();
+    return FieldWriter::to_json_fields(out);
   };
   TrueCostConfig config;
-  // Absent: the resolved config (what an experiment's digest is made of) has no such key.
-  CHECK_FALSE(read("tau_p: -0.5", config).contains("protection_normalisation"));
+  // Absent: the default applies, and the resolved config (what an experiment's digest is made of)
+  // says which it was.
+  const nlohmann::json absent = read("tau_p: -0.5", config);
+  CHECK(absent["protection_normalisation"] == "mean_over_threats");
+  CHECK(absent["obstacle_radius_m"] == 0.5);
   CHECK(config.protection_normalisation == ProtectionNormalisation::kMeanOverThreats);
   CHECK(read("protection_normalisation: sum_over_threats", config)["protection_normalisation"] ==
         "sum_over_threats");

@@ -22,15 +22,14 @@ namespace fs = std::filesystem;
 namespace {
 
 /// A run of `method` in `env` observing `cost` ("all": scored on every true cost).
-RunOutcome run(const std::string& env, const std::string& method, int trial,
+RunRecord run(const std::string& env, const std::string& method, int trial,
                const std::map<std::string, double>& means, const std::string& cost = kAllTrueCosts) {
-  RunOutcome r;
+  RunRecord r;
   r.id = env + "__" + method + "__" + cost + "__t" + std::to_string(trial);
   r.environment = env;
   r.method = method;
   r.true_cost = cost;
   r.trial = trial;
-  r.ok = true;
   r.means = means;
   return r;
 }
@@ -64,7 +63,7 @@ ClaimParameters scope(const Tables& t, const std::string& cost, std::vector<std:
 ///   e1: A 1, B 2, C 4  -> relative 1, 2, 4
 ///   e2: A 3, B 1, C 2  -> relative 3, 1, 2
 /// T: A 4, B 3, C 6.
-std::vector<RunOutcome> small_runs() {
+std::vector<RunRecord> small_runs() {
   return {run("e1", "A", 0, {{"p", 1}}), run("e1", "B", 0, {{"p", 2}}), run("e1", "C", 0, {{"p", 4}}),
           run("e2", "A", 0, {{"p", 3}}), run("e2", "B", 0, {{"p", 1}}), run("e2", "C", 0, {{"p", 2}})};
 }
@@ -266,7 +265,7 @@ claims:
   CHECK_FALSE(r.results[2].holds);  // 0.25 < 0.5
   CHECK(r.required_hold);
   const auto j = nlohmann::json::parse(claims_to_json(r));
-  CHECK(j["schema"] == "formbench.claims/2");
+  CHECK(j["schema"] == "formbench.claims/2.1");
   CHECK(j["claims"][0]["holds_if"] == "within");
   CHECK(j["claims"][0]["band"] == nlohmann::json({0.2, 0.3}));
   CHECK(j["claims"][0]["threshold"].is_null());
@@ -330,7 +329,7 @@ namespace {
 ///   A ~ 1 + U/10,  B ~ 1.5 + e + U/10,  C ~ 10 + U/10  in environment e = 0 .. n_env - 1.
 std::pair<Tables, std::vector<CellTrials>> spread(int n_env, int trials, std::uint64_t seed) {
   Rng rng(seed);
-  std::vector<RunOutcome> runs;
+  std::vector<RunRecord> runs;
   std::vector<std::string> envs;
   for (int e = 0; e < n_env; ++e) {
     envs.push_back("e" + std::to_string(e));
@@ -399,7 +398,7 @@ TEST_CASE("claims: the bootstrap pairs the cells of one trajectory, not those of
   // S runs once per trial scored on both costs ("all"): its o is always 10 x its p. M observes the
   // cost, one run per cost and trial: its o runs are other trajectories. (Powers of 1.7: two
   // different draws rarely have the same mean.)
-  std::vector<RunOutcome> runs;
+  std::vector<RunRecord> runs;
   for (int k = 0; k < 8; ++k) {
     const double v = std::pow(1.7, k);
     runs.push_back(run("e", "S", k, {{"p", v}, {"o", 10.0 * v}}));
@@ -447,7 +446,7 @@ TEST_CASE("claims: a folder against the paper's tables, row by row", "[claims][p
   // A constructed folder with two of the paper's environments and one of its own: env1's means are
   // the paper's relative costs (so its best and order agree), env2's reverse the paper's order.
   const PaperTables& p = paper();
-  std::vector<RunOutcome> runs;
+  std::vector<RunRecord> runs;
   const std::vector<std::string> costs = {"protection", "obstacle_within_radius", "violation"};
   for (std::size_t m = 0; m < 4; ++m) {
     std::map<std::string, double> env1, env2, other;

@@ -78,7 +78,7 @@ TEST_CASE("overrides given with --set change experiment and method values", "[ex
   CHECK(dynamic_cast<const PlanningParameters&>(*e.methods[0].parameters).planner.planner.adam.iterations == 7);
   CHECK(dynamic_cast<const ShapeParameters&>(*e.methods[2].parameters).box.half_length_m == 0.3);
   CHECK(e.resolved["methods"][0]["config"]["planner"]["adam"]["iterations"] == 7);
-  CHECK(e.output == scratch() / "out");
+  CHECK(e.output_folder == scratch() / "out");
 }
 
 TEST_CASE("a method's list element set by index or by name changes the resolved config and digest",
@@ -120,7 +120,7 @@ TEST_CASE("bad experiment input names file, line and field", "[experiment][bad-i
   CHECK_THAT(error_of(write("u.yaml", experiment_text("colour: red\n"))),
              Catch::Contains("u.yaml:9:1: field 'colour': unknown key"));
   CHECK_THAT(error_of(write("n.yaml", experiment_text()), {"trials=-1"}),
-             Catch::Contains("--set trials: field 'trials': must lie in"));
+             Catch::Contains("--set trials: field 'trials': ") && Catch::Contains("must lie in"));
   CHECK_THAT(error_of(write("m.yaml", experiment_text()), {"methods.NOPE.x=1"}),
              Catch::Contains("no method named 'NOPE'"));
   CHECK_THAT(error_of(write("k.yaml", experiment_text()), {"methods.FP.planner.adam.typo=1"}),

@@ -12,19 +12,19 @@ namespace {
 
 const std::string kFffd = "\xEF\xBF\xBD";  // U+FFFD, the replacement character
 
-RunOutcome scored_run(const std::string& method, double protection, bool ok = true) {
-  RunOutcome r;
+RunRecord scored_run(const std::string& method, double protection, bool ok = true) {
+  RunRecord r;
   r.id = "e1__" + method + "__all__t0";
   r.environment = "e1";
   r.method = method;
   r.true_cost = "all";
-  r.ok = ok;
+  r.status = ok ? RunStatus::kOk : RunStatus::kFailed;
   if (ok) r.means = {{"protection", protection}};
   return r;
 }
 
 // The relative costs below are mean / lowest mean: the rule that needs no resolution.
-Tables protection_tables(const std::vector<RunOutcome>& runs, const std::vector<std::string>& methods) {
+Tables protection_tables(const std::vector<RunRecord>& runs, const std::vector<std::string>& methods) {
   return build_tables({"protection"}, {"e1"}, methods, runs, RelativeRule::lowest_positive());
 }
 

@@ -6,34 +6,33 @@
 using namespace formbench;
 
 TEST_CASE("runs.csv: a row per run, mean and safety columns from the records, quoted reasons", "[runs-csv]") {
-  RunOutcome a;
+  RunRecord a;
   a.id = "e1__A__all__t0";
   a.environment = "e1";
   a.method = "A";
   a.true_cost = "all";
   a.trial = 0;
   a.seed = 18446744073709551615ULL;  // a seed uses all 64 bits
-  a.ok = true;
   a.means = {{"violation", 0.1}, {"protection", 1.0 / 3}, {"protection_raw", -2.5}};
-  a.safety = {{"collision", 12}, {"boundary", 0}};
-  RunOutcome b = a;
+  a.safety.collision = 12;
+  RunRecord b = a;
   b.id = "e1__B__violation__t1";
   b.method = "B";
   b.true_cost = "violation";
   b.trial = 1;
   b.seed = 42;
-  b.ok = false;
+  b.status = RunStatus::kFailed;
   b.reason = "planner: \"NaN\" in step 3, agent 2";
-  b.means = nlohmann::json::object();
-  b.safety.clear();
+  b.means.clear();
   const std::string csv = runs_to_csv({"protection", "violation"}, {a, b}, {2.5, std::nullopt});
   // Table order of the true costs first, then any other mean, alphabetical; counters alphabetical.
   CHECK(csv.rfind("id,environment,method,true_cost,trial,seed,status,reason,mean_protection,mean_violation,"
-                  "mean_protection_raw,safety_boundary,safety_collision,wall_s\n",
+                  "mean_protection_raw,safety_actuator,safety_boundary,safety_collision,safety_obstacle_crossings,"
+                  "wall_s\n",
                   0) == 0);
   CHECK(csv.find("\ne1__A__all__t0,e1,A,all,0,18446744073709551615,ok,,0.33333333333333331,0.10000000000000001,"
-                 "-2.5,0,12,2.5\n") != std::string::npos);
-  CHECK(csv.find("\ne1__B__violation__t1,e1,B,violation,1,42,failed,\"planner: \"\"NaN\"\" in step 3, agent 2\",,,,,,\n") !=
+                 "-2.5,0,0,12,0,2.5\n") != std::string::npos);
+  CHECK(csv.find("\ne1__B__violation__t1,e1,B,violation,1,42,failed,\"planner: \"\"NaN\"\" in step 3, agent 2\",,,,,,,,\n") !=
         std::string::npos);
   CHECK(csv_field("plain") == "plain");
   CHECK(csv_field("two\nlines") == "\"two\nlines\"");

@@ -10,15 +10,15 @@
 using namespace formbench;
 
 namespace {
-RunOutcome outcome(const std::string& env, const std::string& method, const std::string& cost, int trial,
+RunRecord outcome(const std::string& env, const std::string& method, const std::string& cost, int trial,
                    double p, double o, bool ok = true) {
-  RunOutcome r;
+  RunRecord r;
   r.id = env + "__" + method + "__" + cost + "__t" + std::to_string(trial);
   r.environment = env;
   r.method = method;
   r.true_cost = cost;
   r.trial = trial;
-  r.ok = ok;
+  r.status = ok ? RunStatus::kOk : RunStatus::kFailed;
   if (ok) r.means = {{"protection", p}, {"obstacle", o}};
   return r;
 }
@@ -27,7 +27,7 @@ const RelativeRule kOld = RelativeRule::lowest_positive();
 }  // namespace
 
 TEST_CASE("tables: means, std, relative costs and totals", "[tables]") {
-  std::vector<RunOutcome> runs = {
+  std::vector<RunRecord> runs = {
       // A observes each cost (one run per cost), B is scored on every cost from one run.
       outcome("e1", "A", "protection", 0, 0.2, 99), outcome("e1", "A", "protection", 1, 0.4, 99),
       outcome("e1", "A", "obstacle", 0, 99, 3.0),   outcome("e1", "A", "obstacle", 1, 99, 5.0),
@@ -57,7 +57,7 @@ TEST_CASE("tables: means, std, relative costs and totals", "[tables]") {
 }
 
 TEST_CASE("tables: all-zero means give relative 1, all-failed cells have none", "[tables]") {
-  std::vector<RunOutcome> runs = {outcome("e", "A", "all", 0, 0.0, 0.0), outcome("e", "B", "all", 0, 0.0, 0.0),
+  std::vector<RunRecord> runs = {outcome("e", "A", "all", 0, 0.0, 0.0), outcome("e", "B", "all", 0, 0.0, 0.0),
                                   outcome("e", "C", "all", 0, 0, 0, false)};
   const Tables t = build_tables({"protection"}, {"e"}, {"A", "B", "C"}, runs, kOld);
   CHECK(*t.find("protection", "e", "A")->relative == 1.0);
@@ -67,14 +67,16 @@ TEST_CASE("tables: all-zero means give relative 1, all-failed cells have none", 
 }
 
 TEST_CASE("tables: CSV layout is fixed and round-trips", "[tables]") {
-  std::vector<RunOutcome> runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0)};
+  std::vector<RunRecord> runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0)};
   const Tables t = build_tables({"protection", "obstacle"}, {"e1"}, {"A", "B"}, runs, kOld);
   const std::string csv = tables_to_csv(t);
-  // The first version's 8 columns stay first and in order; rank and mean_rank are appended.
-  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank\n", 0) == 0);
-  CHECK(csv.find("protection,e1,B,0.5,0,2,1,0,2,2\n") != std::string::npos);
-  CHECK(csv.find("protection,TOTAL,A,,,1,1,0,1,1\n") != std::string::npos);
-  CHECK(csv.find("ALL,TOTAL,B,,,4,2,0,4,2\n") != std::string::npos);
+  // The first version's 8 columns stay first and in order; rank, mean_rank and the safety
+  // counters of the records (all 0 here) are appended.
+  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank,safety_actuator,"
+                  "safety_boundary,safety_collision,safety_obstacle_crossings\n", 0) == 0);
+  CHECK(csv.find("protection,e1,B,0.5,0,2,1,0,2,2,0,0,0,0\n") != std::string::npos);
+  CHECK(csv.find("protection,TOTAL,A,,,1,1,0,1,1,0,0,0,0\n") != std::string::npos);
+  CHECK(csv.find("ALL,TOTAL,B,,,4,2,0,4,2,0,0,0,0\n") != std::string::npos);
   const Tables back = tables_from_csv(csv);
   CHECK(tables_to_csv(back) == csv);
   CHECK(compare_tables(back, t, 0.0).empty());
@@ -90,11 +92,12 @@ TEST_CASE("tables: CSV layout is fixed and round-trips", "[tables]") {
 
 TEST_CASE("tables: safety counters are means over the runs that score each row", "[tables][safety]") {
   // A observes each cost (its own runs per cost), B is one "all" run per trial.
-  auto with_safety = [](RunOutcome r, double collision, double boundary) {
-    r.safety = {{"collision", collision}, {"boundary", boundary}};
+  auto with_safety = [](RunRecord r, long collision, long boundary) {
+    r.safety.collision = collision;
+    r.safety.boundary = boundary;
     return r;
   };
-  std::vector<RunOutcome> runs = {
+  std::vector<RunRecord> runs = {
       with_safety(outcome("e1", "A", "protection", 0, 0.2, 9), 10, 0),
       with_safety(outcome("e1", "A", "protection", 1, 0.4, 9), 30, 2),
       with_safety(outcome("e1", "A", "obstacle", 0, 9, 3.0), 100, 0),
@@ -103,7 +106,7 @@ TEST_CASE("tables: safety counters are means over the runs that score each row",
       outcome("e1", "B", "all", 2, 0, 0, false),  // failed: no counters, not in the means
   };
   const Tables t = build_tables({"protection", "obstacle"}, {"e1"}, {"A", "B"}, runs, kOld);
-  CHECK(t.safety_counters == std::vector<std::string>{"boundary", "collision"});
+  CHECK(t.safety_counters == std::vector<std::string>{"actuator", "boundary", "collision", "obstacle_crossings"});
   CHECK(t.find("protection", "e1", "A")->safety.at("collision") == Approx(20));
   CHECK(t.find("protection", "e1", "A")->safety.at("boundary") == Approx(1));
   CHECK(t.find("obstacle", "e1", "A")->safety.at("collision") == Approx(100));
@@ -113,8 +116,8 @@ TEST_CASE("tables: safety counters are means over the runs that score each row",
   CHECK(t.find("ALL", "TOTAL", "A")->safety.at("collision") == Approx(140.0 / 3));
   CHECK(t.find("ALL", "TOTAL", "B")->safety.at("collision") == Approx(2));
   const std::string csv = tables_to_csv(t);
-  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank,safety_boundary,"
-                  "safety_collision\n", 0) == 0);
+  CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank,safety_actuator,"
+                  "safety_boundary,safety_collision,safety_obstacle_crossings\n", 0) == 0);
   CHECK(tables_to_csv(tables_from_csv(csv)) == csv);
   const std::string md = tables_to_markdown(t);
   CHECK(md.find("### Safety") != std::string::npos);
@@ -127,8 +130,8 @@ TEST_CASE("tables: safety counters are means over the runs that score each row",
 }
 
 TEST_CASE("compare reports moved, missing and failed cells", "[tables][compare]") {
-  std::vector<RunOutcome> base_runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0)};
-  std::vector<RunOutcome> cur_runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.52, 3.0)};
+  std::vector<RunRecord> base_runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0)};
+  std::vector<RunRecord> cur_runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.52, 3.0)};
   const Tables base = build_tables({"protection"}, {"e1"}, {"A", "B"}, base_runs, kOld);
   const Tables cur = build_tables({"protection"}, {"e1"}, {"A", "B"}, cur_runs, kOld);
   CHECK(compare_tables(cur, base, 0.05).empty());  // 2.0 -> 2.08 is within 5% of max(1, 2)
@@ -147,7 +150,7 @@ TEST_CASE("tables: the paper's zero rule gives the best method 1 and cannot expl
   const RelativeRule rule = RelativeRule::resolution_of_steps(300);
   CHECK(rule.floor == 1.0 / 300);
   auto row = [](double a, double b, double c) {
-    return std::vector<RunOutcome>{outcome("e", "FP-AW", "all", 0, a, 1), outcome("e", "FS", "all", 0, b, 1),
+    return std::vector<RunRecord>{outcome("e", "FP-AW", "all", 0, a, 1), outcome("e", "FS", "all", 0, b, 1),
                                    outcome("e", "AF", "all", 0, c, 1)};
   };
   const std::vector<std::string> methods = {"FP-AW", "FS", "AF"};

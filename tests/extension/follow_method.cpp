@@ -22,6 +22,14 @@ struct FollowParameters : MethodParameters {
   }
 };
 
+/// The kind's one section, `follow`.
+struct FollowSection : FollowParameters {
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("follow", static_cast<FollowParameters&>(*this));
+  }
+};
+
 struct FollowSummary final : MethodSummary {
   long steps = 0;
   nlohmann::json to_json() const override { return {{"steps", steps}}; }
@@ -53,13 +61,10 @@ class FollowMethod final : public FormationMethod {
 
 const bool follow_registered = register_method_kind(
     {"follow", "test-only: agents copy the leader's velocity", false,
-     [](YamlReader& r) -> std::shared_ptr<MethodParameters> {
-       auto p = std::make_shared<FollowParameters>();
-       FieldReader(r).field("follow", *p);
-       return p;
-     },
+     [](YamlReader& r) -> std::shared_ptr<MethodParameters> { return read_method_parameters<FollowSection>(r); },
      [](const MethodParameters& p, const MethodContext& c) -> std::unique_ptr<FormationMethod> {
        return std::make_unique<FollowMethod>(dynamic_cast<const FollowParameters&>(p), c.scene.num_agents());
-     }});
+     },
+     &write_method_parameters<FollowSection>});
 
 }  // namespace

@@ -96,13 +96,13 @@ TEST_CASE("the convergence probe leaves the trial bit-identical and traces its g
 TEST_CASE("the run record gives the Adam steps per plan", "[planner][probe]") {
   const TrialResult fixed = fp_aw_trial({{"planner.adam.tolerance_m", "0"}});
   REQUIRE(fixed.ok());
-  const nlohmann::json f = to_json(fixed)["method_summary"]["adam_iterations"];
+  const nlohmann::json f = fixed.method_summary->to_json()["adam_iterations"];
   CHECK(f["mean"].get<double>() == 100.0);
   CHECK(f["p95"].get<int>() == 100);
   CHECK(f["max"].get<int>() == 100);
   const TrialResult early = fp_aw_trial({{"planner.adam.tolerance_m", "0.002"}});
   REQUIRE(early.ok());
-  const nlohmann::json e = to_json(early)["method_summary"]["adam_iterations"];
+  const nlohmann::json e = early.method_summary->to_json()["adam_iterations"];
   CHECK(e["mean"].get<double>() < 100.0);
   CHECK(e["p95"].get<int>() <= e["max"].get<int>());
   CHECK(e["mean"].get<double>() <= e["max"].get<int>());

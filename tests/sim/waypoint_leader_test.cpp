@@ -83,16 +83,16 @@ TEST_CASE("waypoint leader lag policy: drive ignores the agents, wait stands sti
   CHECK_THROWS_WITH(bad.validate(), Catch::Contains("lag_distance_m"));
 }
 
-TEST_CASE("waypoint leader lag keys are read only when given", "[sim][leader]") {
+TEST_CASE("waypoint leader lag keys are read when given and written with their defaults", "[sim][leader]") {
   auto read = [](const std::string& text, WaypointLeaderConfig& out) {
     YamlReader reader(YAML::Load(text), "leader.yaml");
     FieldReader::read_into(reader, out);
-    return reader.resolved();
+    return FieldWriter::to_json_fields(out);
   };
   WaypointLeaderConfig config;
   const nlohmann::json absent = read("speed_limit_m_s: 0.2", config);
-  CHECK_FALSE(absent.contains("lag_policy"));
-  CHECK_FALSE(absent.contains("lag_distance_m"));
+  CHECK(absent["lag_policy"] == "drive");
+  CHECK(absent["lag_distance_m"] == 1.0);
   read("{lag_policy: wait, lag_distance_m: 0.8}", config);
   CHECK(config.lag_policy == LeaderLagPolicy::kWait);
   CHECK(config.lag_distance_m == 0.8);

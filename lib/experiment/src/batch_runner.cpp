@@ -6,23 +6,16 @@
 #include <cstdio>
 #include <exception>
 #include <mutex>
-#include <stdexcept>
 #include <thread>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/checksum.hpp"
 #include "formbench/core/output_error.hpp"
-#include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
 
-nlohmann::json failed_record(const RunSpec& spec, const std::string& reason) {
-  nlohmann::json r = to_json(spec);
-  r["status"] = to_string(RunStatus::kFailed);
-  r["reason"] = reason;
-  return r;
-}
+std::string run_record_text(const RunRecord& record) { return with_checksum(to_json(record)).dump(1) + "\n"; }
 
 namespace {
 std::string format_duration(double s) {
@@ -52,7 +45,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards summary counters and the progress line
   int done = 0;
-  std::exception_ptr write_error;  // an OutputError keeps its type: the CLI maps it to exit 4
+  std::exception_ptr error;  // the first; an OutputError keeps its type (the CLI maps it to exit 4)
   std::atomic<bool> local_stop{false};
   auto report = [&] {
     if (!options.progress) return;
@@ -69,25 +62,19 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
       const std::size_t k = next.fetch_add(1);
       if (k >= todo.size()) return;
       const RunSpec& spec = runs[todo[k]];
-      const auto t0 = Clock::now();
-      nlohmann::json record;
+      bool failed = false;
       try {
-        record = run(spec);
-      } catch (const std::exception& e) {
-        record = failed_record(spec, e.what());
+        const auto t0 = Clock::now();
+        const RunRecord record = run(spec);
+        const RunTiming timing{spec.id, std::chrono::duration<double>(Clock::now() - t0).count()};
+        failed = !record.ok();
+        write_file_atomically(output_dir / "timing" / (spec.id + ".json"), to_json(timing).dump() + "\n");
+        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), run_record_text(record));
       } catch (...) {
-        record = failed_record(spec, "unknown exception");
-      }
-      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-      const bool failed = run_status_from_string(record.value("status", std::string())) != RunStatus::kOk;
-      try {
-        write_file_atomically(output_dir / "timing" / (spec.id + ".json"),
-                              nlohmann::json({{"id", spec.id}, {"wall_s", wall}}).dump() + "\n");
-        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), with_checksum(std::move(record)).dump(1) + "\n");
-      } catch (const std::exception&) {
-        // An output that cannot be written stops the batch: later runs would be lost too.
+        // An output that cannot be written stops the batch (later runs would be lost too), and so
+        // does any other error of the batch itself: a run's own failure is a failed record.
         std::lock_guard<std::mutex> lock(mutex);
-        if (!write_error) write_error = std::current_exception();
+        if (!error) error = std::current_exception();
         local_stop = true;
         return;
       }
@@ -104,7 +91,7 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
   worker();
   for (auto& t : pool) t.join();
   if (options.progress && !todo.empty()) std::fprintf(stderr, "\n");
-  if (write_error) std::rethrow_exception(write_error);
+  if (error) std::rethrow_exception(error);
   summary.not_started = static_cast<int>(todo.size()) - summary.ran;
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;

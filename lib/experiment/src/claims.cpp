@@ -10,6 +10,8 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/parallel_for.hpp"
 #include "formbench/core/yaml_reader.hpp"
+#include "formbench/core/schema_version.hpp"
+#include "formbench/experiment/manifest.hpp"
 #include "formbench/experiment/output_folder.hpp"
 
 namespace formbench {
@@ -133,7 +135,11 @@ Tables read_tables_only(const std::filesystem::path& folder, std::string& source
   t.relative_rule = RelativeRule::lowest_positive();
   try {
     const nlohmann::json claims = nlohmann::json::parse(read_file(folder / "claims.json"));
-    if (claims.value("schema", "") == "formbench.claims/2" && claims.at("zero_rule").at("floor").is_number()) {
+    const std::optional<ParsedSchema> schema = parse_schema(claims.value("schema", ""));
+    if (schema && schema->name == kClaimsSchema.name && schema->major > kClaimsSchema.major)
+      throw InputError({(folder / "claims.json").string()}, "schema",
+                       schema_problem(claims.value("schema", ""), kClaimsSchema, 1));
+    if (schema && schema->name == kClaimsSchema.name && schema->major == 2 && claims.at("zero_rule").at("floor").is_number()) {
       t.relative_rule.floor = claims.at("zero_rule").at("floor").get<double>();
       t.relative_rule.basis = claims.at("zero_rule").at("basis").get<std::string>();
       source = (folder / "claims.json").string();
@@ -344,10 +350,17 @@ std::string claims_to_json(const ClaimsReport& report) {
                       {"totals", totals}});
   }
   const RelativeRule& rule = report.relative_rule;
+  // Paths relative to the folder (claims.json lives there), so the file reads the same in every
+  // checkout; the folder itself by its name.
+  const std::filesystem::path folder =
+      std::filesystem::absolute(report.folder.empty() ? std::string(".") : report.folder).lexically_normal();
+  const std::string folder_name = (folder.has_filename() ? folder : folder.parent_path()).filename().string();
+  nlohmann::json paper = report.paper ? to_json(*report.paper) : nlohmann::json(nullptr);
+  if (report.paper) paper["paper_tables"] = relative_to_folder(report.paper->paper_file, report.folder);
   nlohmann::json j = {
-      {"schema", "formbench.claims/2"},
-      {"folder", report.folder},
-      {"claims_file", report.claims_file},
+      {"schema", kClaimsSchema.text()},
+      {"folder", folder_name},
+      {"claims_file", relative_to_folder(report.claims_file, report.folder)},
       {"config_digest", report.config_digest},
       {"source", report.source},
       {"zero_rule", {{"name", enum_name(rule.zero_rule)},
@@ -362,7 +375,7 @@ std::string claims_to_json(const ClaimsReport& report) {
       {"second_opinion", kSecondOpinion},
       {"required_hold", report.required_hold},
       {"claims", claims},
-      {"paper_comparison", report.paper ? to_json(*report.paper) : nlohmann::json(nullptr)}};
+      {"paper_comparison", paper}};
   return j.dump(2) + "\n";
 }
 

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
+#include <stdexcept>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/field_error.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
+#include "formbench/experiment/manifest.hpp"
 #include "formbench/methods/method_registry.hpp"
 #include "formbench/scene/scene_io.hpp"
 
@@ -44,6 +48,30 @@ fs::path resolve_relative(const fs::path& base_file, const std::string& p) {
 
 }  // namespace
 
+void Experiment::validate() const {
+  if (!is_safe_file_component(name)) throw FieldError("name", "must be a plain name usable as a file name");
+  if (seed > (std::uint64_t{1} << 62))
+    throw FieldError("seed", "must lie in [0, " + std::to_string(std::uint64_t{1} << 62) + "], got " + std::to_string(seed));
+  check_range("steps", steps, ValueRange::between(1, 10'000'000));
+  check_range("trials", trials, ValueRange::between(1, 100'000));
+  if (true_costs.empty()) throw FieldError("true_costs", "needs at least one true cost");
+  const std::vector<std::string> known = true_cost_names();
+  for (std::size_t i = 0; i < true_costs.size(); ++i) {
+    const std::string& c = true_costs[i];
+    if (std::find(known.begin(), known.end(), c) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw FieldError("true_costs", "names an unknown true cost '" + c + "' (known: " + list + ")");
+    }
+    if (std::find(true_costs.begin(), true_costs.begin() + i, c) != true_costs.begin() + i)
+      throw FieldError("true_costs", "has true cost '" + c + "' listed twice");
+  }
+  if (environment_files.empty()) throw FieldError("environments", "needs at least one environment file");
+  if (method_files.empty()) throw FieldError("methods", "needs at least one method file");
+  if (!study_plan.empty() && !is_safe_file_component(study_plan))
+    throw FieldError("study_plan", "must be a plain digest (letters, digits, '-', '_', '.')");
+}
+
 Experiment load_experiment(const fs::path& file, const std::vector<std::string>& overrides) {
   YAML::Node root = load_yaml_file(file);
   // Split overrides: "methods.<name>.<key...>" go to that method, the rest to the experiment.
@@ -65,28 +93,9 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   Experiment e;
   e.source_file = file.string();
   YamlReader r(root, file.string(), "", experiment_overridden);
-  e.name = r.string("name");
-  if (!is_safe_file_component(e.name)) r.fail("name", "must be a plain name usable as a file name");
-  e.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 62)));
-  e.steps = static_cast<int>(r.integer("steps", 1, 10'000'000));
-  e.trials = static_cast<int>(r.integer("trials", 1, 100'000));
-  e.true_costs = r.strings("true_costs");
-  if (e.true_costs.empty()) r.fail("true_costs", "needs at least one true cost");
-  for (std::size_t i = 0; i < e.true_costs.size(); ++i) {
-    const std::string& c = e.true_costs[i];
-    const std::vector<std::string> known = true_cost_names();
-    if (std::find(known.begin(), known.end(), c) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      r.fail("true_costs", "unknown true cost '" + c + "' (known: " + list + ")");
-    }
-    if (std::find(e.true_costs.begin(), e.true_costs.begin() + i, c) != e.true_costs.begin() + i)
-      r.fail("true_costs", "true cost '" + c + "' listed twice");
-  }
-  e.output = resolve_relative(file, r.string("output"));
-  e.study_plan = r.string("study_plan", "");
-  if (!e.study_plan.empty() && !is_safe_file_component(e.study_plan))
-    r.fail("study_plan", "must be a plain digest (letters, digits, '-', '_', '.')");
+  FieldReader::read_into(r, e);
+  e.output_folder = resolve_relative(file, e.output);
+  e.output = relative_to_folder(e.output_folder, file.parent_path());
 
   // A referenced file that cannot be read is reported at the experiment's line naming it, with
   // the path it resolved to: the file itself has no line to point at.
@@ -106,30 +115,26 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     throw InputError(at, field, p.string() + ": " + problem);
   };
 
-  const std::vector<std::string> env_files = r.strings("environments");
-  if (env_files.empty()) r.fail("environments", "needs at least one environment file");
-  nlohmann::json scenes = nlohmann::json::array();
-  for (std::size_t i = 0; i < env_files.size(); ++i) {
-    const std::string& f = env_files[i];
-    const fs::path p = resolve_relative(file, f);
+  // The resolved config names each file by its path from the experiment file's folder, however it
+  // was given (an absolute --set): a manifest holds no path of the machine it was made on.
+  const fs::path experiment_folder = file.parent_path();
+  for (std::size_t i = 0; i < e.environment_files.size(); ++i) {
+    const fs::path p = resolve_relative(file, e.environment_files[i]);
     require_readable("environments", i, p);
+    e.environment_files[i] = relative_to_folder(p, experiment_folder);
     e.environments.push_back(load_scene(p));
     const Scene& s = e.environments.back();
     for (std::size_t k = 0; k + 1 < e.environments.size(); ++k)
       if (e.environments[k].name == s.name)
         r.fail("environments", "two environments are named '" + s.name + "' (" +
                                    e.environments[k].source_file + " and " + s.source_file + ")");
-    scenes.push_back({{"file", f}, {"scene", scene_to_yaml(s)}});
   }
 
-  const std::vector<std::string> method_files = r.strings("methods");
-  if (method_files.empty()) r.fail("methods", "needs at least one method file");
-  nlohmann::json methods = nlohmann::json::array();
   std::set<std::string> used_override_targets;
-  for (std::size_t i = 0; i < method_files.size(); ++i) {
-    const std::string& f = method_files[i];
-    const fs::path p = resolve_relative(file, f);
+  for (std::size_t i = 0; i < e.method_files.size(); ++i) {
+    const fs::path p = resolve_relative(file, e.method_files[i]);
     require_readable("methods", i, p);
+    e.method_files[i] = relative_to_folder(p, experiment_folder);
     // The method's name decides which overrides apply, so peek at it before parsing.
     YAML::Node doc = load_yaml_file(p);
     const YAML::Node& cdoc = doc;
@@ -145,7 +150,6 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
     for (std::size_t k = 0; k + 1 < e.methods.size(); ++k)
       if (e.methods[k].name == e.methods.back().name)
         r.fail("methods", "two methods are named '" + e.methods.back().name + "'");
-    methods.push_back({{"file", f}, {"config", e.methods.back().resolved}});
   }
   for (const auto& [target, list] : method_overrides)
     if (!used_override_targets.count(target)) {
@@ -154,9 +158,6 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
       throw InputError({}, "methods." + target + "." + list.front().first,
                        "no method named '" + target + "' in this experiment (known: " + known + ")");
     }
-
-  e.trial = parse_trial_settings(r);
-  r.finish();
 
   // Every method must suit every environment (FS's shape and AF's stress design depend on the
   // team size): build each pair once, so a mismatch is an input error before any run is written.
@@ -192,9 +193,33 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
            "environment and method names make run ids of " + std::to_string(longest_id) +
                " characters, more than the " + std::to_string(kMaxRunIdLength) +
                " a file name allows here: shorten the names");
-  e.resolved = {{"experiment", r.resolved()}, {"environments", scenes}, {"methods", methods}};
-  e.digest = json_digest(e.resolved);
+  e.resolved = resolved_config(e);
+  e.digest = config_digest_of(e.resolved);
   return e;
+}
+
+nlohmann::json resolved_config(const Experiment& e) {
+  Experiment copy = e;
+  nlohmann::json experiment = nlohmann::json::object();
+  FieldWriter fields(experiment);
+  copy.serialize(fields);
+  nlohmann::json scenes = nlohmann::json::array(), methods = nlohmann::json::array();
+  for (std::size_t i = 0; i < e.environments.size(); ++i)
+    scenes.push_back({{"file", e.environment_files.at(i)}, {"scene", scene_to_yaml(e.environments[i])}});
+  for (std::size_t i = 0; i < e.methods.size(); ++i)
+    methods.push_back({{"file", e.method_files.at(i)}, {"config", to_json(e.methods[i])}});
+  return {{"experiment", experiment}, {"environments", scenes}, {"methods", methods}};
+}
+
+std::string config_digest_of(const nlohmann::json& resolved) {
+  nlohmann::json content = resolved;
+  if (content.contains("experiment") && content["experiment"].is_object())
+    for (const char* key : {"environments", "methods", "output"}) content["experiment"].erase(key);
+  for (const char* list : {"environments", "methods"})
+    if (content.contains(list) && content[list].is_array())
+      for (nlohmann::json& entry : content[list])
+        if (entry.is_object()) entry.erase("file");
+  return json_digest(content);
 }
 
 std::vector<RunSpec> enumerate_runs(const Experiment& e) {

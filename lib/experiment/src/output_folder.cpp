@@ -42,14 +42,20 @@ ShardSelection parse_shard(const std::string& text) {
 
 namespace {
 
-/// A JSON file that carries no checksum (timing/<id>.json): nullopt when it is missing or does not
-/// parse. Throws ReadError when it exists but cannot be read.
-std::optional<nlohmann::json> read_plain_json(const fs::path& p) {
+/// The wall time of timing/<id>.json: nullopt when it is missing or damaged (it only blanks the
+/// run's wall_s in runs.csv). Throws ReadError when it exists but cannot be read, InputError when
+/// a newer formbench wrote it.
+std::optional<double> read_wall_time(const fs::path& p) {
   std::optional<std::string> text = read_file_if_exists(p);
   if (!text) return std::nullopt;
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return std::nullopt;
-  return j;
+  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  try {
+    return run_timing_from_json(j, p.string()).wall_s;
+  } catch (const InputError& e) {
+    if (e.field() == "schema") throw;
+    return std::nullopt;
+  }
 }
 
 /// The record file of one run, as resume, the tables and merge see it.
@@ -61,12 +67,14 @@ struct RecordFile {
   };
   State state = State::kNotDone;
   fs::path file;
-  CheckedJson read;  ///< the file as read and checked
+  CheckedJson read;    ///< the file as read and checked
+  RunRecord record;    ///< kFinished: the record
 };
 
 /// The record of run `id` in `folder`: finished when its checksum holds (or it has none, being
-/// older), it carries the config digest and its own id, and, when ok, a numeric mean for every true
-/// cost the tables read from it. Throws ReadError when the file exists but cannot be read.
+/// older), it is a well-formed record carrying the config digest and its own id, and, when ok, a
+/// mean for every true cost the tables read from it. Throws ReadError when the file exists but
+/// cannot be read, InputError when a newer formbench wrote it.
 RecordFile inspect_record(const fs::path& folder, const std::string& id, const std::string& digest,
                           const std::vector<std::string>& true_costs) {
   RecordFile r;
@@ -77,20 +85,17 @@ RecordFile inspect_record(const fs::path& folder, const std::string& id, const s
     return r;
   }
   if (!r.read.usable()) return r;
-  const nlohmann::json& rec = r.read.value;
   try {
-    if (rec.value("config_digest", std::string()) != digest) return r;
-    const RunOutcome o = run_outcome_from_json(rec);
-    if (o.id != id) return r;
-    if (o.ok) {
-      if (!o.means.is_object()) return r;
-      for (const std::string& c : true_costs)
-        if ((o.true_cost == kAllTrueCosts || o.true_cost == c) && !(o.means.contains(c) && o.means[c].is_number()))
-          return r;
-    }
-  } catch (const std::exception&) {
+    r.record = run_record_from_json(r.read.value, r.file.string());
+  } catch (const InputError& e) {
+    if (e.field() == "schema") throw;  // a newer formbench's: never overwritten nor misread
     return r;
   }
+  const RunRecord& rec = r.record;
+  if (rec.config_digest != digest || rec.id != id) return r;
+  if (rec.ok())
+    for (const std::string& c : true_costs)
+      if ((rec.true_cost == kAllTrueCosts || rec.true_cost == c) && !rec.mean(c)) return r;
   r.state = RecordFile::State::kFinished;
   return r;
 }
@@ -111,10 +116,6 @@ void note_unchecked_records(const fs::path& folder, int unchecked) {
                "checksums) and are read unchecked; run the experiment into a new folder to have every "
                "record checked\n",
                folder.string().c_str(), unchecked);
-}
-
-std::vector<std::string> names_of(const nlohmann::json& list) {
-  return list.get<std::vector<std::string>>();
 }
 
 /// Create `dir` and `subfolders` in it; an output that cannot be written is an OutputError
@@ -157,26 +158,22 @@ bool in_shard(std::size_t index, const ShardSelection& shard) {
 
 }  // namespace
 
-nlohmann::json make_manifest(const Experiment& e, const std::vector<RunSpec>& runs,
-                             const ShardSelection& shard) {
-  nlohmann::json run_list = nlohmann::json::array();
-  for (const RunSpec& r : runs) run_list.push_back(to_json(r));
-  std::vector<std::string> env_names, method_names;
-  for (const auto& s : e.environments) env_names.push_back(s.name);
-  for (const auto& m : e.methods) method_names.push_back(m.name);
-  return {{"schema", "formbench.manifest/1"},
-          {"tool", {{"name", "formbench"}, {"version", formbench_version()}, {"commit", formbench_git_commit()}}},
-          {"host", this_host()},
-          {"start_time", utc_now()},
-          {"experiment", e.name},
-          {"source_file", e.source_file},
-          {"config_digest", e.digest},
-          {"shard", {{"index", shard.index}, {"count", shard.count}}},
-          {"true_costs", e.true_costs},
-          {"environments", env_names},
-          {"methods", method_names},
-          {"config", e.resolved},
-          {"runs", run_list}};
+Manifest make_manifest(const Experiment& e, const std::vector<RunSpec>& runs, const ShardSelection& shard,
+                       const fs::path& folder) {
+  Manifest m;
+  m.tool = {"formbench", formbench_version(), formbench_git_commit()};
+  m.host = this_host();
+  m.start_time = utc_now();
+  m.experiment = e.name;
+  m.source_file = relative_to_folder(e.source_file, folder);
+  m.config_digest = e.digest;
+  m.shard = shard;
+  m.true_costs = e.true_costs;
+  for (const auto& s : e.environments) m.environments.push_back(s.name);
+  for (const auto& method : e.methods) m.methods.push_back(method.name);
+  m.config = e.resolved;
+  m.runs = runs;
+  return m;
 }
 
 void write_tables(const fs::path& folder, const Tables& t, const FolderRuns& runs) {
@@ -202,33 +199,26 @@ namespace {
 
 /// The runs listed in `manifest` that have a whole record of the same digest, with their wall
 /// times; the ids of the others go to `missing`. A damaged record is an InputError naming it.
-FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manifest,
-                            std::vector<std::string>* missing) {
+FolderRuns collect_outcomes(const fs::path& folder, const Manifest& manifest, std::vector<std::string>* missing) {
   FolderRuns out;
-  out.true_costs = names_of(manifest.at("true_costs"));
-  out.environments = names_of(manifest.at("environments"));
-  out.methods = names_of(manifest.at("methods"));
-  const std::string digest = manifest.at("config_digest");
-  out.config_digest = digest;
-  out.steps = manifest.at("config").at("experiment").at("steps").get<int>();
+  out.true_costs = manifest.true_costs;
+  out.environments = manifest.environments;
+  out.methods = manifest.methods;
+  out.config_digest = manifest.config_digest;
+  out.steps = manifest.steps();
   int unchecked = 0;
   // Run ids are safe file names: read_manifest checked a manifest read from disk, and one made
   // by make_manifest holds ids of validated names.
-  for (const auto& r : manifest.at("runs")) {
-    const std::string id = r.at("id");
-    const RecordFile rec = inspect_record(folder, id, digest, out.true_costs);
+  for (const RunSpec& r : manifest.runs) {
+    RecordFile rec = inspect_record(folder, r.id, manifest.config_digest, out.true_costs);
     if (rec.state == RecordFile::State::kDamaged) throw damaged_record_error(rec);
     if (rec.state != RecordFile::State::kFinished) {
-      if (missing) missing->push_back(id);
+      if (missing) missing->push_back(r.id);
       continue;
     }
     if (rec.read.state == CheckedJson::State::kUnchecked) ++unchecked;
-    out.runs.push_back(run_outcome_from_json(rec.read.value));
-    std::optional<double> wall;
-    if (auto timing = read_plain_json(folder / "timing" / (id + ".json"));
-        timing && timing->is_object() && timing->contains("wall_s") && (*timing)["wall_s"].is_number())
-      wall = (*timing)["wall_s"].get<double>();
-    out.wall_s.push_back(wall);
+    out.runs.push_back(std::move(rec.record));
+    out.wall_s.push_back(read_wall_time(folder / "timing" / (r.id + ".json")));
   }
   note_unchecked_records(folder, unchecked);
   return out;
@@ -236,7 +226,7 @@ FolderRuns collect_outcomes(const fs::path& folder, const nlohmann::json& manife
 
 }  // namespace
 
-nlohmann::json read_manifest(const fs::path& folder) {
+Manifest read_manifest(const fs::path& folder) {
   const fs::path p = folder / "manifest.json";
   const CheckedJson read = read_checked_json(p);
   if (read.state == CheckedJson::State::kMismatch)
@@ -246,35 +236,17 @@ nlohmann::json read_manifest(const fs::path& folder) {
   if (read.state == CheckedJson::State::kUnchecked)
     std::fprintf(stderr, "formbench: note: %s carries no checksum (written by a formbench older than checksums) "
                          "and is read unchecked\n", p.string().c_str());
-  const nlohmann::json* m = &read.value;
-  for (const char* key : {"config_digest", "runs", "true_costs", "environments", "methods"})
-    if (!m->contains(key)) throw InputError({p.string()}, key, "missing in manifest");
-  try {
-    // The trials' steps set the zero rule's resolution (relative_rule.hpp).
-    const nlohmann::json* steps = nullptr;
-    if ((*m).contains("config") && (*m)["config"].is_object() && (*m)["config"].contains("experiment") &&
-        (*m)["config"]["experiment"].is_object() && (*m)["config"]["experiment"].contains("steps"))
-      steps = &(*m)["config"]["experiment"]["steps"];
-    if (!steps || !steps->is_number_integer() || steps->get<long long>() < 1)
-      throw InputError({p.string()}, "config.experiment.steps", "missing in manifest, or not a positive integer");
-    (void)m->at("config_digest").get<std::string>();
-    for (const char* key : {"true_costs", "environments", "methods"}) (void)names_of(m->at(key));
-    if (!m->at("runs").is_array()) throw InputError({p.string()}, "runs", "must be a list");
-    // Run ids become file names: one with '/' or '..' must not reach a path.
-    for (const auto& r : m->at("runs")) {
-      const std::string id = r.at("id").get<std::string>();
-      if (!is_safe_file_component(id)) throw InputError({p.string()}, "runs", "unsafe run id '" + id + "'");
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError({p.string()}, "", std::string("malformed manifest: ") + e.what());
-  }
-  return read.value;
+  Manifest m = manifest_from_json(read.value, p.string());
+  // The trials' steps set the zero rule's resolution (relative_rule.hpp).
+  if (m.steps() < 1)
+    throw InputError({p.string()}, "config.experiment.steps", "missing in manifest, or not a positive integer");
+  return m;
 }
 
 RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
                                    const RunExperimentOptions& o) {
   RunExperimentResult result;
-  result.output = o.output ? *o.output : e.output;
+  result.output = o.output ? *o.output : e.output_folder;
   const fs::path& out = result.output;
   const std::vector<RunSpec> all_runs = enumerate_runs(e);
 
@@ -309,9 +281,7 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
   std::vector<RunSpec> mine;
   for (std::size_t i = 0; i < all_runs.size(); ++i)
     if (in_shard(i, o.shard)) mine.push_back(all_runs[i]);
-  const nlohmann::json manifest = make_manifest(e, all_runs, o.shard);
-  write_file_atomically(out / "manifest.json", with_checksum(manifest).dump(1) + "\n");
-
+  // Resume: the finished records (a newer formbench's record stops here, before any write).
   std::vector<bool> done(mine.size(), false);
   for (std::size_t i = 0; i < mine.size(); ++i) {
     const RecordFile rec = inspect_record(out, mine[i].id, e.digest, e.true_costs);
@@ -320,28 +290,22 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
                    rec.file.string().c_str(), rec.read.problem.c_str());
     done[i] = rec.state == RecordFile::State::kFinished;
   }
-  RunFunction stamped = [&](const RunSpec& spec) {
-    nlohmann::json r = run(spec);
-    r["config_digest"] = e.digest;
+  const Manifest manifest = make_manifest(e, all_runs, o.shard, out);
+  write_file_atomically(out / "manifest.json", with_checksum(to_json(manifest)).dump(1) + "\n");
+  const RunFunction stamped = [&](const RunSpec& spec) {
+    RunRecord r = run(spec);
+    r.config_digest = e.digest;
     return r;
   };
   BatchOptions bo;
   bo.jobs = o.jobs;
   bo.progress = o.progress;
   bo.stop = o.stop;
-  result.batch = run_batch(mine, done, [&](const RunSpec& spec) {
-    try {
-      return stamped(spec);
-    } catch (const std::exception& ex) {
-      nlohmann::json f = failed_record(spec, ex.what());
-      f["config_digest"] = e.digest;
-      return f;
-    }
-  }, out, bo);
+  result.batch = run_batch(mine, done, stamped, out, bo);
 
   std::vector<std::string> missing;
   const FolderRuns outcomes = collect_outcomes(out, manifest, &missing);
-  for (const auto& r : outcomes.runs) result.failed_runs += r.ok ? 0 : 1;
+  for (const RunRecord& r : outcomes.runs) result.failed_runs += r.ok() ? 0 : 1;
   result.complete = missing.empty();
   if (result.complete) {
     result.tables = build_tables(outcomes);
@@ -351,7 +315,7 @@ RunExperimentResult run_experiment(const Experiment& e, const RunFunction& run,
 }
 
 FolderRuns read_folder_runs(const fs::path& folder) {
-  const nlohmann::json manifest = read_manifest(folder);
+  const Manifest manifest = read_manifest(folder);
   std::vector<std::string> missing;
   FolderRuns runs = collect_outcomes(folder, manifest, &missing);
   if (!missing.empty())
@@ -367,36 +331,34 @@ Tables tables_from_folder(const fs::path& folder) { return build_tables(read_fol
 Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output,
                      const FolderLockOptions& lock_options) {
   if (shards.empty()) throw InputError({}, "merge", "no shard folders given");
-  std::vector<nlohmann::json> manifests;
+  std::vector<Manifest> manifests;
   for (const auto& s : shards) manifests.push_back(read_manifest(s));
-  const std::string digest = manifests.front().at("config_digest");
+  const std::string& digest = manifests.front().config_digest;
   for (std::size_t i = 1; i < shards.size(); ++i)
-    if (manifests[i].at("config_digest") != digest)
+    if (manifests[i].config_digest != digest)
       throw InputError({(shards[i] / "manifest.json").string()}, "config_digest",
                        "comes from a different config than " + shards.front().string() + " (" +
-                           manifests[i].at("config_digest").get<std::string>() + " vs " + digest + ")");
+                           manifests[i].config_digest + " vs " + digest + ")");
   // Find each run's record in whichever shard has it; every run must be somewhere. The bytes
   // checked are the bytes copied.
-  nlohmann::json merged = manifests.front();
+  Manifest merged = manifests.front();
   struct Source {
     fs::path shard;
     std::string id, text;
   };
   std::vector<Source> sources;
-  const std::vector<std::string> true_costs = names_of(merged.at("true_costs"));
-  for (const auto& r : merged.at("runs")) {
-    const std::string id = r.at("id");
+  for (const RunSpec& r : merged.runs) {
     bool found = false;
     for (const auto& s : shards) {
-      const RecordFile rec = inspect_record(s, id, digest, true_costs);
+      const RecordFile rec = inspect_record(s, r.id, digest, merged.true_costs);
       if (rec.state == RecordFile::State::kDamaged) throw damaged_record_error(rec);
       if (rec.state == RecordFile::State::kFinished) {
-        sources.push_back({s, id, rec.read.text});
+        sources.push_back({s, r.id, rec.read.text});
         found = true;
         break;
       }
     }
-    if (!found) throw InputError({}, "merge", "run " + id + " is in none of the shard folders");
+    if (!found) throw InputError({}, "merge", "run " + r.id + " is in none of the shard folders");
   }
   ensure_writable_folder(output, {"runs", "timing"});
   FolderLock lock(output, lock_options);
@@ -406,11 +368,15 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
     if (auto timing = read_file_if_exists(source.shard / "timing" / (source.id + ".json")))
       write_file_atomically(output / "timing" / (source.id + ".json"), *timing);
   }
-  merged["shard"] = {{"index", 0}, {"count", 1}};
-  nlohmann::json from = nlohmann::json::array();
-  for (const auto& s : shards) from.push_back(s.string());
-  merged["merged_from"] = from;
-  write_file_atomically(output / "manifest.json", with_checksum(merged).dump(1) + "\n");
+  // The first shard's manifest, as the one of a whole run: its paths relative to the new folder.
+  const fs::path experiment_file = manifests.front().source_file.empty()
+                                       ? fs::path()
+                                       : fs::absolute(shards.front()) / manifests.front().source_file;
+  merged.source_file = relative_to_folder(experiment_file, output);
+  merged.shard = {0, 1};
+  merged.merged_from.clear();
+  for (const auto& s : shards) merged.merged_from.push_back(relative_to_folder(s, output));
+  write_file_atomically(output / "manifest.json", with_checksum(to_json(merged)).dump(1) + "\n");
   const FolderRuns runs = read_folder_runs(output);
   Tables t = build_tables(runs);
   write_tables(output, t, runs);
@@ -419,7 +385,7 @@ Tables merge_folders(const std::vector<fs::path>& shards, const fs::path& output
 
 RunPlan plan_run(const Experiment& e, const RunExperimentOptions& o) {
   RunPlan plan;
-  plan.output = o.output ? *o.output : e.output;
+  plan.output = o.output ? *o.output : e.output_folder;
   const std::vector<RunSpec> all_runs = enumerate_runs(e);
   plan.total = static_cast<int>(all_runs.size());
   plan.shard_sizes.assign(static_cast<std::size_t>(o.shard.count), 0);

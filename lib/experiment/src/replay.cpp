@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <optional>
 
 #include "formbench/core/checksum.hpp"
+#include "formbench/core/fields.hpp"
 #include "formbench/core/input_error.hpp"
-#include "formbench/core/output_error.hpp"
 #include "formbench/core/yaml_reader.hpp"
-#include "formbench/costs/true_costs.hpp"
-#include "formbench/experiment/batch_runner.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 #include "formbench/scene/scene_io.hpp"
@@ -53,57 +53,38 @@ std::string nearest_ids(const std::vector<std::string>& ids, const std::string& 
   return list;
 }
 
-/// Two JSON values as the same bits: numbers as IEEE doubles (so -0.0 differs from 0.0), the rest
-/// as written.
-bool same_bits(const nlohmann::json& a, const nlohmann::json& b) {
-  if (a.is_number() && b.is_number()) {
-    const double x = a.get<double>(), y = b.get<double>();
-    std::uint64_t bx = 0, by = 0;
-    std::memcpy(&bx, &x, sizeof x);
-    std::memcpy(&by, &y, sizeof y);
-    return bx == by;
-  }
-  return a == b;
+/// Two doubles as the same bits (so -0.0 differs from 0.0).
+bool same_bits(double x, double y) {
+  std::uint64_t bx = 0, by = 0;
+  std::memcpy(&bx, &x, sizeof x);
+  std::memcpy(&by, &y, sizeof y);
+  return bx == by;
 }
 
 constexpr const char* kAbsent = "(absent)";
 
 }  // namespace
 
-Experiment experiment_from_manifest(const nlohmann::json& manifest, const std::string& file) {
-  const nlohmann::json& config = member(manifest, "config", file, "");
-  const nlohmann::json& digest = member(manifest, "config_digest", file, "");
-  if (!digest.is_string()) throw InputError({file}, "config_digest", "must be a string");
-  if (json_digest(config) != digest.get<std::string>())
+Experiment experiment_from_manifest(const Manifest& manifest, const std::string& file) {
+  const nlohmann::json& config = manifest.config;
+  // formbench.manifest/1 digested the whole config, /1.1 its content without file paths.
+  const std::string digest = config_digest_of(config);
+  if (digest != manifest.config_digest && json_digest(config) != manifest.config_digest)
     throw InputError({file}, "config",
-                     "does not match config_digest " + digest.get<std::string>() + " (digest " +
-                         json_digest(config) + "): the manifest was edited, its runs cannot be replayed");
+                     "does not match config_digest " + manifest.config_digest + " (digest " + digest +
+                         "): the manifest was edited, its runs cannot be replayed");
 
   Experiment e;
-  e.source_file = file;
-  e.resolved = config;
-  e.digest = digest.get<std::string>();
   {
-    // The experiment's own keys, read as load_experiment reads them; finish() refuses a key this
-    // formbench does not know (a newer tool's setting would otherwise be dropped silently).
+    // The experiment's own keys, read by their field list as load_experiment reads them; an
+    // unknown key is refused (a newer tool's setting would otherwise be dropped silently).
     const nlohmann::json& x = member(config, "experiment", file, "config");
     YamlReader r(yaml_document(x.dump(), file, "config.experiment"), file, "config.experiment");
-    e.name = r.string("name");
-    e.seed = static_cast<std::uint64_t>(r.integer("seed", 0, (1LL << 62)));
-    e.steps = static_cast<int>(r.integer("steps", 1, 10'000'000));
-    e.trials = static_cast<int>(r.integer("trials", 1, 100'000));
-    e.true_costs = r.strings("true_costs");
-    const std::vector<std::string> known = true_cost_names();
-    for (const std::string& c : e.true_costs)
-      if (std::find(known.begin(), known.end(), c) == known.end())
-        r.fail("true_costs", "unknown true cost '" + c + "'");
-    (void)r.strings("environments");
-    (void)r.strings("methods");
-    e.output = r.string("output");
-    e.study_plan = r.string("study_plan", "");  // as load_experiment reads it (issue 26: one field list)
-    e.trial = parse_trial_settings(r);
-    r.finish();
+    FieldReader::read_into(r, e);
   }
+  e.source_file = file;
+  e.resolved = config;
+  e.digest = manifest.config_digest;
   const nlohmann::json& scenes = member(config, "environments", file, "config");
   const nlohmann::json& methods = member(config, "methods", file, "config");
   if (!scenes.is_array() || !methods.is_array())
@@ -130,14 +111,14 @@ ReplayResult replay_run(const fs::path& folder, const std::string& run_id, const
     throw InputError({folder.string()}, "--from",
                      fs::exists(folder, ec) ? "is not a folder, expected a formbench output folder"
                                             : "no such folder");
-  const nlohmann::json manifest = read_manifest(folder);
+  const Manifest manifest = read_manifest(folder);
   const std::string manifest_file = (folder / "manifest.json").string();
 
-  const nlohmann::json* entry = nullptr;
+  const RunSpec* entry = nullptr;
   std::vector<std::string> ids;
-  for (const nlohmann::json& r : manifest.at("runs")) {
-    ids.push_back(r.at("id").get<std::string>());
-    if (ids.back() == run_id) entry = &r;
+  for (const RunSpec& r : manifest.runs) {
+    ids.push_back(r.id);
+    if (r.id == run_id) entry = &r;
   }
   if (!entry)
     throw InputError({manifest_file}, "--run",
@@ -145,17 +126,7 @@ ReplayResult replay_run(const fs::path& folder, const std::string& run_id, const
                          " runs, e.g. " + nearest_ids(ids, run_id, 5) + ")");
 
   const Experiment e = experiment_from_manifest(manifest, manifest_file);
-  RunSpec spec;
-  try {
-    spec.id = run_id;
-    spec.environment_name = entry->at("environment").get<std::string>();
-    spec.method_name = entry->at("method").get<std::string>();
-    spec.true_cost = entry->at("true_cost").get<std::string>();
-    spec.trial = entry->at("trial").get<int>();
-    spec.seed = entry->at("seed").get<std::uint64_t>();
-  } catch (const nlohmann::json::exception& ex) {
-    throw InputError({manifest_file}, "runs", "malformed entry of run '" + run_id + "': " + ex.what());
-  }
+  RunSpec spec = *entry;
   auto index_of = [&](const auto& list, const std::string& name, const char* what) {
     for (std::size_t i = 0; i < list.size(); ++i)
       if (list[i].name == name) return static_cast<int>(i);
@@ -174,57 +145,42 @@ ReplayResult replay_run(const fs::path& folder, const std::string& run_id, const
     throw InputError({record_file.string()}, kChecksumField, "the run record " + read.problem);
   if (!read.usable())
     throw InputError({record_file.string()}, "", "unreadable run record: " + read.problem);
-  const nlohmann::json& record = read.value;
-  RunOutcome recorded;
-  try {
-    recorded = run_outcome_from_json(record);
-  } catch (const std::exception& ex) {
-    throw InputError({record_file.string()}, "", std::string("unreadable run record: ") + ex.what());
-  }
-  if (record.contains("means") && !record["means"].is_object())
-    throw InputError({record_file.string()}, "means", "must be a map of true cost to mean");
-  if (record.value("config_digest", std::string()) != e.digest)
+  const RunRecord recorded = run_record_from_json(read.value, record_file.string());
+  if (recorded.config_digest != e.digest)
     throw InputError({record_file.string()}, "config_digest",
                      "the record comes from another config than the manifest's (" + e.digest + ")");
   if (recorded.id != run_id)
     throw InputError({record_file.string()}, "id", "the record is of run '" + recorded.id + "'");
 
-  // As run_experiment does: a run that throws gets a failed record.
-  nlohmann::json replayed;
-  try {
-    replayed = run_one(e, spec, trace_csv);
-  } catch (const InputError&) {
-    throw;
-  } catch (const OutputError&) {
-    throw;
-  } catch (const std::exception& ex) {
-    replayed = failed_record(spec, ex.what());
-  }
+  const RunRecord replayed = run_one(e, spec, trace_csv);
 
   ReplayResult result;
   result.run_id = run_id;
-  result.recorded_ok = recorded.ok;
-  auto text = [](const nlohmann::json* v) { return v ? v->dump() : std::string(kAbsent); };
-  auto compare = [&](const std::string& field, const nlohmann::json* a, const nlohmann::json* b) {
-    if (a && b && same_bits(*a, *b)) return;
-    result.differences.push_back({field, text(a), text(b)});
+  result.recorded_ok = recorded.ok();
+  auto compare = [&](const std::string& field, const std::optional<std::string>& a,
+                     const std::optional<std::string>& b, bool same) {
+    if (a && b && same) return;
+    result.differences.push_back({field, a.value_or(kAbsent), b.value_or(kAbsent)});
   };
-  auto find = [](const nlohmann::json& object, const std::string& key) -> const nlohmann::json* {
-    return object.is_object() && object.contains(key) ? &object.at(key) : nullptr;
+  auto quoted = [](const std::string& text) { return nlohmann::json(text).dump(); };  // as the record writes it
+  compare("status", quoted(enum_name(recorded.status)), quoted(enum_name(replayed.status)),
+          recorded.status == replayed.status);
+  if (!recorded.ok()) compare("reason", quoted(recorded.reason), quoted(replayed.reason), recorded.reason == replayed.reason);
+  const std::map<std::string, double> none;
+  const std::map<std::string, double>& rm = recorded.ok() ? recorded.means : none;
+  const std::map<std::string, double>& pm = replayed.ok() ? replayed.means : none;
+  auto text = [](const std::map<std::string, double>& means, const std::string& name) -> std::optional<std::string> {
+    const auto it = means.find(name);
+    if (it == means.end()) return std::nullopt;
+    return nlohmann::json(it->second).dump();  // the shortest text that reads back as the same double
   };
-  compare("status", find(record, "status"), find(replayed, "status"));
-  if (!recorded.ok) compare("reason", find(record, "reason"), find(replayed, "reason"));
-  const nlohmann::json none = nlohmann::json::object();
-  const nlohmann::json* recorded_means = find(record, "means");
-  const nlohmann::json* replayed_means = find(replayed, "means");
-  const nlohmann::json& rm = recorded_means ? *recorded_means : none;
-  const nlohmann::json& pm = replayed_means ? *replayed_means : none;
-  for (const auto& [name, value] : rm.items()) {
-    compare("means." + name, &value, find(pm, name));
+  for (const auto& [name, value] : rm) {
+    const auto other = pm.find(name);
+    compare("means." + name, text(rm, name), text(pm, name), other != pm.end() && same_bits(value, other->second));
     ++result.means_compared;
   }
-  for (const auto& [name, value] : pm.items())
-    if (!rm.contains(name)) compare("means." + name, nullptr, &value);
+  for (const auto& [name, value] : pm)
+    if (!rm.count(name)) compare("means." + name, std::nullopt, text(pm, name), false);
   return result;
 }
 

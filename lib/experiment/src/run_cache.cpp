@@ -15,7 +15,6 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/output_error.hpp"
 #include "formbench/experiment/output_folder.hpp"
-#include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -52,7 +51,8 @@ std::string run_input_digest(const Experiment& e, const RunSpec& spec) {
   for (const char* key : {"name", "trials", "output", "environments", "methods", "true_costs", "study_plan"})
     settings.erase(key);
   const nlohmann::json inputs = {
-      {"scene", e.resolved.at("environments").at(static_cast<std::size_t>(spec.environment))},
+      // The scene's text, not its file's name: the same scene reached from another folder is the same run.
+      {"scene", e.resolved.at("environments").at(static_cast<std::size_t>(spec.environment)).at("scene")},
       {"method", e.resolved.at("methods").at(static_cast<std::size_t>(spec.method)).at("config")},
       {"settings", settings},
       {"steps", e.steps},
@@ -82,8 +82,9 @@ std::string move_aside(const fs::path& cache_dir, const fs::path& entry, const s
 }
 
 /// The cached record of `file` when it is whole, checked and ok; nullopt (with a warning for a
-/// damaged or unreadable entry, which is moved aside) otherwise.
-std::optional<nlohmann::json> cached_record(const fs::path& cache_dir, const fs::path& file, RunCacheStats* stats) {
+/// damaged or unreadable entry, which is moved aside) otherwise. Throws InputError for an entry a
+/// newer formbench wrote (its digest would be another build's: a hand-copied file).
+std::optional<RunRecord> cached_record(const fs::path& cache_dir, const fs::path& file, RunCacheStats* stats) {
   struct stat identity {};
   CheckedJson entry;
   try {
@@ -94,15 +95,18 @@ std::optional<nlohmann::json> cached_record(const fs::path& cache_dir, const fs:
     return std::nullopt;
   }
   if (entry.state == CheckedJson::State::kMissing) return std::nullopt;
-  if (entry.state == CheckedJson::State::kValid &&
-      entry.value.value("status", std::string()) == to_string(RunStatus::kOk)) {
-    entry.value.erase(kChecksumField);
-    return std::move(entry.value);
+  std::string problem = entry.state == CheckedJson::State::kUnchecked ? "carries no checksum" : entry.problem;
+  if (entry.state == CheckedJson::State::kValid) {
+    try {
+      RunRecord record = run_record_from_json(entry.value, file.string());
+      if (record.ok()) return record;
+      problem = "is not an ok run record";
+    } catch (const InputError& e) {
+      if (e.field() == "schema") throw;
+      problem = std::string("is not a run record (") + e.what() + ")";
+    }
   }
   // Only ok records with a checksum are ever stored: anything else was damaged after it was written.
-  const std::string problem = entry.state == CheckedJson::State::kUnchecked ? "carries no checksum"
-                              : entry.state == CheckedJson::State::kValid  ? "is not an ok run record"
-                                                                           : entry.problem;
   if (stats) ++stats->damaged;
   const std::string not_moved = move_aside(cache_dir, file, identity);
   const std::string where = not_moved.empty() ? "moved to " + (cache_dir / kCorruptFolder / file.filename()).string()
@@ -126,15 +130,15 @@ RunFunction cached_run_function(const Experiment& e, RunFunction run, const fs::
   if (ec) throw OutputError(cache_dir, "cannot create the run cache folder", ec.value());
   return [&e, run = std::move(run), cache_dir, stats](const RunSpec& spec) {
     const fs::path file = cache_dir / (run_input_digest(e, spec) + ".json");
-    if (std::optional<nlohmann::json> record = cached_record(cache_dir, file, stats)) {
+    if (std::optional<RunRecord> record = cached_record(cache_dir, file, stats)) {
       if (stats) ++stats->read;
-      record->update(to_json(spec));  // this experiment's id, names and indices
+      set_run_identity(*record, spec);  // this experiment's id and names
       return std::move(*record);
     }
-    nlohmann::json record = run(spec);
-    if (record.value("status", std::string()) == to_string(RunStatus::kOk)) {
+    RunRecord record = run(spec);
+    if (record.ok()) {
       try {
-        write_file_atomically(file, with_checksum(record).dump() + "\n");
+        write_file_atomically(file, with_checksum(to_json(record)).dump() + "\n");
         if (stats) ++stats->stored;
       } catch (const std::exception& error) {
         // A full or read-only cache must not turn a good run into a failed one.

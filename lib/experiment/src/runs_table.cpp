@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
 namespace {
@@ -28,15 +27,16 @@ std::string csv_field(const std::string& text) {
   return out + '"';
 }
 
-std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::vector<RunOutcome>& runs,
+std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::vector<RunRecord>& runs,
                         const std::vector<std::optional<double>>& wall_s) {
   if (wall_s.size() != runs.size()) throw std::logic_error("runs_to_csv: one wall time per run expected");
   std::set<std::string> mean_names, counters;
-  for (const RunOutcome& r : runs) {
-    if (r.ok && r.means.is_object())
-      for (const auto& [name, value] : r.means.items())
-        if (value.is_number()) mean_names.insert(name);
-    for (const auto& [name, value] : r.safety) counters.insert(name);
+  std::vector<std::map<std::string, double>> safety;
+  for (const RunRecord& r : runs) {
+    if (r.ok())
+      for (const auto& [name, value] : r.means) mean_names.insert(name);
+    safety.push_back(r.safety_counters());
+    for (const auto& [name, value] : safety.back()) counters.insert(name);
   }
   std::vector<std::string> means;
   for (const std::string& c : true_costs)
@@ -50,18 +50,17 @@ std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::v
   for (const std::string& name : counters) os << ',' << csv_field("safety_" + name);
   os << ",wall_s\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunOutcome& r = runs[i];
+    const RunRecord& r = runs[i];
     os << csv_field(r.id) << ',' << csv_field(r.environment) << ',' << csv_field(r.method) << ','
-       << csv_field(r.true_cost) << ',' << r.trial << ',' << r.seed << ','
-       << to_string(r.ok ? RunStatus::kOk : RunStatus::kFailed) << ',' << csv_field(r.reason);
+       << csv_field(r.true_cost) << ',' << r.trial << ',' << r.seed << ',' << enum_name(r.status) << ','
+       << csv_field(r.reason);
     for (const std::string& name : means) {
       os << ',';
-      if (r.ok && r.means.is_object() && r.means.contains(name) && r.means[name].is_number())
-        os << exact_number(r.means[name].get<double>());
+      if (const std::optional<double> mean = r.mean(name)) os << exact_number(*mean);
     }
     for (const std::string& name : counters) {
       os << ',';
-      if (auto it = r.safety.find(name); it != r.safety.end()) os << exact_number(it->second);
+      if (auto it = safety[i].find(name); it != safety[i].end()) os << exact_number(it->second);
     }
     os << ',' << (wall_s[i] ? exact_number(*wall_s[i]) : std::string()) << '\n';
   }

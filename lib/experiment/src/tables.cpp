@@ -63,24 +63,24 @@ const TableCell* Tables::find_at(std::size_t ci, std::size_t ei, std::size_t mi)
 std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
                                             const std::vector<std::string>& environments,
                                             const std::vector<std::string>& methods,
-                                            const std::vector<RunOutcome>& runs) {
+                                            const std::vector<RunRecord>& runs) {
   // Runs keyed by (cost, env, method) -> values by trial (a std::map keeps trial order fixed,
   // so sums are taken in the same order whatever order the runs finished in).
   std::map<std::tuple<std::string, std::string, std::string>, std::map<int, double>> values;
   std::map<std::tuple<std::string, std::string, std::string>, std::set<int>> failed;
   std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> labels;
-  for (const RunOutcome& r : runs) {
+  for (const RunRecord& r : runs) {
     for (const std::string& c : true_costs) {
       if (r.true_cost != kAllTrueCosts && r.true_cost != c) continue;
       const auto key = std::make_tuple(c, r.environment, r.method);
       labels[key].insert(r.true_cost);
-      if (!r.ok) {
+      if (!r.ok()) {
         failed[key].insert(r.trial);
         continue;
       }
-      if (!r.means.contains(c) || !r.means[c].is_number())
-        throw std::runtime_error("run " + r.id + " has no mean for true cost '" + c + "'");
-      values[key][r.trial] = r.means[c].get<double>();
+      const std::optional<double> mean = r.mean(c);
+      if (!mean) throw std::runtime_error("run " + r.id + " has no mean for true cost '" + c + "'");
+      values[key][r.trial] = *mean;
     }
   }
   std::vector<CellTrials> out;
@@ -224,20 +224,22 @@ Tables tables_from_trials(const std::vector<std::string>& true_costs,
 
 Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
-                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs,
+                    const std::vector<std::string>& methods, const std::vector<RunRecord>& runs,
                     const RelativeRule& rule) {
   Tables t = tables_from_trials(true_costs, environments, methods,
                                 collect_cell_trials(true_costs, environments, methods, runs), rule);
   // Safety: the mean of each counter over the distinct ok runs that score a row's cells (a run of
   // an "all" method scores every cost but counts once in the ALL row).
+  std::vector<std::map<std::string, double>> safety;  // per run, by name (none for a failed run)
   std::set<std::string> counters;
-  for (const RunOutcome& r : runs)
-    if (r.ok)
-      for (const auto& [name, value] : r.safety) counters.insert(name);
+  for (const RunRecord& r : runs) {
+    safety.push_back(r.safety_counters());
+    for (const auto& [name, value] : safety.back()) counters.insert(name);
+  }
   t.safety_counters.assign(counters.begin(), counters.end());
   if (counters.empty()) return t;
-  auto scores = [](const RunOutcome& r, const TableCell& row) {
-    if (!r.ok || r.method != row.method) return false;
+  auto scores = [](const RunRecord& r, const TableCell& row) {
+    if (!r.ok() || r.method != row.method) return false;
     if (row.environment != "TOTAL" && r.environment != row.environment) return false;
     return row.true_cost == "ALL" || r.true_cost == kAllTrueCosts || r.true_cost == row.true_cost;
   };
@@ -247,9 +249,9 @@ Tables build_tables(const std::vector<std::string>& true_costs,
       // order they finished in, since `runs` follows the manifest's run list.
       double sum = 0;
       int n = 0;
-      for (const RunOutcome& r : runs)
-        if (scores(r, row))
-          if (auto it = r.safety.find(name); it != r.safety.end()) {
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        if (scores(runs[k], row))
+          if (auto it = safety[k].find(name); it != safety[k].end()) {
             sum += it->second;
             ++n;
           }

@@ -9,25 +9,47 @@
 
 namespace formbench {
 
+namespace {
+/// The keys of every method document, whatever its kind (the kind's sections are its entry's).
+template <class Archive>
+void common_method_keys(Archive& a, MethodConfig& m, FaultInjection& faults) {
+  a.required_field("name", m.name);
+  a.required_field("kind", m.kind, method_kind_names());
+  a.field("description", m.description);
+  a.field("fault_injection", faults);
+}
+}  // namespace
+
 MethodConfig parse_method_config(const YAML::Node& root, const std::string& file,
                                  std::shared_ptr<const std::set<std::string>> overridden) {
   YamlReader r(root, file, "", std::move(overridden));
   MethodConfig m;
   m.source_file = file;
-  m.name = r.string("name");
+  FaultInjection faults;
+  FieldReader fields(r);
+  common_method_keys(fields, m, faults);
   if (!is_safe_file_component(m.name) || m.name.find("__") != std::string::npos)
     r.fail("name", "must be a plain name usable in file names (no '/', '..' or '__'), got '" + m.name + "'");
-  m.kind = r.choice("kind", method_kind_names());
   const MethodKind& kind = *find_method_kind(m.kind);
   m.observes_true_cost = kind.observes_true_cost;
-  r.string("description", std::string());
   std::shared_ptr<MethodParameters> parameters = kind.parse(r);
-  FieldReader fields(r);
-  fields.field("fault_injection", parameters->faults);
+  parameters->faults = faults;
   r.finish();
-  m.resolved = r.resolved();
   m.parameters = std::move(parameters);
   return m;
+}
+
+nlohmann::json to_json(const MethodConfig& config) {
+  if (!config.parameters) throw std::invalid_argument("method '" + config.name + "' has no parameters");
+  const MethodKind* kind = find_method_kind(config.kind);
+  if (!kind) throw std::invalid_argument("unknown method kind '" + config.kind + "'");
+  nlohmann::json out = nlohmann::json::object();
+  MethodConfig m = config;
+  FaultInjection faults = config.parameters->faults;
+  FieldWriter fields(out);
+  common_method_keys(fields, m, faults);
+  kind->write(*config.parameters, out);
+  return out;
 }
 
 MethodConfig load_method_config(const std::string& file,

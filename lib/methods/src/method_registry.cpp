@@ -17,8 +17,8 @@ const std::vector<MethodKind>& method_registry() { return registry(); }
 
 bool register_method_kind(MethodKind kind) {
   if (kind.kind.empty()) throw std::invalid_argument("a method kind needs a name");
-  if (!kind.parse || !kind.make)
-    throw std::invalid_argument("method kind '" + kind.kind + "' needs parse and make functions");
+  if (!kind.parse || !kind.make || !kind.write)
+    throw std::invalid_argument("method kind '" + kind.kind + "' needs parse, make and write functions");
   if (find_method_kind(kind.kind))
     throw std::invalid_argument("method kind '" + kind.kind + "' is registered twice");
   registry().push_back(std::move(kind));

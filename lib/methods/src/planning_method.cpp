@@ -78,80 +78,38 @@ struct PlanningSummary final : MethodSummary {
   }
 };
 
-/// Reads a weight list, or the word `default_text` meaning "the kind's default".
-std::optional<std::vector<double>> read_weights(YamlReader& r, const std::string& key, std::size_t n,
-                                                const std::string& default_text) {
-  if (!r.has(key)) {
-    r.string(key, default_text);
-    return std::nullopt;
-  }
-  YAML::Node node = r.raw(key);
-  if (node.IsScalar() && node.Scalar() == default_text) return std::nullopt;
-  std::vector<double> w = r.numbers(key, n);
+/// A weight list given in `section` at `key`: one positive weight per basis function, summing
+/// to 1 (a list the field list read; nullopt is the kind's default).
+void check_weights(const YamlReader& section, const std::string& key, const std::optional<std::vector<double>>& w,
+                   std::size_t n) {
+  if (!w) return;
+  if (w->size() != n)
+    section.fail(key, "expected " + std::to_string(n) + " numbers, got " + std::to_string(w->size()));
   double sum = 0;
-  for (double x : w) {
-    if (x <= 0) r.fail(key, "weights must be > 0");
+  for (double x : *w) {
+    if (x <= 0) section.fail(key, "weights must be > 0");
     sum += x;
   }
-  if (std::fabs(sum - 1.0) > 1e-9) r.fail(key, "weights must sum to 1");
-  return w;
+  if (std::fabs(sum - 1.0) > 1e-9) section.fail(key, "weights must sum to 1");
 }
 
-/// Ipopt's options as a free-form map; numbers keep Ipopt's type (tolerances are doubles).
-IpoptOptions read_ipopt_options(YamlReader& r, IpoptOptions options) {
-  YAML::Node n = r.raw("ipopt");
-  if (!n.IsDefined() || n.IsNull()) return options;
-  if (!n.IsMap()) r.fail("ipopt", "expected a map of Ipopt options");
-  for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
-    if (!kv.second.IsScalar()) r.fail("ipopt", "option '" + key + "' must be a scalar");
-    const std::string s = kv.second.Scalar();
-    char* end = nullptr;
-    const long long i = std::strtoll(s.c_str(), &end, 10);
-    if (!s.empty() && *end == '\0') {
-      if (key.find("tol") != std::string::npos || key.find("bound") != std::string::npos)
-        options[key] = static_cast<double>(i);  // Ipopt's numeric options reject integer setters
-      else
-        options[key] = static_cast<int>(i);
-      continue;
-    }
-    const double d = std::strtod(s.c_str(), &end);
-    if (!s.empty() && *end == '\0') {
-      if (!std::isfinite(d)) r.fail("ipopt", "option '" + key + "' must be finite");
-      options[key] = d;
-      continue;
-    }
-    options[key] = s;
-  }
-  return options;
-}
-
-/// The sections both planning kinds share, then the kind's own weights section.
+/// Both planning kinds: the field list of PlanningParameters, then the checks that need the
+/// basis count, located in the weights' section.
 std::shared_ptr<MethodParameters> parse_planning(YamlReader& r, bool adaptive) {
-  auto p = std::make_shared<PlanningParameters>();
-  FieldReader fields(r);
-  YamlReader planner = r.child("planner");  // required: a planner needs its basis
-  FieldReader::read_into(planner, p->planner);
+  PlanningParameters initial;
+  initial.adaptive_kind = adaptive;
+  std::shared_ptr<PlanningParameters> p = read_method_parameters(r, std::move(initial));
   const std::size_t n = p->planner.basis.size();
   if (adaptive) {
-    YamlReader aw = r.child("adaptive_weights", true);
-    FieldReader a(aw);
-    p->adaptive.serialize(a);
-    p->adaptive.fit.ipopt = read_ipopt_options(aw, p->adaptive.fit.ipopt);
-    p->initial_weights = read_weights(aw, "initial_weights", n, "uniform");
-    validate_at(p->adaptive, aw);
+    const YamlReader aw = r.child("adaptive_weights", true);
+    check_weights(aw, "initial_weights", p->initial_weights, n);
     if (n > static_cast<std::size_t>(kMaxWeightBasis))
-      planner.fail("basis", "fp-aw's weight fit takes at most " + std::to_string(kMaxWeightBasis) +
-                                " basis functions, got " + std::to_string(n));
+      r.child("planner").fail("basis", "fp-aw's weight fit takes at most " + std::to_string(kMaxWeightBasis) +
+                                           " basis functions, got " + std::to_string(n));
     check_at(aw, [&] { p->adaptive.fit.validate_for(static_cast<int>(n)); });
-    aw.finish();
   } else {
-    YamlReader sw = r.child("static_weights", true);
-    p->static_weights = read_weights(sw, "weights", n, "uniform_simplex");
-    sw.finish();
+    check_weights(r.child("static_weights", true), "weights", p->static_weights, n);
   }
-  fields.field("controller", p->controller);
-  fields.field("barrier_certificate", p->certificate);
   return p;
 }
 
@@ -182,12 +140,14 @@ void PlannerSettings::validate() const {
 
 MethodKind fp_aw_method_kind() {
   return {"fp-aw", "formation planning with adaptive weights (Algorithm 1), Lyapunov controller", true,
-          [](YamlReader& r) { return parse_planning(r, true); }, &make_fp_aw};
+          [](YamlReader& r) { return parse_planning(r, true); }, &make_fp_aw,
+          &write_method_parameters<PlanningParameters>};
 }
 
 MethodKind fp_method_kind() {
   return {"fp", "formation planning with static random weights, Lyapunov controller", false,
-          [](YamlReader& r) { return parse_planning(r, false); }, &make_fp};
+          [](YamlReader& r) { return parse_planning(r, false); }, &make_fp,
+          &write_method_parameters<PlanningParameters>};
 }
 
 PlanningMethod::PlanningMethod(const PlanningParameters& params, const Scene& scene,

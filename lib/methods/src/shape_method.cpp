@@ -65,36 +65,21 @@ struct ShapeSummary final : MethodSummary {
   }
 };
 
-/// `shape` is read only when given, so configs without it resolve (and digest) as before.
-void read_shape(FieldReader& fields, ShapeParameters& p) {
-  if (fields.has("shape")) fields.field("shape", p.shape);
-}
-
 std::shared_ptr<MethodParameters> parse_fs(YamlReader& r) {
-  auto p = std::make_shared<ShapeParameters>();
-  p->kind = ShapeParameters::Controller::kLyapunov;
-  FieldReader fields(r);
-  fields.field("box", p->box);
-  read_shape(fields, *p);
-  fields.field("controller", p->controller);
-  fields.field("barrier_certificate", p->certificate);
-  return p;
+  ShapeParameters initial;
+  initial.kind = ShapeParameters::Controller::kLyapunov;
+  return read_method_parameters(r, std::move(initial));
 }
 
 std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
-  auto p = std::make_shared<ShapeParameters>();
-  p->kind = ShapeParameters::Controller::kAffine;
-  FieldReader fields(r);
-  fields.field("box", p->box);
-  read_shape(fields, *p);
-  YamlReader a = r.child("affine", true);
-  FieldReader affine(a);
-  p->affine.serialize(affine);
-  validate_at(p->affine, a);
+  ShapeParameters initial;
+  initial.kind = ShapeParameters::Controller::kAffine;
+  std::shared_ptr<ShapeParameters> p = read_method_parameters(r, std::move(initial));
   // An invalid stress design is a config error now, not a silent bad controller later. The box
   // fixes the team (4 agents) and is checked here; a ring or grid depends on the team size and
   // is checked (section 4.3 of docs/design/affine_formation.md) for each environment when an
   // experiment is loaded, and again when a trial builds the method.
+  const YamlReader a = r.child("affine", true);
   if (p->shape.kind == ShapeKind::kBox) {
     try {
       AffineFormationController probe(box_nominal_configuration(p->box), affine_graph(p->affine.graph),
@@ -106,8 +91,6 @@ std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
     a.fail("graph", std::string("graph '") + enum_name(p->affine.graph) + "' is a graph of the box; shape '" +
                         enum_name(p->shape.kind) + "' takes graph complete");
   }
-  a.finish();
-  fields.field("barrier_certificate", p->certificate);
   return p;
 }
 
@@ -118,11 +101,13 @@ std::unique_ptr<FormationMethod> make_shape(const MethodParameters& parameters, 
 }  // namespace
 
 MethodKind fs_method_kind() {
-  return {"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape};
+  return {"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape,
+          &write_method_parameters<ShapeParameters>};
 }
 
 MethodKind af_method_kind() {
-  return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape};
+  return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape,
+          &write_method_parameters<ShapeParameters>};
 }
 
 namespace {

@@ -40,23 +40,4 @@ TrialResult failed_trial(int steps, std::string reason) {
   return r;
 }
 
-nlohmann::json to_json(const TrialResult& r) {
-  nlohmann::json j;
-  j["status"] = to_string(r.status);
-  j["reason"] = r.reason;
-  j["steps"] = r.steps;
-  if (!r.ok()) return j;
-  nlohmann::json means = nlohmann::json::object();
-  for (const auto& [name, value] : r.means) means[name] = value;
-  j["means"] = std::move(means);
-  j["obstacle_crossings"] = r.obstacle_crossings;
-  j["safety"] = {{"boundary", r.safety.boundary}, {"collision", r.safety.collision}, {"actuator", r.safety.actuator}};
-  j["leader"] = {{"waypoint", r.leader_waypoint}, {"laps", r.leader_laps}};
-  j["final_poses"] = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < r.final_poses.cols(); ++i)
-    j["final_poses"].push_back({r.final_poses(0, i), r.final_poses(1, i), r.final_poses(2, i)});
-  j["method_summary"] = r.method_summary ? r.method_summary->to_json() : nlohmann::json::object();
-  return j;
-}
-
 }  // namespace formbench

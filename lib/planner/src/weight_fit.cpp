@@ -7,8 +7,10 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
 namespace formbench {
 namespace {
@@ -257,6 +259,39 @@ const char* to_string(WeightFitStatus status) {
     case WeightFitStatus::kScaleAtMinimum: return "scale_at_minimum";
   }
   return "unknown";
+}
+
+void IpoptOptionsField::read_field(YamlReader& r, const std::string& key) {
+  YAML::Node n = r.raw(key);
+  if (!n.IsDefined() || n.IsNull()) return;
+  if (!n.IsMap()) r.fail(key, "expected a map of Ipopt options");
+  for (const auto& kv : n) {
+    const std::string name = kv.first.as<std::string>();
+    if (!kv.second.IsScalar()) r.fail(key, "option '" + name + "' must be a scalar");
+    const std::string s = kv.second.Scalar();
+    char* end = nullptr;
+    const long long i = std::strtoll(s.c_str(), &end, 10);
+    if (!s.empty() && *end == '\0') {
+      if (name.find("tol") != std::string::npos || name.find("bound") != std::string::npos)
+        (*this)[name] = static_cast<double>(i);
+      else
+        (*this)[name] = static_cast<int>(i);
+      continue;
+    }
+    const double d = std::strtod(s.c_str(), &end);
+    if (!s.empty() && *end == '\0') {
+      if (!std::isfinite(d)) r.fail(key, "option '" + name + "' must be finite");
+      (*this)[name] = d;
+      continue;
+    }
+    (*this)[name] = s;
+  }
+}
+
+nlohmann::json IpoptOptionsField::write_field() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, value] : *this) std::visit([&](const auto& v) { out[name] = v; }, value);
+  return out;
 }
 
 IpoptOptions default_weight_fit_ipopt_options() {

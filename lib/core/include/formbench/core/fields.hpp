@@ -11,15 +11,19 @@
 //
 //     a.field("learning_rate", learning_rate, kPositive);   // formbench/core/value_range.hpp
 //
-// The same list reads YAML strictly (FieldReader: types, ranges, unknown keys, located errors,
-// every value recorded into the resolved config; a struct's member initialisers are its
-// defaults), writes a struct as JSON (FieldWriter: e.g. the defaults of a default-built struct)
-// and checks the ranges of a struct built in code (check_fields, which validate() calls). A
-// struct's validate() adds only the checks across fields, throwing FieldError with the keys.
+// The same list reads YAML strictly (FieldReader: types, ranges, unknown keys, located errors; a
+// struct's member initialisers are its defaults, and required_field has none), writes a struct as
+// JSON (FieldWriter: the manifest's resolved config, every default that applied included, and
+// the records formbench stores, which JsonFieldReader, json_fields.hpp, reads back) and checks the
+// ranges of a struct built in code (check_fields, which validate() calls). A struct's validate()
+// adds only the checks across fields, throwing FieldError with the keys.
+#include <algorithm>
 #include <array>
 #include <climits>
 #include <concepts>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -29,6 +33,7 @@
 #include <vector>
 
 #include "formbench/core/field_error.hpp"
+#include "formbench/core/schema_version.hpp"
 #include "formbench/core/value_range.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
@@ -79,6 +84,14 @@ concept Serializable = requires(T& t, Archive& a) { t.serialize(a); };
 template <class T>
 concept Validatable = requires(const T& t) { t.validate(); };
 
+/// A field type that reads itself from YAML and writes itself as JSON (a free-form map such as
+/// Ipopt's options): `read_field(reader, key)` keeps the current value as the default.
+template <class T>
+concept CustomField = requires(T& t, const T& c, YamlReader& r, const std::string& key) {
+  t.read_field(r, key);
+  { c.write_field() } -> std::convertible_to<nlohmann::json>;
+};
+
 /// Run `check` (a struct's validate(), or another check of what `reader` read), turning a
 /// FieldError into an InputError at the key it names (YamlReader::fail(const FieldError&)) and any
 /// other std::invalid_argument into one at `reader`'s section.
@@ -118,6 +131,10 @@ class FieldReader {
   }
   void field(const char* key, bool& v) { v = r_.boolean(key, v); }
   void field(const char* key, std::string& v) { v = r_.string(key, v); }
+  void field(const char* key, std::uint64_t& v) {
+    v = static_cast<std::uint64_t>(r_.integer(key, 0, LLONG_MAX, static_cast<long long>(std::min<std::uint64_t>(v, LLONG_MAX))));
+  }
+  void field(const char* key, std::vector<std::string>& v) { v = r_.strings(key, v); }
   /// Two numbers, each inside `each`.
   void field(const char* key, std::array<double, 2>& v, const ValueRange& each = {}) {
     const std::vector<double> read = r_.numbers(key, 2, std::vector<double>{v[0], v[1]}, each);
@@ -131,10 +148,38 @@ class FieldReader {
   void field(const char* key, bool& v, const char* true_name, const char* false_name) {
     v = r_.choice(key, {true_name, false_name}, v ? true_name : false_name) == true_name;
   }
+  /// A list of numbers, or the word `absent_word` for "none given" (nullopt).
+  void field(const char* key, std::optional<std::vector<double>>& v, const char* absent_word) {
+    const YAML::Node n = r_.raw(key);
+    if (!n.IsDefined() || n.IsNull() || (n.IsScalar() && n.Scalar() == absent_word)) {
+      r_.string(key, std::string(absent_word));
+      v.reset();
+      return;
+    }
+    v = r_.numbers(key);
+  }
   template <ChoiceEnum E>
   void field(const char* key, E& v) {
     const std::string name = r_.choice(key, enum_names<E>(), std::string(enum_name(v)));
     enum_from_name(name, v);
+  }
+  template <CustomField T>
+  void field(const char* key, T& v) {
+    v.read_field(r_, key);
+  }
+  /// A key the YAML must give (no default).
+  void required_field(const char* key, std::string& v) { v = r_.string(key); }
+  void required_field(const char* key, int& v) { v = static_cast<int>(r_.integer(key, INT_MIN, INT_MAX)); }
+  void required_field(const char* key, std::uint64_t& v) { v = static_cast<std::uint64_t>(r_.integer(key, 0, LLONG_MAX)); }
+  void required_field(const char* key, std::vector<std::string>& v) { v = r_.strings(key); }
+  void required_field(const char* key, std::string& v, const std::vector<std::string>& choices) {
+    v = r_.choice(key, choices);
+  }
+  /// A nested map the YAML must give.
+  template <Serializable<FieldReader> T>
+  void required_field(const char* key, T& v) {
+    YamlReader child = r_.child(key);
+    read_into(child, v);
   }
   /// A nested map, absent = defaults; validated when read.
   template <Serializable<FieldReader> T>
@@ -183,6 +228,8 @@ class FieldWriter {
   void field(const char* key, T& v) {
     if constexpr (ChoiceEnum<T>) {
       j_[key] = enum_name(v);
+    } else if constexpr (CustomField<T>) {
+      j_[key] = v.write_field();
     } else if constexpr (Serializable<T, FieldWriter>) {
       nlohmann::json sub = nlohmann::json::object();
       FieldWriter a(sub);
@@ -204,6 +251,16 @@ class FieldWriter {
   void field(const char* key, bool& v, const char* true_name, const char* false_name) {
     j_[key] = v ? true_name : false_name;
   }
+  void field(const char* key, std::optional<std::vector<double>>& v, const char* absent_word) {
+    j_[key] = v ? nlohmann::json(*v) : nlohmann::json(absent_word);
+  }
+  template <class T>
+  void required_field(const char* key, T& v) {
+    field(key, v);
+  }
+  void required_field(const char* key, std::string& v, const std::vector<std::string>&) { j_[key] = v; }
+  /// A stored file's schema: always the version this formbench writes.
+  void schema(const SchemaVersion& current, int /*oldest_major*/ = 1) { j_["schema"] = current.text(); }
   template <class T>
   void inline_fields(T& v) {
     v.serialize(*this);

@@ -69,7 +69,7 @@ struct BasisSpec {
     a.field("zeta_per_m2", zeta_per_m2, kPositive);
     a.field("los_epsilon_m", los_epsilon_m, kPositive.because("it keeps the protection basis smooth"));
     a.field("neighbours", neighbours);
-    // Read only where it applies, so configs without it resolve (and digest) as before.
+    // Only where it applies (a key of another basis is an unknown key), default included.
     if (name == "protection_softmin") a.field("temperature", temperature, kPositive);
   }
 };

@@ -65,9 +65,8 @@ struct TrueCostConfig {
     a.field("tau_o_m", obstacle_threshold_tau_o_m, kNonNegative);
     a.field("obstacle_distance_floor_m", obstacle_distance_floor_m, kPositive.because("1/d needs a floor"));
     a.field("los_epsilon_m", los_epsilon_m, kNonNegative);
-    // Read only when given: experiments without it resolve (and digest) as before.
-    if (a.has("obstacle_radius_m")) a.field("obstacle_radius_m", obstacle_radius_m, kPositive);
-    if (a.has("protection_normalisation")) a.field("protection_normalisation", protection_normalisation);
+    a.field("obstacle_radius_m", obstacle_radius_m, kPositive);
+    a.field("protection_normalisation", protection_normalisation);
   }
 };
 

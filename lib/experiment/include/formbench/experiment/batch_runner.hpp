@@ -6,7 +6,6 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,9 +13,10 @@
 
 namespace formbench {
 
-/// Computes one run's record (without timing). Must not throw for a failing run: the batch runner
-/// turns any exception into a failed record anyway, so one run never takes the batch down.
-using RunFunction = std::function<nlohmann::json(const RunSpec&)>;
+/// Computes one run's record (without timing). A run that fails returns a failed record (the trial
+/// catches its own failures: run_trial, formbench/methods/trial.hpp); an exception is an error of
+/// the batch itself (an output that cannot be written, a bug), which stops it.
+using RunFunction = std::function<RunRecord(const RunSpec&)>;
 
 struct BatchOptions {
   int jobs = 1;
@@ -29,10 +29,12 @@ struct BatchSummary {
   double wall_s = 0.0;
 };
 
-/// The record written for a run that threw: status failed with the reason.
-nlohmann::json failed_record(const RunSpec& spec, const std::string& reason);
+/// The text of runs/<id>.json: the record with its checksum.
+std::string run_record_text(const RunRecord& record);
 
-/// Run `runs` (skipping those in `already_done`) writing into `output_dir`/runs and /timing.
+/// Run `runs` (skipping those in `already_done`) writing into `output_dir`/runs and /timing. The
+/// first exception of a run function or a write stops the batch (runs in flight finish) and is
+/// rethrown once the workers are done.
 BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>& already_done,
                        const RunFunction& run, const std::filesystem::path& output_dir,
                        const BatchOptions& options);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "formbench/core/fields.hpp"
+#include "formbench/core/schema_version.hpp"
 #include "formbench/experiment/bootstrap.hpp"
 #include "formbench/experiment/claim_kinds.hpp"
 #include "formbench/experiment/paper_comparison.hpp"
@@ -131,7 +132,10 @@ ClaimsReport check_claims(const ClaimsFile& file, const Tables& tables, const st
 /// and compare with the paper's tables the file names. Throws InputError (a bad folder or file).
 ClaimsReport check_claims_on_folder(const std::filesystem::path& folder, const std::filesystem::path& claims_file);
 
-/// claims.json (schema formbench.claims/2, docs/results.md).
+/// claims.json (docs/results.md). /2.1: claims_file and paper_comparison.paper_tables relative to
+/// the folder and folder its name (/2: as given), so the file is the same in every checkout.
+inline constexpr SchemaVersion kClaimsSchema{"formbench.claims", 2, 1};
+/// claims.json of `report` (its folder and files as the command was given them).
 std::string claims_to_json(const ClaimsReport& report);
 /// The readable report `formbench claims` prints.
 std::string claims_to_text(const ClaimsReport& report);

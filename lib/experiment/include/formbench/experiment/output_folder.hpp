@@ -13,14 +13,11 @@
 #include "formbench/experiment/batch_runner.hpp"
 #include "formbench/experiment/experiment_config.hpp"
 #include "formbench/experiment/folder_lock.hpp"
+#include "formbench/experiment/manifest.hpp"
 #include "formbench/experiment/tables.hpp"
 
 namespace formbench {
 
-struct ShardSelection {
-  int index = 0;  ///< 0-based
-  int count = 1;
-};
 /// Parse "K/N" (0 <= K < N); throws InputError.
 ShardSelection parse_shard(const std::string& text);
 
@@ -62,20 +59,22 @@ struct RunPlan {
 };
 RunPlan plan_run(const Experiment& experiment, const RunExperimentOptions& options);
 
-/// The manifest written at the start of a run (tool, host, time, resolved config, run list).
-nlohmann::json make_manifest(const Experiment& experiment, const std::vector<RunSpec>& runs,
-                             const ShardSelection& shard);
+/// The manifest written at the start of a run into `folder` (tool, host, time, resolved config,
+/// run list).
+Manifest make_manifest(const Experiment& experiment, const std::vector<RunSpec>& runs,
+                       const ShardSelection& shard, const std::filesystem::path& folder);
 
 /// The manifest.json of an output folder, checked enough to find its runs; throws InputError
-/// naming the file when it is missing, unreadable or lacks a field the tables need.
-nlohmann::json read_manifest(const std::filesystem::path& folder);
+/// naming the file when it is missing, unreadable, of a newer major schema or lacks a field the
+/// tables need.
+Manifest read_manifest(const std::filesystem::path& folder);
 /// The finished runs of a complete folder: the manifest's names and, in the manifest's run order,
 /// every run's outcome and wall time (timing/<id>.json; none when that file is missing).
 struct FolderRuns {
   std::string config_digest;
   int steps = 0;  ///< steps of every trial (config.experiment.steps): the zero rule's resolution
   std::vector<std::string> true_costs, environments, methods;
-  std::vector<RunOutcome> runs;
+  std::vector<RunRecord> runs;
   std::vector<std::optional<double>> wall_s;
 };
 /// Throws InputError when the folder has no readable manifest, or a run has no finished record of

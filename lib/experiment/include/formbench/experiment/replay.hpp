@@ -8,14 +8,15 @@
 #include <vector>
 
 #include "formbench/experiment/experiment_config.hpp"
+#include "formbench/experiment/manifest.hpp"
 
 namespace formbench {
 
 /// The experiment a manifest records, rebuilt without reading any config or scene file: its
-/// `config` section parsed again as the files were. `manifest_file` names it in errors. Throws
-/// InputError when a field is missing or malformed, or when the config no longer matches the
-/// manifest's config_digest (an edited manifest).
-Experiment experiment_from_manifest(const nlohmann::json& manifest, const std::string& manifest_file);
+/// `config` section parsed again as the files were (the same field lists). `manifest_file` names
+/// it in errors. Throws InputError when a field is missing or malformed, or when the config no
+/// longer matches the manifest's config_digest (an edited manifest).
+Experiment experiment_from_manifest(const Manifest& manifest, const std::string& manifest_file);
 
 /// A field of a replayed run that differs from its record; values as the JSON writes them.
 struct ReplayDifference {

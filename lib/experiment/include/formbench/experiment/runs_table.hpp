@@ -18,7 +18,7 @@ std::string csv_field(const std::string& text);
 /// runs.csv of `runs` (in the given order). `wall_s[i]` is run i's wall time, if known (empty
 /// cell otherwise). The mean columns follow `true_costs` (the table order) for the names it holds,
 /// then any other mean name of the records in alphabetical order.
-std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::vector<RunOutcome>& runs,
+std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::vector<RunRecord>& runs,
                         const std::vector<std::optional<double>>& wall_s);
 
 }  // namespace formbench

@@ -65,7 +65,7 @@ struct CellTrials {
 std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
                                             const std::vector<std::string>& environments,
                                             const std::vector<std::string>& methods,
-                                            const std::vector<RunOutcome>& runs);
+                                            const std::vector<RunRecord>& runs);
 
 /// Tables (means, std, relative costs by `rule`, ranks and totals; no safety) from per-cell trials
 /// in the order of collect_cell_trials. The claims' bootstrap calls it on resampled trials.
@@ -82,7 +82,7 @@ void derive_relative_costs(Tables& t);
 /// tables_from_trials(collect_cell_trials(...)) plus the safety means.
 Tables build_tables(const std::vector<std::string>& true_costs,
                     const std::vector<std::string>& environments,
-                    const std::vector<std::string>& methods, const std::vector<RunOutcome>& runs,
+                    const std::vector<std::string>& methods, const std::vector<RunRecord>& runs,
                     const RelativeRule& rule);
 
 /// Every row of `t` in the order of tables.csv: per true cost its cells, then its TOTAL rows;

@@ -17,11 +17,16 @@ struct MethodParameters;  // method_parameters.hpp
 struct MethodConfig {
   std::string name;          ///< label in tables and run ids ("FP-AW"); a safe file-name component
   std::string kind;          ///< one of method_kind_names()
+  std::string description;   ///< free text
   bool observes_true_cost = false;  ///< FP-AW: runs once per true cost
   std::string source_file;
-  nlohmann::json resolved;   ///< every value used, defaults filled in
-  std::shared_ptr<const MethodParameters> parameters;
+  std::shared_ptr<const MethodParameters> parameters;  ///< the kind's (its registry entry reads them)
 };
+
+/// The method document's resolved form: name, kind, description, the kind's sections as its
+/// registry entry writes them and fault_injection, every default that applied included. It reads
+/// back (parse_method_config) as the same config.
+nlohmann::json to_json(const MethodConfig& config);
 
 /// Parse a method config document. `overridden` lists dotted paths (relative to the method
 /// document) set from the command line, so their errors point at --set. Throws InputError.

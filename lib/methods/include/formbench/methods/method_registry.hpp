@@ -1,13 +1,15 @@
 #pragma once
 // The method registry: one entry per kind of formation system (fp-aw, fp, fs, af, and any
 // extension). An entry owns everything kind-specific: its description, whether it observes a
-// true cost, how its sections are read from a method config (its own parameter struct, defaults
-// and validation) and how a method is built for a trial. No code outside the registry dispatches
-// on a kind's name.
+// true cost, how its sections are read from a method config and written to the resolved config
+// (its own parameter struct with one field list, defaults and validation) and how a method is
+// built for a trial. No code outside the registry dispatches on a kind's name.
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/methods/formation_method.hpp"
@@ -35,12 +37,33 @@ struct MethodKind {
   /// Builds the method for one trial. Throws std::invalid_argument when the scene does not suit.
   std::unique_ptr<FormationMethod> (*make)(const MethodParameters& parameters,
                                            const MethodContext& context) = nullptr;
+  /// Writes the kind's sections of `parameters` (what parse read, every default included) into
+  /// the method's resolved config `document`.
+  void (*write)(const MethodParameters& parameters, nlohmann::json& document) = nullptr;
 };
+
+/// parse and write of a kind whose parameter struct P lists its sections of the method document in
+/// one serialize(Archive&): P's field list read from `document` (starting from `initial`) and
+/// validated, and written back.
+template <class P>
+std::shared_ptr<P> read_method_parameters(YamlReader& document, P initial = {}) {
+  auto p = std::make_shared<P>(std::move(initial));
+  FieldReader fields(document);
+  p->serialize(fields);
+  if constexpr (Validatable<P>) validate_at(*p, document);
+  return p;
+}
+template <class P>
+void write_method_parameters(const MethodParameters& parameters, nlohmann::json& document) {
+  P copy = dynamic_cast<const P&>(parameters);
+  FieldWriter fields(document);
+  copy.serialize(fields);
+}
 
 /// Every registered kind: fp-aw, fp, fs, af, then extensions in registration order.
 const std::vector<MethodKind>& method_registry();
 /// Adds an extension (call it from a static initialiser). Throws std::invalid_argument on a
-/// duplicate or empty kind or a missing function. Returns true so it can initialise a bool.
+/// duplicate or empty kind or a missing function (parse, make and write). Returns true so it can initialise a bool.
 bool register_method_kind(MethodKind kind);
 /// The entry of `kind`, or nullptr.
 const MethodKind* find_method_kind(const std::string& kind);

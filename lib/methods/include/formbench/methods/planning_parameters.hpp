@@ -35,7 +35,29 @@ struct PlannerSettings {
   }
 };
 
+/// YAML section `adaptive_weights` (fp-aw): Algorithm 1's settings, flat, and `initial_weights`.
+struct AdaptiveWeightsSection {
+  AdaptiveWeightsConfig& config;
+  std::optional<std::vector<double>>& initial_weights;
+  void validate() const { config.validate(); }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.inline_fields(config);
+    a.field("initial_weights", initial_weights, "uniform");
+  }
+};
+
+/// YAML section `static_weights` (fp).
+struct StaticWeightsSection {
+  std::optional<std::vector<double>>& weights;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("weights", weights, "uniform_simplex");
+  }
+};
+
 struct PlanningParameters : MethodParameters {
+  bool adaptive_kind = false;  ///< fp-aw (set by the kind, not a key): which weights section it has
   PlannerSettings planner;
   LyapunovControllerConfig controller;
   CertificateSettings certificate;
@@ -44,6 +66,22 @@ struct PlanningParameters : MethodParameters {
   std::optional<std::vector<double>> initial_weights;
   /// fp: the weights (nullopt = one uniform draw on the simplex per trial).
   std::optional<std::vector<double>> static_weights;
+
+  /// The kind's sections of the method document. The weights' count, sign and sum, and the fit's
+  /// checks that need the basis count, are checked where the kind reads them (planning_method.cpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.required_field("planner", planner);
+    if (adaptive_kind) {
+      AdaptiveWeightsSection section{adaptive, initial_weights};
+      a.field("adaptive_weights", section);
+    } else {
+      StaticWeightsSection section{static_weights};
+      a.field("static_weights", section);
+    }
+    a.field("controller", controller);
+    a.field("barrier_certificate", certificate);
+  }
 };
 
 }  // namespace formbench

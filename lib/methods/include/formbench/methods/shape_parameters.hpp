@@ -39,9 +39,9 @@ struct AffineSettings {
 
 struct ShapeParameters : MethodParameters {
   enum class Controller { kLyapunov, kAffine };
-  Controller kind = Controller::kLyapunov;
+  Controller kind = Controller::kLyapunov;  ///< set by the kind (fs, af), not a key
   BoxShapeConfig box;
-  FormationShapeConfig shape;           ///< YAML `shape`, read only when given (default: the box)
+  FormationShapeConfig shape;           ///< YAML `shape` (default: the box)
   LyapunovControllerConfig controller;  ///< fs
   AffineSettings affine;                ///< af
   // On, the other fields at their defaults (a designated initialiser would have to list them all).
@@ -50,6 +50,19 @@ struct ShapeParameters : MethodParameters {
     on.enabled = true;
     return on;
   }();
+
+  /// The kind's sections of the method document: fs has `controller`, af `affine`. AF's checks
+  /// of its design against the shape are made where the kind reads them (shape_method.cpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("box", box);
+    a.field("shape", shape);
+    if (kind == Controller::kLyapunov)
+      a.field("controller", controller);
+    else
+      a.field("affine", affine);
+    a.field("barrier_certificate", certificate);
+  }
 };
 
 }  // namespace formbench

@@ -1,21 +1,25 @@
 #pragma once
-// TrialResult: what one closed-loop trial produced, typed until the run record is written
-// (to_json, schema in docs/results.md).
+// TrialResult: what one closed-loop trial produced, typed until the run record is made from it
+// (RunRecord, formbench/experiment/run_record.hpp; schema in docs/results.md).
 #include <Eigen/Dense>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/methods/formation_method.hpp"
 #include "formbench/sim/safety_monitor.hpp"
 
 namespace formbench {
 
 enum class RunStatus { kOk, kFailed };
+inline std::span<const EnumChoice<RunStatus>> enum_choices(RunStatus) {
+  static constexpr EnumChoice<RunStatus> kChoices[] = {{RunStatus::kOk, "ok"}, {RunStatus::kFailed, "failed"}};
+  return kChoices;
+}
 const char* to_string(RunStatus status);
 /// "ok" | "failed"; nullopt for anything else.
 std::optional<RunStatus> run_status_from_string(std::string_view text);
@@ -41,9 +45,5 @@ struct TrialResult {
 
 /// A failed result with `reason`.
 TrialResult failed_trial(int steps, std::string reason);
-
-/// The run record body: status, reason, steps, and when ok the means, safety counters, leader
-/// progress, final poses and the method summary.
-nlohmann::json to_json(const TrialResult& result);
 
 }  // namespace formbench

@@ -3,7 +3,6 @@
 // the leader's waypoint controller, the true-cost parameters (the metric must be the same for
 // every method) and the seeded perturbation of the agents' initial poses.
 #include "formbench/core/fields.hpp"
-#include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/sim/robotarium_constants.hpp"
 #include "formbench/sim/waypoint_leader.hpp"
@@ -28,7 +27,7 @@ struct TrialSettings {
   WaypointLeaderConfig leader;
   TrueCostConfig true_costs;
   InitialPerturbation perturbation;
-  /// The experiment file's sections.
+  /// The experiment file's sections (each optional: the defaults above when absent).
   template <class Archive>
   void serialize(Archive& a) {
     a.field("leader", leader);
@@ -36,9 +35,5 @@ struct TrialSettings {
     a.field("initial_perturbation", perturbation);
   }
 };
-
-/// Reads the optional sections `leader`, `true_cost_parameters` and `initial_perturbation` of an
-/// experiment file (defaults above when absent). Throws InputError.
-TrialSettings parse_trial_settings(YamlReader& experiment);
 
 }  // namespace formbench

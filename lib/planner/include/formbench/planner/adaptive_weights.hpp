@@ -67,8 +67,7 @@ struct AdaptiveWeightsConfig {
     a.field("forgetting_range", forgetting_range, ValueRange::above(0).at_most(1));  // each end
     a.field("tau_x_range_m", tau_x_range_m, kNonNegative);
     a.field("fail_on_solver_failure", fail_on_solver_failure);
-    // Read only when given: configs without it resolve (and digest) as before.
-    if (a.has("validation")) a.field("validation", validation);
+    a.field("validation", validation);
   }
 };
 

@@ -61,6 +61,16 @@ inline std::span<const EnumChoice<WeightsSolverKind>> enum_choices(WeightsSolver
 /// allows, so the tolerance is set near round-off; unrelaxed bounds keep a_i >= l exactly.
 IpoptOptions default_weight_fit_ipopt_options();
 
+/// YAML key `ipopt`: Ipopt's options as a free-form map of scalars, each given one replacing the
+/// default of that name. Integers stay integers, except for options named like tolerances or
+/// bounds (Ipopt's numeric options refuse integer setters).
+struct IpoptOptionsField : IpoptOptions {
+  using IpoptOptions::IpoptOptions;
+  IpoptOptionsField(IpoptOptions options) : IpoptOptions(std::move(options)) {}  // NOLINT: implicit
+  void read_field(YamlReader& reader, const std::string& key);
+  nlohmann::json write_field() const;
+};
+
 struct WeightFitConfig {
   FitMode fit = FitMode::kSimplex;
   WeightsSolverKind solver = WeightsSolverKind::kExact;
@@ -74,14 +84,14 @@ struct WeightFitConfig {
   /// data with kSolverFailed. See docs/notes/weights.md for the bias it adds.
   double regularization = 1e-5;
   /// Options for weights_solver: ipopt (default_weight_fit_ipopt_options()).
-  IpoptOptions ipopt = default_weight_fit_ipopt_options();
+  IpoptOptionsField ipopt = default_weight_fit_ipopt_options();
 
   /// Throws FieldError naming the bad key.
   void validate() const { check_fields(*this); }
   /// validate() plus the checks that need the basis count N: 1 <= N <= kMaxWeightBasis
   /// (std::invalid_argument) and N l < 1 (FieldError at weight_lower_bound).
   void validate_for(int num_basis) const;
-  /// The YAML fields, written flat in `adaptive_weights` (ipopt is a free-form map read apart).
+  /// The YAML fields, written flat in `adaptive_weights`.
   template <class Archive>
   void serialize(Archive& a) {
     a.field("fit", fit);
@@ -89,6 +99,7 @@ struct WeightFitConfig {
     a.field("weight_lower_bound", weight_lower_bound, ValueRange::above(0).below(1));
     a.field("min_scale", min_scale, kPositive);
     a.field("regularization", regularization, ValueRange::at_least(0).below(1));
+    a.field("ipopt", ipopt);
   }
 };
 

@@ -37,9 +37,8 @@ struct WaypointLeaderConfig {
     a.field("gain", gain, kPositive);
     a.field("speed_limit_m_s", speed_limit_m_s, kPositive);
     a.field("switch_radius_m", switch_radius_m, kPositive);
-    // Read only when given: experiments without them resolve (and digest) as before.
-    if (a.has("lag_policy")) a.field("lag_policy", lag_policy);
-    if (a.has("lag_distance_m")) a.field("lag_distance_m", lag_distance_m, kPositive);
+    a.field("lag_policy", lag_policy);
+    a.field("lag_distance_m", lag_distance_m, kPositive);
   }
 };
 
