@@ -28,7 +28,7 @@ struct RangedConfig {
 };
 }  // namespace
 
-TEST_CASE("YamlReader reads values, fills defaults and records the resolved config", "[core][yaml]") {
+TEST_CASE("YamlReader reads values and fills defaults", "[core][yaml]") {
   auto r = reader("a: 1.5\nb: 3\nc: true\nd: hello\ne: [1, 2]\nsub: {x: 2}\n");
   CHECK(r.number("a") == 1.5);
   CHECK(r.integer("b", 0, 10) == 3);
@@ -41,10 +41,6 @@ TEST_CASE("YamlReader reads values, fills defaults and records the resolved conf
   CHECK(sub.number("y", 4.0) == 4.0);
   sub.finish();
   r.finish();
-  const auto& j = r.resolved();
-  CHECK(j["a"] == 1.5);
-  CHECK(j["missing"] == 7.0);
-  CHECK(j["sub"]["y"] == 4.0);
 }
 
 TEST_CASE("YamlReader errors name file, line, column and field", "[core][yaml]") {

@@ -322,22 +322,9 @@ std::string apply_yaml_override(YAML::Node root, const std::string& dotted_path,
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string prefix,
                        std::shared_ptr<const std::set<std::string>> overridden)
-    : YamlReader(std::move(node), std::move(file), std::move(prefix), std::move(overridden),
-                 std::make_shared<nlohmann::json>(nlohmann::json::object()),
-                 nlohmann::json::json_pointer()) {}
-
-YamlReader::YamlReader(YAML::Node node, std::string file, std::string prefix,
-                       std::shared_ptr<const std::set<std::string>> overridden,
-                       std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at)
-    : node_(std::move(node)),
-      file_(std::move(file)),
-      prefix_(std::move(prefix)),
-      overridden_(std::move(overridden)),
-      resolved_(std::move(resolved)),
-      at_(std::move(at)) {
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), overridden_(std::move(overridden)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
     fail("", "expected a map of keys");
-  if (resolved_->is_null() || !resolved_->contains(at_)) (*resolved_)[at_] = nlohmann::json::object();
 }
 
 std::string YamlReader::path(const std::string& key) const {
@@ -424,10 +411,6 @@ YAML::Node YamlReader::get(const std::string& key) {
   return n;
 }
 
-void YamlReader::record(const std::string& key, nlohmann::json value) {
-  (*resolved_)[at_ / key] = std::move(value);
-}
-
 namespace {
 bool parse_double(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -454,7 +437,6 @@ double YamlReader::number(const std::string& key, std::optional<double> fallback
     if (!parse_double(n.Scalar(), v)) fail(key, "expected a number, got '" + n.Scalar() + "'");
     if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + n.Scalar() + "'");
   }
-  record(key, v);
   return v;
 }
 
@@ -494,7 +476,6 @@ long long YamlReader::integer(const std::string& key, long long lo, long long hi
   if (v < lo || v > hi)
     fail(key, "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
                   std::to_string(v));
-  record(key, v);
   return v;
 }
 
@@ -510,7 +491,6 @@ bool YamlReader::boolean(const std::string& key, std::optional<bool> fallback) {
     else if (s == "false" || s == "False" || s == "no" || s == "off") v = false;
     else fail(key, "expected true or false, got '" + s + "'");
   }
-  record(key, v);
   return v;
 }
 
@@ -524,7 +504,6 @@ std::string YamlReader::string(const std::string& key, std::optional<std::string
     if (!n.IsScalar()) fail(key, "expected a string");
     v = n.Scalar();
   }
-  record(key, v);
   return v;
 }
 
@@ -569,7 +548,6 @@ std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size
     fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
   for (std::size_t i = 0; i < v.size(); ++i)
     if (!each.contains(v[i])) fail(key + "[" + std::to_string(i) + "]", each.violation(v[i]));
-  record(key, v);
   return v;
 }
 
@@ -589,7 +567,6 @@ std::vector<std::string> YamlReader::strings(const std::string& key,
       v.push_back(n[i].Scalar());
     }
   }
-  record(key, v);
   return v;
 }
 
@@ -598,33 +575,29 @@ YamlReader YamlReader::child(const std::string& key, bool optional) {
   if (!n.IsDefined()) {
     if (!optional) fail(key, "missing required section");
     // A fresh empty map (never assign through `n`: it may be a zombie handle).
-    return YamlReader(YAML::Node(YAML::NodeType::Map), file_, path(key), overridden_, resolved_,
-                      at_ / key);
+    return YamlReader(YAML::Node(YAML::NodeType::Map), file_, path(key), overridden_);
   }
   if (!n.IsMap()) fail(key, "expected a map of keys");
-  return YamlReader(n, file_, path(key), overridden_, resolved_, at_ / key);
+  return YamlReader(n, file_, path(key), overridden_);
 }
 
 std::vector<YamlReader> YamlReader::children(const std::string& key) {
   YAML::Node n = get(key);
   if (!n.IsDefined()) fail(key, "missing required list");
   if (!n.IsSequence()) fail(key, "expected a list");
-  record(key, nlohmann::json::array());
   std::vector<YamlReader> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = path(key) + "[" + std::to_string(i) + "]";
     if (!n[i].IsMap())
       throw InputError(source_location(file_, n[i].Mark()), p,
                        "expected a map of keys");
-    out.push_back(YamlReader(n[i], file_, p, overridden_, resolved_, at_ / key / i));
+    out.push_back(YamlReader(n[i], file_, p, overridden_));
   }
   return out;
 }
 
 YAML::Node YamlReader::raw(const std::string& key) {
-  YAML::Node n = get(key);
-  if (n.IsDefined()) record(key, yaml_to_json(n));
-  return n;
+  return get(key);
 }
 
 void YamlReader::finish() {

@@ -152,7 +152,6 @@ class FieldReader {
   void field(const char* key, std::optional<std::vector<double>>& v, const char* absent_word) {
     const YAML::Node n = r_.raw(key);
     if (!n.IsDefined() || n.IsNull() || (n.IsScalar() && n.Scalar() == absent_word)) {
-      r_.string(key, std::string(absent_word));
       v.reset();
       return;
     }

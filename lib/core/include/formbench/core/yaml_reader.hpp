@@ -1,8 +1,8 @@
 #pragma once
 // YamlReader: strict, located reading of YAML config files.
-// Every value read is checked (type, finiteness, range) and recorded into a JSON object, so the
-// same field list serves YAML in and resolved-config JSON out. finish() rejects unknown keys:
-// a typo must never silently fall back to a default.
+// Every value read is checked (type, finiteness, range); the resolved config is written from the
+// structs read (FieldWriter, fields.hpp). finish() rejects unknown keys: a typo must never
+// silently fall back to a default.
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -87,7 +87,7 @@ class YamlReader {
   /// A sequence of maps.
   std::vector<YamlReader> children(const std::string& key);
   /// Element `index` of a sequence this reader wraps (used by children()).
-  /// Raw access for free-form content (kept verbatim in the resolved JSON).
+  /// Raw access for free-form content (a field type that reads itself, fields.hpp).
   YAML::Node raw(const std::string& key);
 
   /// Throws InputError for the first key that was never read.
@@ -104,26 +104,17 @@ class YamlReader {
   std::string path(const std::string& key) const;
   const std::string& file() const { return file_; }
 
-  /// Everything read so far, with defaults filled in.
-  const nlohmann::json& resolved() const { return *resolved_; }
-
  private:
-  YamlReader(YAML::Node node, std::string file, std::string prefix,
-             std::shared_ptr<const std::set<std::string>> overridden,
-             std::shared_ptr<nlohmann::json> resolved, nlohmann::json::json_pointer at);
   YAML::Node get(const std::string& key);
   /// The node at `relative` ("a.b[2].c") below this one, or an undefined node.
   YAML::Node find(const std::string& relative) const;
   /// The override that set `full_path` or a map or list element holding it, or nullptr.
   const std::string* override_of(const std::string& full_path) const;
-  void record(const std::string& key, nlohmann::json value);
 
   YAML::Node node_;
   std::string file_;
   std::string prefix_;
   std::shared_ptr<const std::set<std::string>> overridden_;
-  std::shared_ptr<nlohmann::json> resolved_;
-  nlohmann::json::json_pointer at_;
   std::set<std::string> used_;
 };
 
