@@ -99,13 +99,16 @@ struct Reference {
   std::map<std::string, std::string> tables;   ///< tables.{csv,json,md}
   std::map<std::string, std::string> records;  ///< runs/<id>.json by file name
   std::map<std::string, std::string> cache;    ///< cache entries by file name
-  std::string claims;                          ///< claims.json without its folder field
+  std::string claims;                          ///< claims.json without its folder and claims file fields
 };
 
+/// claims.json without what depends on where its folder is: the folder's name, and the claims
+/// file by its path from the folder.
 std::string claims_without_folder(const fs::path& file) {
   nlohmann::json j = nlohmann::json::parse(slurp(file), nullptr, false);
   if (j.is_discarded() || !j.is_object()) return "unparsable: " + slurp(file);
   j.erase("folder");
+  j.erase("claims_file");
   return j.dump();
 }
 

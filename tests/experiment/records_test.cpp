@@ -149,7 +149,7 @@ TEST_CASE("a timing record and a manifest read back as written", "[records]") {
   CHECK(fs::path(back.source_file).is_relative());
 }
 
-TEST_CASE("files of a newer major schema are refused naming the file; older minors are read", "[records]") {
+TEST_CASE("files of a newer major schema are refused naming the file, older minors are read", "[records]") {
   const Experiment e = records_experiment();
   nlohmann::json record = to_json(run_one(e, enumerate_runs(e).front()));
   record["schema"] = "formbench.run/2";
@@ -239,7 +239,7 @@ TEST_CASE("the config digest is of the content, not of where the files are", "[r
   CHECK(records_experiment({"steps=41"}).digest != e.digest);
 }
 
-TEST_CASE("a method that throws is one failed record with its reason; the other runs finish", "[records][faults]") {
+TEST_CASE("a method that throws is one failed record with its reason while the other runs finish", "[records][faults]") {
   register_throwing_kind();
   const fs::path dir = records_scratch("throwing");
   write_file_atomically(dir / "throwing.yaml", "name: Throwing\nkind: records-test-throwing\n");

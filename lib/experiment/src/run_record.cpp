@@ -8,7 +8,7 @@
 namespace formbench {
 
 void RunSpec::validate() const {
-  if (!is_safe_file_component(id)) throw std::invalid_argument("id '" + id + "' is not a safe file name");
+  if (!is_safe_file_component(id)) throw std::invalid_argument("unsafe run id '" + id + "' (not a safe file name)");
 }
 
 std::optional<double> RunRecord::mean(const std::string& cost) const {
