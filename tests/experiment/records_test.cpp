@@ -277,3 +277,19 @@ TEST_CASE("a method that throws is one failed record with its reason while the o
   CHECK_FALSE(failed->mean);
   CHECK(r.tables->find("protection", "env1", "FS")->trials == 2);
 }
+
+TEST_CASE("every shipped method file reads back from its resolved config as the same config", "[records]") {
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kSource / "configs/methods")) {
+    if (entry.path().extension() != ".yaml") continue;
+    INFO(entry.path().string());
+    const MethodConfig m = load_method_config(entry.path().string());
+    const nlohmann::json written = to_json(m);
+    const MethodConfig back = parse_method_config(YAML::Load(written.dump()), "resolved");
+    CHECK(to_json(back) == written);
+    CHECK(back.kind == m.kind);
+    CHECK(back.name == m.name);
+    ++files;
+  }
+  CHECK(files >= 12);
+}
