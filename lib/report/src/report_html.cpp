@@ -204,7 +204,7 @@ class Page {
   }
 
  private:
-  std::string experiment_name() const { return in_.manifest.value("experiment", std::string("?")); }
+  std::string experiment_name() const { return in_.manifest.experiment.empty() ? "?" : in_.manifest.experiment; }
 
   void nav() {
     os_ << "<nav><a href=\"#claims\">claims</a><a href=\"#tables\">Tables 1 and 2</a><a href=\"#spread\">spread over "
@@ -224,9 +224,9 @@ class Page {
            "Formations</em> (Cornwall and Bos) on this result folder: experiment <code>"
         << h(experiment_name()) << "</code>, " << in_.tables.environments.size() << " environments &times; "
         << in_.tables.methods.size() << " methods (" << h(join(in_.tables.methods, ", ")) << ") &times; "
-        << h(in_.manifest.contains("config") ? readings_value("trials") : "?") << " trials of "
-        << in_.runs.steps << " steps, run " << h(in_.manifest.value("start_time", std::string("?"))) << " on "
-        << h(in_.manifest.value("host", std::string("?"))) << ".</p>\n";
+        << h(!in_.manifest.config.is_null() ? readings_value("trials") : "?") << " trials of "
+        << in_.runs.steps << " steps, run " << h(in_.manifest.start_time) << " on "
+        << h(in_.manifest.host) << ".</p>\n";
     for (const std::string& note : in_.notes) os_ << "<p class=\"note\">" << h(note) << "</p>\n";
     os_ << "<table class=\"sortable\" id=\"claims-table\">\n<thead><tr><th>claim</th><th>verdict</th><th>how sure</th>"
         << "<th class=\"num\">value</th><th>holds if</th><th class=\"num\">" << percent_
@@ -567,7 +567,7 @@ class Page {
           << "</figcaption></figure>\n";
     os_ << "<h3>FP-AW's weights over time</h3>\n";
     std::string example;
-    for (const RunOutcome& r : in_.runs.runs)
+    for (const RunRecord& r : in_.runs.runs)
       if (example.empty() && r.true_cost != kAllTrueCosts) example = r.id;
     if (example.empty() && !in_.runs.runs.empty()) example = in_.runs.runs.front().id;
     if (in_.traces.empty()) {
@@ -593,31 +593,31 @@ class Page {
 
   // ---- provenance
   void provenance() {
-    const nlohmann::json& m = in_.manifest;
+    const Manifest& m = in_.manifest;
     const std::string folder = in_.options.folder.string();
-    auto field = [&](const char* key) { return m.contains(key) && m[key].is_string() ? m[key].get<std::string>() : std::string("?"); };
-    auto tool = [&](const char* key) {
-      const nlohmann::json::json_pointer p(std::string("/tool/") + key);
-      return m.contains(p) && m.at(p).is_string() ? m.at(p).get<std::string>() : std::string("?");
-    };
+    auto known = [](const std::string& v) { return v.empty() ? std::string("?") : v; };
     os_ << "<section id=\"provenance\">\n<h2>Provenance</h2>\n<dl class=\"kv\">"
         << "<dt>result folder</dt><dd><code>" << h(folder) << "</code></dd>"
-        << "<dt>experiment</dt><dd><code>" << h(field("experiment")) << "</code> from <code>" << h(field("source_file"))
+        << "<dt>experiment</dt><dd><code>" << h(known(m.experiment)) << "</code> from <code>" << h(known(m.source_file))
         << "</code></dd>"
         << "<dt>config digest</dt><dd><code>" << h(in_.runs.config_digest) << "</code> (FNV-1a of the resolved config)</dd>"
-        << "<dt>runs made by</dt><dd>" << h(tool("name")) << " " << h(tool("version")) << ", commit <code>"
-        << h(tool("commit")) << "</code></dd>"
-        << "<dt>date</dt><dd>" << h(field("start_time")) << "</dd>"
-        << "<dt>machine</dt><dd>" << h(field("host")) << "</dd>";
-    if (m.contains("shard") && m["shard"].is_object())
-      os_ << "<dt>shards</dt><dd>" << h(m["shard"].value("count", 1) > 1 ? "shard " + m["shard"].dump() : "unsharded or merged")
-          << (m.contains("merged_from") ? " (merged from " + h(m["merged_from"].dump()) + ")" : "") << "</dd>";
+        << "<dt>runs made by</dt><dd>" << h(known(m.tool.name)) << " " << h(known(m.tool.version)) << ", commit <code>"
+        << h(known(m.tool.commit)) << "</code></dd>"
+        << "<dt>date</dt><dd>" << h(known(m.start_time)) << "</dd>"
+        << "<dt>machine</dt><dd>" << h(known(m.host)) << "</dd>";
+    os_ << "<dt>shards</dt><dd>" << h(m.shard.count > 1 ? "shard " + std::to_string(m.shard.index) + "/" + std::to_string(m.shard.count) : "unsharded or merged");
+    if (!m.merged_from.empty()) {
+      std::string from;
+      for (const std::string& f : m.merged_from) from += (from.empty() ? "" : ", ") + f;
+      os_ << " (merged from " << h(from) << ")";
+    }
+    os_ << "</dd>";
     os_ << "<dt>this page</dt><dd>" << h(in_.generator) << "; claims <code>" << h(in_.claims.claims_file) << "</code>"
         << (in_.claims.paper ? "; the paper's tables <code>" + h(in_.claims.paper->paper_file) + "</code>" : "") << "</dd>"
         << "<dt>readings</dt><dd>the table under the claims, and manifest.json's <code>config</code> in full</dd>"
         << "</dl>\n";
     std::string example;
-    for (const RunOutcome& r : in_.runs.runs)
+    for (const RunRecord& r : in_.runs.runs)
       if (example.empty() && r.true_cost != kAllTrueCosts) example = r.id;
     if (example.empty() && !in_.runs.runs.empty()) example = in_.runs.runs.front().id;
     os_ << "<p><strong>Replay any run</strong> from the manifest alone (its scenes, methods and seed), checked bit for "
@@ -629,11 +629,11 @@ class Page {
            "<th class=\"num\">trial</th><th class=\"num\">seed</th><th>status</th><th class=\"num\">wall [s]</th></tr>"
            "</thead>\n<tbody>\n";
     for (std::size_t k = 0; k < in_.runs.runs.size(); ++k) {
-      const RunOutcome& r = in_.runs.runs[k];
+      const RunRecord& r = in_.runs.runs[k];
       const std::optional<double> wall = k < in_.runs.wall_s.size() ? in_.runs.wall_s[k] : std::nullopt;
       os_ << "<tr><td><code>" << h(r.id) << "</code></td><td>" << h(r.environment) << "</td><td>" << h(r.method)
           << "</td><td>" << h(r.true_cost) << "</td><td class=\"num\">" << r.trial << "</td><td class=\"num\">" << r.seed
-          << "</td><td>" << (r.ok ? "ok" : "failed: " + h(r.reason)) << "</td><td class=\"num\" data-sort=\""
+          << "</td><td>" << (r.ok() ? "ok" : "failed: " + h(r.reason)) << "</td><td class=\"num\" data-sort=\""
           << sort_key(wall) << "\">" << (wall ? fixed_text(*wall, 3) : "n/a") << "</td></tr>\n";
     }
     os_ << "</tbody>\n</table>\n</details>\n</section>\n";

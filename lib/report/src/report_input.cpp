@@ -70,10 +70,10 @@ std::vector<std::optional<double>> paper_values(const ClaimsReport& claims, cons
 }
 
 /// The basis names of `method` in the manifest's resolved config (w0, w1, ... when it has none).
-std::vector<std::string> basis_of(const nlohmann::json& manifest, const std::string& method, std::size_t weights) {
+std::vector<std::string> basis_of(const Manifest& manifest, const std::string& method, std::size_t weights) {
   std::vector<std::string> names;
   // readings_of has checked that config.methods[].config are objects.
-  for (const nlohmann::json& m : manifest.at("config").at("methods")) {
+  for (const nlohmann::json& m : manifest.config.at("methods")) {
     const nlohmann::json& c = m.at("config");
     const nlohmann::json::json_pointer basis("/planner/basis");
     if (c.value("name", "") != method || !c.contains(basis) || !c.at(basis).is_array()) continue;
@@ -100,7 +100,7 @@ ReportInput read_report_input(const ReportOptions& options) {
   in.runs = read_folder_runs(options.folder);
   in.tables = build_tables(in.runs);
   in.trials = collect_cell_trials(in.runs.true_costs, in.runs.environments, in.runs.methods, in.runs.runs);
-  in.readings = readings_of(in.manifest.value("config", nlohmann::json()), (options.folder / "manifest.json").string());
+  in.readings = readings_of(in.manifest.config, (options.folder / "manifest.json").string());
   in.claims = check_claims_on_folder(options.folder, options.claims_file);
   if (in.claims.paper) in.paper = load_paper_tables(in.claims.paper->paper_file);
   in.paper_claim_reason = paper_mismatch(in.claims, in.tables, in.paper ? &*in.paper : nullptr);
@@ -123,8 +123,8 @@ ReportInput read_report_input(const ReportOptions& options) {
   for (const fs::path& png : files_in(options.folder, "figures", ".png"))
     in.figures.push_back({fs::relative(png, options.folder).generic_string(), png_data_uri(read_file(png), png)});
 
-  std::map<std::string, const RunOutcome*> run_of;
-  for (const RunOutcome& r : in.runs.runs) run_of[r.id] = &r;
+  std::map<std::string, const RunRecord*> run_of;
+  for (const RunRecord& r : in.runs.runs) run_of[r.id] = &r;
   for (const fs::path& csv_file : files_in(options.folder, "traces", ".csv")) {
     const std::string id = csv_file.stem().string();
     auto it = run_of.find(id);

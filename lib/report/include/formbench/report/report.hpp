@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "formbench/experiment/manifest.hpp"
 #include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/output_folder.hpp"
@@ -45,7 +46,7 @@ struct ReportTrace {
 
 struct ReportInput {
   ReportOptions options;
-  nlohmann::json manifest;
+  Manifest manifest;
   FolderRuns runs;
   Tables tables;                       ///< rebuilt from the records with the default zero rule (= tables.csv)
   std::vector<CellTrials> trials;      ///< per cell of `tables`, in its order
