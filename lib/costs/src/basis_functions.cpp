@@ -129,6 +129,7 @@ class ProximityBasis final : public EvaluatedBasis<ProximityBasis> {
   friend EvaluatedBasis<ProximityBasis>;
 
  public:
+  explicit ProximityBasis(const BasisSpec&) {}
   std::string name() const override { return "proximity"; }
 
  private:
@@ -446,43 +447,87 @@ std::string known_basis_names() {
   return text;
 }
 
+void check_softmin(const BasisSpec& spec) {
+  if (spec.neighbours.kind != NeighbourKind::all)
+    throw FieldError(std::vector<std::string>{"neighbours.kind", "name"},
+                     "name " + spec.name + " takes neighbours.kind all (it takes a smooth min over every agent "
+                     "for every threat), got " + to_string(spec.neighbours.kind));
+}
+
+template <class Basis>
+std::unique_ptr<BasisFunction> make_basis(const BasisSpec& spec) {
+  return std::make_unique<Basis>(spec);
+}
+
+std::vector<BasisDefinition>& basis_entries() {
+  static std::vector<BasisDefinition> entries{
+      {"proximity", "f1 = sum_i |p - x_i|^2, eq. (surr_proximity_cost)", true, {}, nullptr, &make_basis<ProximityBasis>},
+      {"protection", "f2 = sum_i sum_{j in N_i} w los_eps(s_j - x_i, p - x_i), eq. (surr_protection_cost)", true,
+       {}, nullptr, &make_basis<ProtectionBasis>},
+      {"obstacle", "f3 = sum_i sum_{k in N_i} w exp(-zeta |o_k - x_i|^2), eq. (surr_obstacle_cost)", true, {},
+       nullptr, &make_basis<ObstacleBasis>},
+      {"agent_avoidance", "f4 = sum_i sum_{i' in N_i} w exp(-zeta |x_i' - x_i|^2), eq. (surr_agent_avoidance_cost)",
+       true, {}, nullptr, &make_basis<AgentAvoidanceBasis>},
+      {"payload_avoidance", "f5 = sum_i exp(-zeta |p - x_i|^2), eq. (surr_collision_avoidance_cost)", true, {},
+       nullptr, &make_basis<PayloadAvoidanceBasis>},
+      {"protection_softmin", "sum_j softmin_T over agents of los_eps, -> c1 of eq. (protection_cost) as T -> 0 "
+       "(an extension, docs/notes/readings.md)", false, {"temperature"}, &check_softmin,
+       &make_basis<ProtectionSoftminBasis>},
+  };
+  return entries;
+}
+
 }  // namespace
 
 void BasisSpec::validate() const {
   check_fields(*this);
-  if (name == "protection_softmin" && neighbours.kind != NeighbourKind::all)
-    throw FieldError(std::vector<std::string>{"neighbours.kind", "name"},
-                     "name protection_softmin takes neighbours.kind all (it takes a smooth min over every agent "
-                     "for every threat), got " + to_string(neighbours.kind));
+  if (const BasisDefinition* definition = find_basis_function(name); definition && definition->check)
+    definition->check(*this);
 }
 
-const std::vector<std::string>& basis_function_names() {
-  static const std::vector<std::string> names{"proximity",       "protection",
-                                              "obstacle",        "agent_avoidance",
-                                              "payload_avoidance", "protection_softmin"};
+const std::vector<BasisDefinition>& basis_registry() { return basis_entries(); }
+
+bool register_basis_function(BasisDefinition definition) {
+  if (definition.name.empty()) throw std::invalid_argument("a basis function needs a name");
+  if (!definition.make)
+    throw std::invalid_argument("basis function '" + definition.name + "' has no make function");
+  if (find_basis_function(definition.name))
+    throw std::invalid_argument("basis function '" + definition.name + "' is registered twice");
+  basis_entries().push_back(std::move(definition));
+  return true;
+}
+
+const BasisDefinition* find_basis_function(const std::string& name) {
+  for (const BasisDefinition& d : basis_entries())
+    if (d.name == name) return &d;
+  return nullptr;
+}
+
+std::vector<std::string> basis_function_names() {
+  std::vector<std::string> names;
+  for (const BasisDefinition& d : basis_entries()) names.push_back(d.name);
   return names;
 }
 
-const std::vector<std::string>& paper_basis_function_names() {
-  static const std::vector<std::string> names(basis_function_names().begin(),
-                                               basis_function_names().begin() + 5);
+std::vector<std::string> paper_basis_function_names() {
+  std::vector<std::string> names;
+  for (const BasisDefinition& d : basis_entries())
+    if (d.in_paper) names.push_back(d.name);
   return names;
+}
+
+bool basis_takes_key(const std::string& name, const std::string& key) {
+  const BasisDefinition* d = find_basis_function(name);
+  return d && std::find(d->own_keys.begin(), d->own_keys.end(), key) != d->own_keys.end();
 }
 
 std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec) {
-  const auto& names = basis_function_names();
-  if (std::find(names.begin(), names.end(), spec.name) == names.end()) {
-    throw std::invalid_argument("unknown basis function '" + spec.name + "'; known: " +
-                                known_basis_names());
+  const BasisDefinition* definition = find_basis_function(spec.name);
+  if (!definition) {
+    throw std::invalid_argument("unknown basis function '" + spec.name + "'; known: " + known_basis_names());
   }
   spec.validate();
-  if (spec.name == "proximity") return std::make_unique<ProximityBasis>();
-  if (spec.name == "protection") return std::make_unique<ProtectionBasis>(spec);
-  if (spec.name == "obstacle") return std::make_unique<ObstacleBasis>(spec);
-  if (spec.name == "agent_avoidance") return std::make_unique<AgentAvoidanceBasis>(spec);
-  if (spec.name == "payload_avoidance") return std::make_unique<PayloadAvoidanceBasis>(spec);
-  if (spec.name == "protection_softmin") return std::make_unique<ProtectionSoftminBasis>(spec);
-  throw std::logic_error("basis function '" + spec.name + "' is registered but has no factory");
+  return definition->make(spec);
 }
 
 }  // namespace formbench

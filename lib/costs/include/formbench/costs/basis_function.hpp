@@ -39,16 +39,18 @@ namespace formbench {
 /// slope peaks at d = 1/sqrt(2 zeta) = 0.14 m, just outside contact.
 inline constexpr double kDefaultZetaPerM2 = 25.0;
 
-/// Registered names in a fixed order: proximity, protection, obstacle, agent_avoidance,
-/// payload_avoidance, protection_softmin.
-const std::vector<std::string>& basis_function_names();
-/// The paper's five, in its order: the first five of basis_function_names().
-const std::vector<std::string>& paper_basis_function_names();
-
 /// Default temperature of protection_softmin (cosine units): the smooth min is at most
 /// T log M = 0.07 below the exact min for M = 4 agents, and it weighs an agent whose cosine is
 /// 0.1 worse than the best one by e^-2 = 0.14.
 inline constexpr double kDefaultSoftminTemperature = 0.05;
+
+/// The registered basis functions' names, in registry order (basis_registry() below).
+std::vector<std::string> basis_function_names();
+/// The paper's five, in its order (the entries with in_paper).
+std::vector<std::string> paper_basis_function_names();
+/// Whether the registered basis function `name` reads the BasisSpec key `key` of those only some
+/// functions take (BasisDefinition::own_keys); false for an unknown name.
+bool basis_takes_key(const std::string& name, const std::string& key);
 
 /// How to build one basis function. Fields a function does not use are ignored:
 /// zeta_per_m2 by obstacle, agent_avoidance and payload_avoidance; los_epsilon_m by protection
@@ -60,8 +62,8 @@ struct BasisSpec {
   double los_epsilon_m = kDefaultLosEpsilonM;
   NeighbourSpec neighbours;
   double temperature = kDefaultSoftminTemperature;  ///< T of protection_softmin
-  /// Throws FieldError naming the bad key (the name is checked by the factory).
-  /// protection_softmin takes no neighbour set: its kind must stay "all".
+  /// Throws FieldError naming the bad key (the name is checked by the factory), with the
+  /// registered function's own check (protection_softmin: neighbours.kind must stay "all").
   void validate() const;
   template <class Archive>
   void serialize(Archive& a) {
@@ -70,7 +72,7 @@ struct BasisSpec {
     a.field("los_epsilon_m", los_epsilon_m, kPositive.because("it keeps the protection basis smooth"));
     a.field("neighbours", neighbours);
     // Only where it applies (a key of another basis is an unknown key), default included.
-    if (name == "protection_softmin") a.field("temperature", temperature, kPositive);
+    if (basis_takes_key(name, "temperature")) a.field("temperature", temperature, kPositive);
   }
 };
 
@@ -98,6 +100,28 @@ class BasisFunction {
                                     Eigen::Ref<Eigen::Matrix2Xd> grad) const = 0;
 };
 
+/// One entry of the basis registry: everything name-specific about a basis function.
+struct BasisDefinition {
+  std::string name;         ///< `name:` of a basis entry in a method config
+  std::string description;  ///< one line, with the paper's equation
+  bool in_paper = true;     ///< one of the paper's five (paper_basis_function_names())
+  /// BasisSpec keys that only this function reads (read only for it, an unknown key elsewhere).
+  std::vector<std::string> own_keys;
+  /// Checks of a spec beyond BasisSpec::validate() that only this function needs (nullptr: none).
+  /// Throws std::invalid_argument naming the field.
+  void (*check)(const BasisSpec& spec) = nullptr;
+  /// Builds the function from a validated spec.
+  std::unique_ptr<BasisFunction> (*make)(const BasisSpec& spec) = nullptr;
+};
+
+/// Every registered basis function, built-ins first (proximity, protection, obstacle,
+/// agent_avoidance, payload_avoidance, protection_softmin), then extensions in registration order.
+const std::vector<BasisDefinition>& basis_registry();
+/// Adds an extension (call it from a static initialiser). Throws std::invalid_argument on a
+/// duplicate or empty name or a missing make function. Returns true so it can initialise a bool.
+bool register_basis_function(BasisDefinition definition);
+/// The entry of `name`, or nullptr.
+const BasisDefinition* find_basis_function(const std::string& name);
 /// Throws std::invalid_argument for an unknown name (listing the known ones) or a bad spec.
 std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec);
 
