@@ -52,7 +52,7 @@ fs::path write_temp(const std::string& name, const std::string& text) {
 ClaimParameters scope(const Tables& t, const std::string& cost, std::vector<std::string> methods,
                       std::vector<std::string> others) {
   ClaimParameters p;
-  p.true_cost = cost;
+  p.true_cost = CostSelector::from_word(cost);
   p.environments = t.environments;
   p.methods = std::move(methods);
   p.others = std::move(others);
@@ -100,8 +100,8 @@ TEST_CASE("claims: the paper's tables are read as printed, Table 2's typo correc
   for (std::size_t m = 0; m < 4; ++m) {
     const std::string& method = p.methods[m];
     INFO(method);
-    CHECK(std::fabs(*t.find("protection", "TOTAL", method)->relative - p.table1_total[m]) <= 4 * 0.005 + 1e-9);
-    CHECK(std::fabs(*t.find("ALL", "TOTAL", method)->relative - p.table2_total[m]) <= 12 * 0.005 + 1e-9);
+    CHECK(std::fabs(*t.find_total("protection", method)->relative - p.table1_total[m]) <= 4 * 0.005 + 1e-9);
+    CHECK(std::fabs(*t.find_overall(method)->relative - p.table2_total[m]) <= 12 * 0.005 + 1e-9);
     double printed = 0;
     for (std::size_t e = 0; e < 4; ++e)
       for (std::size_t c = 0; c < 3; ++c) printed += p.table2[e][c][m];
@@ -119,7 +119,7 @@ TEST_CASE("claims: on the paper's own tables every claim holds, direction and ma
   const Tables t = paper_relative_tables(paper());
   // T2 over every environment is the ALL total of the tables bit for bit (same summation order).
   for (const std::string m : {"FP-AW", "FP", "FS", "AF"})
-    CHECK(relative_total(t, m, scope(t, "ALL", {m}, {})) == *t.find("ALL", "TOTAL", m)->relative);
+    CHECK(relative_total(t, m, scope(t, "ALL", {m}, {})) == *t.find_overall(m)->relative);
 
   const ClaimsFile file = load_claims_file(kSource / "configs/claims/paper.yaml", t);
   CHECK(file.bootstrap.resamples == 2000);
@@ -179,9 +179,9 @@ TEST_CASE("claims: the mean rank would call FP not worst on the paper's Table 2"
   // Why the mean rank is no longer the second opinion: FP 2.42 against FS 2.96 and AF 2.88 on the
   // paper's own tables, where the claim holds by the paper's metric (82.98 against 46.36).
   const Tables t = paper_relative_tables(paper());
-  CHECK(*t.find("ALL", "TOTAL", "FP")->mean_rank == Approx(29.0 / 12));
-  CHECK(*t.find("ALL", "TOTAL", "FS")->mean_rank == Approx(35.5 / 12));
-  CHECK(*t.find("ALL", "TOTAL", "FP")->mean_rank < *t.find("ALL", "TOTAL", "FS")->mean_rank);
+  CHECK(*t.find_overall("FP")->mean_rank == Approx(29.0 / 12));
+  CHECK(*t.find_overall("FS")->mean_rank == Approx(35.5 / 12));
+  CHECK(*t.find_overall("FP")->mean_rank < *t.find_overall("FS")->mean_rank);
   // Another bounded metric, the geometric mean of the relative costs (the sum of their logs),
   // ranks FS worst too: 12.96 against FP's 12.40 (docs/results.md, "The second opinion").
   auto log_sum = [&](const std::string& m) {

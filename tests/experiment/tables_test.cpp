@@ -50,10 +50,10 @@ TEST_CASE("tables: means, std, relative costs and totals", "[tables]") {
   // Failed trials are counted and kept out of the mean.
   CHECK(t.find("protection", "e2", "B")->failed == 1);
   CHECK(t.find("protection", "e2", "B")->trials == 1);
-  CHECK(*t.find("protection", "TOTAL", "B")->relative == Approx(3.0));
-  CHECK(*t.find("obstacle", "TOTAL", "A")->relative == Approx(3.0));
-  CHECK(*t.find("ALL", "TOTAL", "A")->relative == Approx(1.0 + 0.0 + 2.0 + 1.0));
-  CHECK(*t.find("ALL", "TOTAL", "B")->relative == Approx(2.0 + 1.0 + 1.0 + 1.0));
+  CHECK(*t.find_total("protection", "B")->relative == Approx(3.0));
+  CHECK(*t.find_total("obstacle", "A")->relative == Approx(3.0));
+  CHECK(*t.find_overall("A")->relative == Approx(1.0 + 0.0 + 2.0 + 1.0));
+  CHECK(*t.find_overall("B")->relative == Approx(2.0 + 1.0 + 1.0 + 1.0));
 }
 
 TEST_CASE("tables: all-zero means give relative 1, all-failed cells have none", "[tables]") {
@@ -63,7 +63,7 @@ TEST_CASE("tables: all-zero means give relative 1, all-failed cells have none", 
   CHECK(*t.find("protection", "e", "A")->relative == 1.0);
   CHECK(*t.find("protection", "e", "B")->relative == 1.0);
   CHECK_FALSE(t.find("protection", "e", "C")->relative.has_value());
-  CHECK(*t.find("protection", "TOTAL", "C")->relative == 0.0);
+  CHECK(*t.find_total("protection", "C")->relative == 0.0);
 }
 
 TEST_CASE("tables: CSV layout is fixed and round-trips", "[tables]") {
@@ -113,8 +113,8 @@ TEST_CASE("tables: safety counters are means over the runs that score each row",
   CHECK(t.find("protection", "e1", "B")->safety.at("collision") == Approx(2));
   CHECK(t.find("obstacle", "e1", "B")->safety.at("collision") == Approx(2));
   // ALL: every distinct run once (A: 10, 30, 100; B: 1, 3).
-  CHECK(t.find("ALL", "TOTAL", "A")->safety.at("collision") == Approx(140.0 / 3));
-  CHECK(t.find("ALL", "TOTAL", "B")->safety.at("collision") == Approx(2));
+  CHECK(t.find_overall("A")->safety.at("collision") == Approx(140.0 / 3));
+  CHECK(t.find_overall("B")->safety.at("collision") == Approx(2));
   const std::string csv = tables_to_csv(t);
   CHECK(csv.rfind("true_cost,environment,method,mean,std,relative,trials,failed,rank,mean_rank,safety_actuator,"
                   "safety_boundary,safety_collision,safety_obstacle_crossings\n", 0) == 0);

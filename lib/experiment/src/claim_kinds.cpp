@@ -38,10 +38,10 @@ std::vector<std::string> method_list(YamlReader& r, const std::string& key, cons
 /// The fields every kind has: true_cost and environments.
 ClaimParameters read_scope(YamlReader& r, const Tables& t) {
   ClaimParameters p;
-  p.true_cost = r.string("true_cost");
-  if (p.true_cost != "ALL" && !contains(t.true_costs, p.true_cost))
-    r.fail("true_cost", "'" + p.true_cost + "' is not a true cost of the result folder (true costs: " +
-                            join(t.true_costs) + "; ALL = every one)");
+  p.true_cost = CostSelector::from_word(r.string("true_cost"));
+  if (!p.true_cost.is_every() && !contains(t.true_costs, p.true_cost.name()))
+    r.fail("true_cost", "'" + p.true_cost.name() + "' is not a true cost of the result folder (true costs: " +
+                            join(t.true_costs) + "; " + kEveryTrueCostWord + " = every one)");
   if (r.has("environments")) {
     p.environments = r.strings("environments");
     if (p.environments.empty()) r.fail("environments", "needs at least one environment");
@@ -70,7 +70,7 @@ std::vector<std::string> read_others(YamlReader& r, const std::string& method, c
 }
 
 nlohmann::json scope_json(const ClaimParameters& p) {
-  return {{"true_cost", p.true_cost}, {"environments", p.environments}};
+  return {{"true_cost", p.true_cost.word()}, {"environments", p.environments}};
 }
 
 /// mean_reduction and least_reduction: methods P against baselines S, pair by pair.
@@ -214,7 +214,7 @@ std::vector<std::string> claim_kind_names() {
 
 double relative_total(const Tables& t, const std::string& method, const ClaimParameters& p) {
   // Per true cost over the environments, then over the true costs: the order of the tables'
-  // TOTAL and ALL rows, so T2 over every environment is the ALL total bit for bit.
+  // total and overall rows, so T2 over every environment is the overall total bit for bit.
   auto position = [](const std::vector<std::string>& names, const std::string& name, std::size_t guess) {
     if (guess < names.size() && names[guess] == name) return guess;  // a resample's slots: the claim's order
     return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
@@ -224,7 +224,7 @@ double relative_total(const Tables& t, const std::string& method, const ClaimPar
   for (std::size_t j = 0; j < eis.size(); ++j) eis[j] = position(t.environments, p.environments[j], j);
   double sum = 0;
   for (std::size_t ci = 0; ci < t.true_costs.size(); ++ci) {
-    if (p.true_cost != "ALL" && p.true_cost != t.true_costs[ci]) continue;
+    if (!p.true_cost.selects(t.true_costs[ci])) continue;
     double per_cost = 0;
     for (std::size_t ei : eis)
       if (const TableCell* cell = t.find_at(ci, ei, mi); cell && cell->relative) per_cost += *cell->relative;

@@ -411,7 +411,7 @@ std::string claims_to_text(const ClaimsReport& report) {
   for (const ClaimResult& r : report.results) {
     const Claim& c = r.claim;
     os << "\n(" << c.id << ") " << c.text << "\n    " << c.kind->name() << " on "
-       << (c.parameters.true_cost == "ALL" ? std::string("every true cost") : c.parameters.true_cost)
+       << (c.parameters.true_cost.is_every() ? std::string("every true cost") : c.parameters.true_cost.name())
        << ", relative-cost totals T:";
     for (const std::string& m : c.parameters.methods) os << " " << m << " " << fixed(r.totals.at(m));
     os << " |";

@@ -32,11 +32,11 @@ TablesComparison compare_cells(const Tables& current, const Tables& baseline, do
   };
   for (const TableCell* b : table_rows(baseline)) {
     CellComparison row;
-    row.true_cost = b->true_cost, row.environment = b->environment, row.method = b->method;
+    row.true_cost = true_cost_word(*b), row.environment = environment_word(*b), row.method = b->method;
     row.in_baseline = true;
     row.baseline_relative = b->relative;
     row.baseline_failed = b->failed;
-    const TableCell* c = current.find(b->true_cost, b->environment, b->method);
+    const TableCell* c = current.find_row(*b);
     if (!c) {
       row.moves.push_back("missing in current");
       out.cells.push_back(std::move(row));
@@ -64,9 +64,9 @@ TablesComparison compare_cells(const Tables& current, const Tables& baseline, do
     out.cells.push_back(std::move(row));
   }
   for (const TableCell* c : table_rows(current))
-    if (!baseline.find(c->true_cost, c->environment, c->method)) {
+    if (!baseline.find_row(*c)) {
       CellComparison row;
-      row.true_cost = c->true_cost, row.environment = c->environment, row.method = c->method;
+      row.true_cost = true_cost_word(*c), row.environment = environment_word(*c), row.method = c->method;
       row.in_current = true;
       row.current_relative = c->relative;
       row.current_failed = c->failed;

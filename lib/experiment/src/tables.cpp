@@ -18,43 +18,66 @@ std::string format_number(double v) {
   return buf;
 }
 
-const TableCell* Tables::find(const std::string& c, const std::string& e, const std::string& m) const {
-  auto position = [](const std::vector<std::string>& names, const std::string& n) {
-    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+namespace {
+std::size_t position(const std::vector<std::string>& names, const std::string& n) {
+  return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+}
+
+/// The row of true cost `c` (nullptr: every true cost) and environment `e` (nullptr: every
+/// environment) of `m`. Cells, totals and overall rows are kept in (cost, environment, method)
+/// order: look there first (the claims' bootstrap calls this millions of times), then scan (a
+/// parsed tables.csv may lack cells).
+const TableCell* lookup(const Tables& t, const std::string* c, const std::string* e, const std::string& m) {
+  auto matches = [&](const TableCell& cell) {
+    if (cell.method != m || cell.true_cost.is_every() != (c == nullptr) || cell.environment.has_value() != (e != nullptr))
+      return false;
+    return (!c || cell.true_cost.name() == *c) && (!e || *cell.environment == *e);
   };
-  auto matches = [&](const TableCell& cell) { return cell.true_cost == c && cell.environment == e && cell.method == m; };
-  // Cells, TOTAL and ALL rows are kept in (cost, environment, method) order: look there first
-  // (the claims' bootstrap calls this millions of times), then scan (a parsed tables.csv may
-  // lack cells).
-  const std::size_t ci = position(true_costs, c), ei = position(environments, e), mi = position(methods, m);
-  const std::size_t nm = methods.size();
+  const std::size_t nm = t.methods.size(), mi = position(t.methods, m);
   if (mi < nm) {
-    if (ci < true_costs.size() && ei < environments.size()) {
-      const std::size_t k = (ci * environments.size() + ei) * nm + mi;
-      if (k < cells.size() && matches(cells[k])) return &cells[k];
-    } else if (ci < true_costs.size() && e == "TOTAL") {
-      const std::size_t k = ci * nm + mi;
-      if (k < totals.size() && matches(totals[k])) return &totals[k];
-    } else if (c == "ALL" && e == "TOTAL" && mi < overall.size() && matches(overall[mi])) {
-      return &overall[mi];
+    if (!c) {
+      if (!e && mi < t.overall.size() && matches(t.overall[mi])) return &t.overall[mi];
+    } else if (const std::size_t ci = position(t.true_costs, *c); ci < t.true_costs.size()) {
+      if (!e) {
+        const std::size_t k = ci * nm + mi;
+        if (k < t.totals.size() && matches(t.totals[k])) return &t.totals[k];
+      } else if (const std::size_t ei = position(t.environments, *e); ei < t.environments.size()) {
+        const std::size_t k = (ci * t.environments.size() + ei) * nm + mi;
+        if (k < t.cells.size() && matches(t.cells[k])) return &t.cells[k];
+      }
     }
   }
-  auto scan = [&](const std::vector<TableCell>& v) -> const TableCell* {
-    for (const auto& cell : v)
+  for (const auto* group : {&t.cells, &t.totals, &t.overall})
+    for (const auto& cell : *group)
       if (matches(cell)) return &cell;
-    return nullptr;
-  };
-  if (const auto* x = scan(cells)) return x;
-  if (const auto* x = scan(totals)) return x;
-  return scan(overall);
+  return nullptr;
 }
+}  // namespace
+
+const TableCell* Tables::find(const std::string& c, const std::string& e, const std::string& m) const {
+  return lookup(*this, &c, &e, m);
+}
+
+const TableCell* Tables::find_total(const std::string& c, const std::string& m) const {
+  return lookup(*this, &c, nullptr, m);
+}
+
+const TableCell* Tables::find_overall(const std::string& m) const { return lookup(*this, nullptr, nullptr, m); }
+
+const TableCell* Tables::find_row(const TableCell& row) const {
+  return lookup(*this, row.true_cost.is_every() ? nullptr : &row.true_cost.name(),
+                row.environment ? &*row.environment : nullptr, row.method);
+}
+
+std::string true_cost_word(const TableCell& row) { return row.true_cost.word(); }
+std::string environment_word(const TableCell& row) { return row.environment.value_or(kTotalEnvironmentWord); }
 
 const TableCell* Tables::find_at(std::size_t ci, std::size_t ei, std::size_t mi) const {
   if (ci >= true_costs.size() || ei >= environments.size() || mi >= methods.size()) return nullptr;
   const std::size_t k = (ci * environments.size() + ei) * methods.size() + mi;
   if (k < cells.size()) {
     const TableCell& cell = cells[k];
-    if (cell.method == methods[mi] && cell.environment == environments[ei] && cell.true_cost == true_costs[ci])
+    if (cell.method == methods[mi] && cell.environment == environments[ei] && cell.true_cost.is_one(true_costs[ci]))
       return &cell;
   }
   return find(true_costs[ci], environments[ei], methods[mi]);
@@ -152,14 +175,14 @@ void derive_relative_costs(Tables& t) {
   const std::size_t n_costs = t.true_costs.size(), n_envs = t.environments.size();
   const bool laid_out = t.cells.size() == n_costs * n_envs * n_methods && [&] {
     for (std::size_t k = 0; k < t.cells.size(); ++k)
-      if (t.cells[k].true_cost != t.true_costs[k / (n_envs * n_methods)] ||
+      if (!t.cells[k].true_cost.is_one(t.true_costs[k / (n_envs * n_methods)]) ||
           t.cells[k].method != t.methods[k % n_methods])
         return false;
     return true;
   }();
   for (std::size_t c = 0; c < n_costs; ++c)
     for (std::size_t m = 0; m < n_methods; ++m) {
-      TableCell total{t.true_costs[c], "TOTAL", t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+      TableCell total{CostSelector::one(t.true_costs[c]), std::nullopt, t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
       int ranked = 0;
       if (laid_out) {
         for (std::size_t e = 0; e < n_envs; ++e) sum_into(total, t.cells[(c * n_envs + e) * n_methods + m], ranked);
@@ -170,9 +193,9 @@ void derive_relative_costs(Tables& t) {
       finish(total, ranked);
       t.totals.push_back(std::move(total));
     }
-  // ALL sums the TOTAL rows (not the cells directly): the float order of the first version.
+  // The overall row sums the totals (not the cells directly): the float order of the first version.
   for (std::size_t m = 0; m < n_methods; ++m) {
-    TableCell all{"ALL", "TOTAL", t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
+    TableCell all{CostSelector::every(), std::nullopt, t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
     int ranked = 0;
     for (std::size_t c = 0; c < n_costs; ++c) {
       const TableCell& total = t.totals[c * n_methods + m];
@@ -204,7 +227,7 @@ Tables tables_from_trials(const std::vector<std::string>& true_costs,
     for (const std::string& e : environments)
       for (const std::string& m : methods) {
         const CellTrials& in = trials[k++];
-        TableCell cell{c, e, m, {}, {}, {}, 0, in.failed, {}, {}, {}};
+        TableCell cell{CostSelector::one(c), e, m, {}, {}, {}, 0, in.failed, {}, {}, {}};
         if (!in.values.empty()) {
           double sum = 0;
           for (double v : in.values) sum += v;
@@ -229,7 +252,7 @@ Tables build_tables(const std::vector<std::string>& true_costs,
   Tables t = tables_from_trials(true_costs, environments, methods,
                                 collect_cell_trials(true_costs, environments, methods, runs), rule);
   // Safety: the mean of each counter over the distinct ok runs that score a row's cells (a run of
-  // an "all" method scores every cost but counts once in the ALL row).
+  // an "all" method scores every cost but counts once in the overall row).
   std::vector<std::map<std::string, double>> safety;  // per run, by name (none for a failed run)
   std::set<std::string> counters;
   for (const RunRecord& r : runs) {
@@ -240,8 +263,8 @@ Tables build_tables(const std::vector<std::string>& true_costs,
   if (counters.empty()) return t;
   auto scores = [](const RunRecord& r, const TableCell& row) {
     if (!r.ok() || r.method != row.method) return false;
-    if (row.environment != "TOTAL" && r.environment != row.environment) return false;
-    return row.true_cost == "ALL" || r.true_cost == kAllTrueCosts || r.true_cost == row.true_cost;
+    if (row.environment && r.environment != *row.environment) return false;
+    return r.true_cost == kAllTrueCosts || row.true_cost.selects(r.true_cost);
   };
   auto fill = [&](TableCell& row) {
     for (const std::string& name : t.safety_counters) {
@@ -287,9 +310,9 @@ std::vector<const TableCell*> table_rows(const Tables& t) {
   std::vector<const TableCell*> rows;
   for (const std::string& cost : t.true_costs) {
     for (const auto& c : t.cells)
-      if (c.true_cost == cost) rows.push_back(&c);
+      if (c.true_cost.name() == cost) rows.push_back(&c);
     for (const auto& c : t.totals)
-      if (c.true_cost == cost) rows.push_back(&c);
+      if (c.true_cost.name() == cost) rows.push_back(&c);
   }
   for (const auto& c : t.overall) rows.push_back(&c);
   return rows;
@@ -301,7 +324,7 @@ std::string tables_to_csv(const Tables& t) {
   for (const std::string& name : t.safety_counters) os << ',' << kSafetyPrefix << name;
   os << '\n';
   auto line = [&](const TableCell& c) {
-    os << c.true_cost << ',' << c.environment << ',' << c.method << ',' << opt(c.mean) << ','
+    os << true_cost_word(c) << ',' << environment_word(c) << ',' << c.method << ',' << opt(c.mean) << ','
        << opt(c.std) << ',' << opt(c.relative) << ',' << c.trials << ',' << c.failed << ','
        << opt(c.rank) << ',' << opt(c.mean_rank);
     for (const std::string& name : t.safety_counters) {
@@ -333,10 +356,10 @@ std::string tables_to_json(const Tables& t) {
   for (const std::string& cost : t.true_costs) {
     nlohmann::json envs = nlohmann::json::object();
     for (const auto& c : t.cells)
-      if (c.true_cost == cost) envs[c.environment][c.method] = cell_json(t, c);
+      if (c.true_cost.name() == cost) envs[*c.environment][c.method] = cell_json(t, c);
     nlohmann::json totals = nlohmann::json::object();
     for (const auto& c : t.totals)
-      if (c.true_cost == cost) totals[c.method] = cell_json(t, c);
+      if (c.true_cost.name() == cost) totals[c.method] = cell_json(t, c);
     costs[cost] = {{"environments", envs}, {"total", totals}};
   }
   j["tables"] = costs;
@@ -378,7 +401,7 @@ std::string tables_to_markdown(const Tables& t) {
       os << '\n';
     }
     os << "| **Total Sum** |";
-    for (const std::string& m : t.methods) os << ' ' << rel(t.find(cost, "TOTAL", m)->relative) << " |";
+    for (const std::string& m : t.methods) os << ' ' << rel(t.find_total(cost, m)->relative) << " |";
     os << "\n\nMean (std) over trials:\n\n";
     header("environment");
     for (const std::string& e : t.environments) {
@@ -400,7 +423,7 @@ std::string tables_to_markdown(const Tables& t) {
       os << '\n';
     }
   os << "| **Total Sum** | |";
-  for (const std::string& m : t.methods) os << ' ' << rel(t.find("ALL", "TOTAL", m)->relative) << " |";
+  for (const std::string& m : t.methods) os << ' ' << rel(t.find_overall(m)->relative) << " |";
   os << '\n';
 
   os << "\n### Mean rank (companion to the relative cost)\n\n"
@@ -413,11 +436,11 @@ std::string tables_to_markdown(const Tables& t) {
   };
   for (const std::string& cost : t.true_costs) {
     os << "| " << cost << " |";
-    for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find(cost, "TOTAL", m)) << " |";
+    for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find_total(cost, m)) << " |";
     os << '\n';
   }
   os << "| **every true cost** |";
-  for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find("ALL", "TOTAL", m)) << " |";
+  for (const std::string& m : t.methods) os << ' ' << rank_cell(t.find_overall(m)) << " |";
   os << '\n';
 
   if (!t.safety_counters.empty()) {
@@ -438,7 +461,7 @@ std::string tables_to_markdown(const Tables& t) {
           os << '\n';
         }
       os << "| **every run** | |";
-      for (const std::string& m : t.methods) os << ' ' << count(t.find("ALL", "TOTAL", m), name) << " |";
+      for (const std::string& m : t.methods) os << ' ' << count(t.find_overall(m), name) << " |";
       os << '\n';
     }
   }
@@ -491,21 +514,23 @@ Tables tables_from_csv(const std::string& csv) {
       if (s.empty()) return std::nullopt;
       return std::stod(s);
     };
-    TableCell c{f[0], f[1], f[2], num(f[3]), num(f[4]), num(f[5]), std::stoi(f[6]), std::stoi(f[7]), {}, {}, {}};
+    TableCell c{CostSelector::from_word(f[0]),
+                f[1] == kTotalEnvironmentWord ? std::nullopt : std::optional<std::string>(f[1]),
+                f[2], num(f[3]), num(f[4]), num(f[5]), std::stoi(f[6]), std::stoi(f[7]), {}, {}, {}};
     if (ranks) {
       c.rank = num(f[8]);
       c.mean_rank = num(f[9]);
     }
     for (std::size_t k = 0; k < t.safety_counters.size(); ++k)
       if (auto v = num(f[next + k])) c.safety[t.safety_counters[k]] = *v;
-    if (c.true_cost == "ALL") {
+    if (c.true_cost.is_every()) {
       t.overall.push_back(c);
-    } else if (c.environment == "TOTAL") {
+    } else if (!c.environment) {
       t.totals.push_back(c);
     } else {
       t.cells.push_back(c);
-      add_unique(t.true_costs, c.true_cost);
-      add_unique(t.environments, c.environment);
+      add_unique(t.true_costs, c.true_cost.name());
+      add_unique(t.environments, *c.environment);
     }
     add_unique(t.methods, c.method);
   }
@@ -536,7 +561,8 @@ Tables tables_from_json(const nlohmann::json& j) {
       if (v.is_null()) return std::nullopt;
       return v.get<double>();
     };
-    auto cell = [&](const nlohmann::json& v, const std::string& c, const std::string& e, const std::string& m) {
+    auto cell = [&](const nlohmann::json& v, const CostSelector& c, const std::optional<std::string>& e,
+                    const std::string& m) {
       TableCell out{c, e, m, number(v.at("mean")), number(v.at("std")), number(v.at("relative")),
                     v.at("trials").get<int>(), v.at("failed").get<int>(), {}, {}, {}};
       if (v.contains("rank")) out.rank = number(v.at("rank"));
@@ -549,10 +575,12 @@ Tables tables_from_json(const nlohmann::json& j) {
     for (const std::string& c : t.true_costs)
       for (const std::string& e : t.environments)
         for (const std::string& m : t.methods)
-          t.cells.push_back(cell(j.at("tables").at(c).at("environments").at(e).at(m), c, e, m));
+          t.cells.push_back(cell(j.at("tables").at(c).at("environments").at(e).at(m), CostSelector::one(c), e, m));
     for (const std::string& c : t.true_costs)
-      for (const std::string& m : t.methods) t.totals.push_back(cell(j.at("tables").at(c).at("total").at(m), c, "TOTAL", m));
-    for (const std::string& m : t.methods) t.overall.push_back(cell(j.at("all_total").at(m), "ALL", "TOTAL", m));
+      for (const std::string& m : t.methods)
+        t.totals.push_back(cell(j.at("tables").at(c).at("total").at(m), CostSelector::one(c), std::nullopt, m));
+    for (const std::string& m : t.methods)
+      t.overall.push_back(cell(j.at("all_total").at(m), CostSelector::every(), std::nullopt, m));
     return t;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("tables.json: ") + e.what());

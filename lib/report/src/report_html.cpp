@@ -429,19 +429,20 @@ class Page {
     os_ << "</tr></thead>\n";
   }
 
-  /// The Total Sum row: ours (TOTAL of `cost`, or ALL) beside the paper's printed one, or its sum
-  /// over the rows compared when the folder has only some of them.
-  void total_row(const std::string& cost, bool with_cost_column, const std::vector<double>& printed,
+  /// The Total Sum row: ours (the total of one true cost, or the overall one) beside the paper's
+  /// printed one, or its sum over the rows compared when the folder has only some of them.
+  void total_row(const CostSelector& cost, bool with_cost_column, const std::vector<double>& printed,
                  const std::vector<double>& compared) {
     os_ << "<tfoot><tr><td" << (with_cost_column ? " colspan=\"2\"" : "") << ">Total Sum"
         << (comparison_ && printed.empty() ? " <span class=\"muted\">(paper: over the rows compared)</span>" : "") << "</td>";
     const std::vector<double>& paper = printed.empty() ? compared : printed;
     for (const std::string& m : in_.tables.methods) {
-      const TableCell* c = in_.tables.find(cost, "TOTAL", m);
-      os_ << our_cell(c, cost + ",TOTAL," + m, false, false);
+      const TableCell* c = cost.is_every() ? in_.tables.find_overall(m) : in_.tables.find_total(cost.name(), m);
+      const std::string key = cost.word() + "," + kTotalEnvironmentWord + "," + m;  // as tables.csv names the row
+      os_ << our_cell(c, key, false, false);
       if (comparison_) {
         const std::size_t k = index_of(comparison_->methods, m);
-        os_ << paper_cell(k < paper.size() ? std::optional<double>(paper[k]) : std::nullopt, cost + ",TOTAL," + m, false, false);
+        os_ << paper_cell(k < paper.size() ? std::optional<double>(paper[k]) : std::nullopt, key, false, false);
       }
     }
     os_ << "</tr></tfoot>\n";
@@ -469,7 +470,7 @@ class Page {
       os_ << "<tbody>\n";
       for (const std::string& env : t.environments) table_row(env, table1_cost, false);
       os_ << "</tbody>\n";
-      total_row(table1_cost, false, comparison_ ? comparison_->printed_table1 : std::vector<double>{},
+      total_row(CostSelector::one(table1_cost), false, comparison_ ? comparison_->printed_table1 : std::vector<double>{},
                 comparison_ ? comparison_->paper_table1 : std::vector<double>{});
       os_ << "</table>\n";
     }
@@ -480,7 +481,7 @@ class Page {
     for (const std::string& env : t.environments)
       for (const std::string& cost : t.true_costs) table_row(env, cost, true);
     os_ << "</tbody>\n";
-    total_row("ALL", true, comparison_ ? comparison_->printed_table2 : std::vector<double>{},
+    total_row(CostSelector::every(), true, comparison_ ? comparison_->printed_table2 : std::vector<double>{},
               comparison_ ? comparison_->paper_table2 : std::vector<double>{});
     os_ << "</table>\n";
     if (comparison_ && in_.paper)
@@ -505,11 +506,11 @@ class Page {
     os_ << "</tr></thead>\n<tbody>\n";
     auto opt = [](const std::optional<double>& v) { return v ? format_number(*v) : std::string(); };
     for (const TableCell* c : rows) {
-      const std::string key = c->true_cost + "," + c->environment + "," + c->method;
+      const std::string key = true_cost_word(*c) + "," + environment_word(*c) + "," + c->method;
       const bool moved = moved_.count(key) > 0;
       os_ << "<tr data-row=\"" << h(key) << "\"" << (moved ? " class=\"moved\" title=\"moved: " + h(moved_.at(key)) + "\"" : "")
           << ">";
-      std::vector<std::string> values = {c->true_cost, c->environment, c->method, opt(c->mean), opt(c->std),
+      std::vector<std::string> values = {true_cost_word(*c), environment_word(*c), c->method, opt(c->mean), opt(c->std),
                                          opt(c->relative), std::to_string(c->trials), std::to_string(c->failed),
                                          opt(c->rank), opt(c->mean_rank)};
       for (const std::string& s : t.safety_counters) {
@@ -537,7 +538,7 @@ class Page {
           StripGroup g{t.methods[m], palette_colour(m), {}, {}};
           for (std::size_t k = 0; k < t.cells.size(); ++k) {
             const TableCell& cell = t.cells[k];
-            if (cell.true_cost != cost || cell.environment != env || cell.method != t.methods[m]) continue;
+            if (!cell.true_cost.is_one(cost) || cell.environment != env || cell.method != t.methods[m]) continue;
             const CellTrials& trials = in_.trials[k];
             for (std::size_t i = 0; i < trials.values.size(); ++i) {
               g.values.push_back(trials.values[i]);

@@ -53,13 +53,13 @@ std::vector<std::optional<double>> paper_values(const ClaimsReport& claims, cons
   std::vector<std::optional<double>> out;
   for (const ClaimResult& r : claims.results) {
     ClaimParameters p = r.claim.parameters;
-    if (p.true_cost != "ALL") {
-      auto it = cost_name.find(p.true_cost);
+    if (!p.true_cost.is_every()) {
+      auto it = cost_name.find(p.true_cost.name());
       if (it == cost_name.end()) {
         out.emplace_back();
         continue;
       }
-      p.true_cost = it->second;
+      p.true_cost = CostSelector::one(it->second);
     }
     const bool known = std::all_of(p.environments.begin(), p.environments.end(), [&](const std::string& e) {
       return std::find(paper.environments.begin(), paper.environments.end(), e) != paper.environments.end();

@@ -25,7 +25,7 @@ class YamlReader;
 
 /// What a claim is about; which fields a kind uses is listed above.
 struct ClaimParameters {
-  std::string true_cost;                 ///< a true cost of the folder, or "ALL"
+  CostSelector true_cost;                ///< a true cost of the folder, or every one (`true_cost: ALL`)
   std::vector<std::string> environments; ///< resolved: never empty
   std::vector<std::string> methods;      ///< the subject(s): P, or {M}
   std::vector<std::string> others;       ///< S, O or {F}

@@ -13,7 +13,7 @@ namespace formbench {
 
 /// One row of tables.csv (a cell, a TOTAL or an ALL row) present in either table set, compared.
 struct CellComparison {
-  std::string true_cost, environment, method;
+  std::string true_cost, environment, method;  ///< as tables.csv writes them (true_cost_word, ...)
   bool in_current = false, in_baseline = false;
   std::optional<double> current_relative, baseline_relative;  ///< absent: no such row, or n/a
   int current_failed = 0, baseline_failed = 0;

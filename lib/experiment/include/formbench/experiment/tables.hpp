@@ -4,6 +4,7 @@
 //   mean(c, e, m)     = mean over the ok trials of the run's mean-over-steps true cost c
 //   relative(c, e, m) = mean(c, e, m) / min_m' mean(c, e, m')   (paper, "Evaluation Metrics")
 //   TOTAL(c, m)       = sum_e relative(c, e, m);   ALL(m) = sum_c TOTAL(c, m)
+//   (the total and overall rows; tables.csv names them by the words TOTAL and ALL)
 //
 // Zero rule (relative_rule.hpp, docs/results.md): by default the means are floored at the
 // measurement's resolution, one event per trial, so the best method is exactly 1 and no mean
@@ -21,13 +22,21 @@
 #include <string>
 #include <vector>
 
+#include "formbench/experiment/cost_selector.hpp"
 #include "formbench/experiment/relative_rule.hpp"
 #include "formbench/experiment/run_record.hpp"
 
 namespace formbench {
 
+/// How tables.csv writes the environment of a row summed over every environment.
+inline constexpr const char* kTotalEnvironmentWord = "TOTAL";
+
+/// A row of the tables: a cell (one true cost, one environment), a total over the environments of
+/// one true cost, or the overall total (every true cost and environment) of a method.
 struct TableCell {
-  std::string true_cost, environment, method;
+  CostSelector true_cost;                  ///< one true cost, or every one (overall rows)
+  std::optional<std::string> environment;  ///< nullopt: summed over every environment
+  std::string method;
   std::optional<double> mean, std, relative;
   int trials = 0;  ///< ok trials that enter the mean
   int failed = 0;
@@ -40,15 +49,26 @@ struct Tables {
   std::vector<std::string> true_costs, environments, methods;  ///< in experiment order
   std::vector<std::string> safety_counters;  ///< counter names in column order (may be empty)
   std::vector<TableCell> cells;   ///< per (true cost, environment, method), in that order
-  std::vector<TableCell> totals;  ///< environment "TOTAL", per (true cost, method)
-  std::vector<TableCell> overall; ///< true cost "ALL", environment "TOTAL", per method
+  std::vector<TableCell> totals;  ///< every environment, per (true cost, method)
+  std::vector<TableCell> overall; ///< every true cost and environment, per method
   RelativeRule relative_rule;     ///< how `relative` was derived (unknown for a parsed tables.csv)
+  /// The cell (find), the total over every environment (find_total) or the overall row
+  /// (find_overall), or nullptr.
   const TableCell* find(const std::string& true_cost, const std::string& env,
                         const std::string& method) const;
+  const TableCell* find_total(const std::string& true_cost, const std::string& method) const;
+  const TableCell* find_overall(const std::string& method) const;
+  /// The row of this table with the same true cost, environment and method as `row`.
+  const TableCell* find_row(const TableCell& row) const;
   /// The cell of true_costs[ci], environments[ei], methods[mi] (positions found once by the
   /// caller: the claims' bootstrap asks for thousands of cells per resample); null when absent.
   const TableCell* find_at(std::size_t ci, std::size_t ei, std::size_t mi) const;
 };
+
+/// The words of a row's first two columns in tables.csv: the true cost or ALL, the environment
+/// or TOTAL.
+std::string true_cost_word(const TableCell& row);
+std::string environment_word(const TableCell& row);
 
 /// The ok trials of one cell: their means in trial order, and how many trials failed.
 struct CellTrials {
