@@ -33,15 +33,14 @@ void register_bench_command(CLI::App& app, Action& action) {
       } catch (const std::invalid_argument& e) {
         throw InputError({}, "--only", e.what());
       }
-      nlohmann::json results = run_benchmarks(o, std::cerr);
-      std::string command = "formbench bench";
-      if (quick) command += " --quick";
-      if (repeats > 0) command += " --repeats " + std::to_string(repeats);
-      for (const std::string& s : only) command += " --only " + s;
-      results["command"] = command;
+      BenchResults results = run_benchmarks(o, std::cerr);
+      results.command = "formbench bench";
+      if (quick) results.command += " --quick";
+      if (repeats > 0) results.command += " --repeats " + std::to_string(repeats);
+      for (const std::string& s : only) results.command += " --only " + s;
       std::cout << format_bench_report(results);
-      if (!json_file.empty()) write_file_atomically(json_file, results.dump(2) + "\n");
-      const bool diverged = results.contains("experiment") && !results["experiment"]["identical_outputs"].get<bool>();
+      if (!json_file.empty()) write_file_atomically(json_file, to_json(results).dump(2) + "\n");
+      const bool diverged = results.experiment && !results.experiment->identical_outputs;
       if (diverged) std::cerr << "formbench bench: --jobs 1 and --jobs 2 wrote different outputs (exit code 1)\n";
       return diverged ? kExitCheckFailed : kExitOk;
     };

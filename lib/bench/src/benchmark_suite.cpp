@@ -1,6 +1,7 @@
 #include "formbench/bench/benchmark_suite.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "formbench/core/allocation_counter.hpp"
@@ -8,7 +9,6 @@
 #include "formbench/bench/experiment_timing.hpp"
 #include "formbench/bench/machine_info.hpp"
 #include "formbench/bench/method_throughput.hpp"
-#include "formbench/methods/shape_parameters.hpp"
 #include "formbench/bench/planner_timing.hpp"
 #include "formbench/bench/sample_summary.hpp"
 #include "formbench/bench/scaling_timing.hpp"
@@ -17,7 +17,9 @@
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/experiment/experiment_config.hpp"
-#include "formbench/methods/method_parameters.hpp"
+#include "formbench/methods/certificate_settings.hpp"
+#include "formbench/methods/method_registry.hpp"
+#include "formbench/methods/planning_parameters.hpp"
 #include "formbench/scene/scene_io.hpp"
 
 #ifndef FORMBENCH_BENCH_SOURCE_DIR
@@ -26,58 +28,6 @@
 
 namespace formbench {
 namespace fs = std::filesystem;
-
-const std::vector<std::string>& known_bench_sections() {
-  static const std::vector<std::string> kSections = {"methods", "allocations", "certificate", "planner",
-                                                     "scaling", "experiment"};
-  return kSections;
-}
-
-void BenchOptions::validate() const {
-  if (repeats < 0) throw std::invalid_argument("bench: repeats must be >= 1 (0 = the default), got " +
-                                               std::to_string(repeats));
-  const auto& known = known_bench_sections();
-  for (const std::string& s : sections)
-    if (std::find(known.begin(), known.end(), s) == known.end())
-      throw std::invalid_argument("bench: unknown section '" + s +
-                                  "' (known: methods, allocations, certificate, planner, scaling, experiment)");
-}
-
-BenchPlan make_bench_plan(const BenchOptions& o) {
-  o.validate();
-  BenchPlan p;
-  if (o.quick) {
-    p.repeats = 3;
-    p.trial_steps = 600;
-    p.certificate_calls = 500;
-    p.plan_calls = 50;
-    p.exact_fit_calls = 500;
-    p.ipopt_fit_calls = 10;
-    p.allocation_measured_steps = 500;
-    p.scaling_steps = 200;
-    p.experiment_config = "configs/smoke.yaml";
-  }
-  if (o.repeats > 0) p.repeats = o.repeats;
-  p.sections = o.sections.empty() ? known_bench_sections() : o.sections;
-  return p;
-}
-
-nlohmann::json to_json(const BenchPlan& p) {
-  return {{"repeats", p.repeats},
-          {"trial_steps", p.trial_steps},
-          {"allocation_warmup_steps", p.allocation_warmup_steps},
-          {"allocation_measured_steps", p.allocation_measured_steps},
-          {"certificate_robots", p.certificate_robots},
-          {"certificate_calls", p.certificate_calls},
-          {"plan_calls", p.plan_calls},
-          {"fit_samples", p.fit_samples},
-          {"exact_fit_calls", p.exact_fit_calls},
-          {"ipopt_fit_calls", p.ipopt_fit_calls},
-          {"scaling_agents", p.scaling_agents},
-          {"scaling_steps", p.scaling_steps},
-          {"experiment_config", p.experiment_config.string()},
-          {"sections", p.sections}};
-}
 
 fs::path find_repository_root(const fs::path& start) {
   auto holds_repository = [](const fs::path& d) {
@@ -95,13 +45,11 @@ fs::path find_repository_root(const fs::path& start) {
 
 namespace {
 
-bool wants(const BenchPlan& p, const std::string& section) {
-  return std::find(p.sections.begin(), p.sections.end(), section) != p.sections.end();
-}
-
-nlohmann::json bench_methods(const BenchPlan& p, const Scene& scene, const std::vector<MethodCase>& cases,
-                             const MethodCase* fs_case, const TrialSettings& settings, std::uint64_t seed,
-                             std::ostream& progress) {
+MethodsSection bench_methods(const BenchPlan& p, const Scene& scene, const std::vector<MethodCase>& cases,
+                             const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
+  std::optional<std::size_t> kernel;  // the case whose step alone is held to a target
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (!kernel && cases[i].step_target_steps_per_s > 0) kernel = i;
   std::vector<std::vector<double>> rates(cases.size());
   std::vector<double> kernel_rates;
   for (int r = 0; r < p.repeats; ++r) {
@@ -110,58 +58,50 @@ nlohmann::json bench_methods(const BenchPlan& p, const Scene& scene, const std::
       progress << "bench: methods " << r + 1 << "/" << p.repeats << " " << cases[i].label << ": "
                << format_fixed(rates[i].back(), 0) << " steps/s\n";
     }
-    if (fs_case) {
-      kernel_rates.push_back(closed_loop_steps_per_second(scene, *fs_case, settings, p.trial_steps, seed));
-      progress << "bench: methods " << r + 1 << "/" << p.repeats << " FS step (ClosedLoopTrial::step): "
-               << format_fixed(kernel_rates.back(), 0) << " steps/s\n";
+    if (kernel) {
+      kernel_rates.push_back(closed_loop_steps_per_second(scene, cases[*kernel], settings, p.trial_steps, seed));
+      progress << "bench: methods " << r + 1 << "/" << p.repeats << " " << cases[*kernel].label
+               << " step (ClosedLoopTrial::step): " << format_fixed(kernel_rates.back(), 0) << " steps/s\n";
     }
   }
-  nlohmann::json out = {{"scene", scene.name}, {"robots", scene.num_robots()}, {"steps", p.trial_steps},
-                        {"seed", seed}, {"cases", nlohmann::json::array()}};
+  MethodsSection out{scene.name, scene.num_robots(), p.trial_steps, seed, {}, std::nullopt};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const SampleSummary s = summarize(rates[i]);
-    out["cases"].push_back({{"label", cases[i].label},
-                            {"kind", cases[i].config.kind},
-                            {"observed_true_cost", cases[i].observed_true_cost},
-                            {"steps_per_s", to_json(s)},
-                            {"us_per_step", 1e6 / s.median}});
+    out.cases.push_back({cases[i].label, cases[i].config.kind, cases[i].observed_true_cost, s, 1e6 / s.median});
   }
-  if (fs_case) {
+  if (kernel) {
     const SampleSummary s = summarize(kernel_rates);
-    out["fs_step_kernel"] = {{"steps_per_s", to_json(s)}, {"us_per_step", 1e6 / s.median}};
+    out.step_kernel = StepKernelTiming{*kernel, cases[*kernel].step_target_steps_per_s, s, 1e6 / s.median};
   }
   return out;
 }
 
-nlohmann::json bench_allocations(const BenchPlan& p, const Scene& scene, const std::vector<MethodCase>& cases,
-                                 const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
-  nlohmann::json out = {{"available", allocation_counter_linked()},
-                        {"warmup_steps", p.allocation_warmup_steps},
-                        {"measured_steps", p.allocation_measured_steps},
-                        {"cases", nlohmann::json::array()}};
-  if (!allocation_counter_linked()) {
-    out["note"] = "counting allocator not linked: build with -DFORMBENCH_BENCH_COUNT_ALLOCATIONS=ON "
-                  "(scripts/bench does) or run bench_alloc_test";
-    progress << "bench: allocations: not measured (" << out["note"].get<std::string>() << ")\n";
+AllocationsSection bench_allocations(const BenchPlan& p, const Scene& scene, const std::vector<MethodCase>& cases,
+                                     const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
+  AllocationsSection out;
+  out.available = allocation_counter_linked();
+  out.warmup_steps = p.allocation_warmup_steps;
+  out.measured_steps = p.allocation_measured_steps;
+  if (!out.available) {
+    out.note = "counting allocator not linked: build with -DFORMBENCH_BENCH_COUNT_ALLOCATIONS=ON "
+               "(scripts/bench does) or run bench_alloc_test";
+    progress << "bench: allocations: not measured (" << out.note << ")\n";
     return out;
   }
   // Deterministic counts: one measurement per method, not R.
   for (const MethodCase& c : cases) {
     const StepAllocations a =
         count_step_allocations(scene, c, settings, p.allocation_warmup_steps, p.allocation_measured_steps, seed);
-    out["cases"].push_back(to_json(a));
+    out.cases.push_back({a, c.allocates_by_design});
     progress << "bench: allocations " << c.label << ": " << a.measured_calls() << " in "
              << a.measured_steps << " steps\n";
   }
   return out;
 }
 
-nlohmann::json bench_certificate(const BenchPlan& p, const Scene& scene, const BarrierCertificateConfig& config,
-                                 std::uint64_t seed, std::ostream& progress) {
-  nlohmann::json out = {{"calls", p.certificate_calls},
-                        {"obstacles", scene.obstacles.size()},
-                        {"scene_of_obstacles", scene.name},
-                        {"cases", nlohmann::json::array()}};
+CertificateSection bench_certificate(const BenchPlan& p, const Scene& scene, const BarrierCertificateConfig& config,
+                                     std::uint64_t seed, std::ostream& progress) {
+  CertificateSection out{p.certificate_calls, scene.obstacles.size(), scene.name, {}};
   for (int robots : p.certificate_robots) {
     const CertificateSequence sequence = record_certificate_sequence(
         robots, p.certificate_calls, derive_seed(seed, {"certificate", std::to_string(robots)}), scene.arena,
@@ -177,29 +117,25 @@ nlohmann::json bench_certificate(const BenchPlan& p, const Scene& scene, const B
     const SampleSummary w = summarize(warm_us), c = summarize(cold_us);
     progress << "bench: certificate N = " << robots << ": warm " << format_fixed(w.median, 1) << " us, cold "
              << format_fixed(c.median, 1) << " us per call\n";
-    out["cases"].push_back({{"robots", robots},
-                            {"rows", warm.rows},
-                            {"warm_us", to_json(w)},
-                            {"cold_us", to_json(c)},
-                            {"warm_mean_iterations", warm.mean_iterations},
-                            {"cold_mean_iterations", cold.mean_iterations},
-                            {"mean_active_rows", warm.mean_active_rows},
-                            {"not_optimal_calls", warm.not_optimal}});
+    out.cases.push_back({robots, warm.rows, w, c, warm.mean_iterations, cold.mean_iterations, warm.mean_active_rows,
+                         warm.not_optimal});
   }
   return out;
 }
 
-nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const MethodCase& fp_aw,
-                             const TrialSettings& settings, std::uint64_t seed, std::ostream& progress) {
-  const auto& params = dynamic_cast<const PlanningParameters&>(*fp_aw.config.parameters);
+PlannerSection bench_planner(const BenchPlan& p, const Scene& scene, const MethodCase& planning,
+                             const PlanningParameters& params, const TrialSettings& settings, std::uint64_t seed,
+                             std::ostream& progress) {
   std::vector<double> plan_us;
   for (int r = 0; r < p.repeats; ++r)
     plan_us.push_back(1e6 * adam_plan_seconds(scene, params, p.plan_calls, derive_seed(seed, {"plan"})));
-  const SampleSummary plan = summarize(plan_us);
-  progress << "bench: planner: Adam plan " << format_fixed(plan.median, 1) << " us per call\n";
+  PlannerSection out;
+  out.label = planning.label;
+  out.plan_us = summarize(plan_us);
+  progress << "bench: planner: Adam plan " << format_fixed(out.plan_us.median, 1) << " us per call\n";
 
   const RankOneStatistics statistics = weight_fit_statistics(
-      scene, params, settings, fp_aw.observed_true_cost, p.fit_samples, derive_seed(seed, {"fit"}));
+      scene, params, settings, planning.observed_true_cost, p.fit_samples, derive_seed(seed, {"fit"}));
   WeightFitConfig exact_config = params.adaptive.fit, ipopt_config = params.adaptive.fit;
   exact_config.solver = WeightsSolverKind::kExact;
   ipopt_config.solver = WeightsSolverKind::kIpopt;
@@ -212,39 +148,38 @@ nlohmann::json bench_planner(const BenchPlan& p, const Scene& scene, const Metho
     ipopt_us.push_back(1e6 * ipopt.seconds_per_fit);
     ratio.push_back(ipopt.seconds_per_fit / exact.seconds_per_fit);
   }
-  const SampleSummary e = summarize(exact_us), i = summarize(ipopt_us), q = summarize(ratio);
-  progress << "bench: planner: weight fit exact " << format_fixed(e.median, 2) << " us, ipopt " << format_fixed(i.median, 1)
-           << " us (ratio " << format_fixed(q.median, 0) << ")\n";
-  const double weight_gap = (exact.result.weights - ipopt.result.weights).cwiseAbs().maxCoeff();
-  return {{"adam_iterations", params.planner.planner.adam.iterations},
-          {"basis_functions", params.planner.basis.size()},
-          {"plan_calls", p.plan_calls},
-          {"plan_us", to_json(plan)},
-          {"fit_mode", to_string(params.adaptive.fit.fit)},
-          {"fit_samples", p.fit_samples},
-          {"exact_fit_calls", p.exact_fit_calls},
-          {"ipopt_fit_calls", p.ipopt_fit_calls},
-          {"scaling_agents", p.scaling_agents},
-          {"scaling_steps", p.scaling_steps},
-          {"exact_fit_us", to_json(e)},
-          {"ipopt_fit_us", to_json(i)},
-          {"ipopt_over_exact", to_json(q)},
-          {"max_weight_difference", weight_gap},
-          {"exact_objective", exact.result.objective},
-          {"ipopt_objective", ipopt.result.objective},
-          {"exact_active_sets_examined", exact.result.iterations},
-          {"ipopt_iterations", ipopt.result.iterations}};
+  out.exact_fit_us = summarize(exact_us);
+  out.ipopt_fit_us = summarize(ipopt_us);
+  out.ipopt_over_exact = summarize(ratio);
+  progress << "bench: planner: weight fit exact " << format_fixed(out.exact_fit_us.median, 2) << " us, ipopt "
+           << format_fixed(out.ipopt_fit_us.median, 1) << " us (ratio " << format_fixed(out.ipopt_over_exact.median, 0)
+           << ")\n";
+  out.adam_iterations = params.planner.planner.adam.iterations;
+  out.basis_functions = params.planner.basis.size();
+  out.plan_calls = p.plan_calls;
+  out.fit_mode = to_string(params.adaptive.fit.fit);
+  out.fit_samples = p.fit_samples;
+  out.exact_fit_calls = p.exact_fit_calls;
+  out.ipopt_fit_calls = p.ipopt_fit_calls;
+  out.scaling_agents = p.scaling_agents;
+  out.scaling_steps = p.scaling_steps;
+  out.max_weight_difference = (exact.result.weights - ipopt.result.weights).cwiseAbs().maxCoeff();
+  out.exact_objective = exact.result.objective;
+  out.ipopt_objective = ipopt.result.objective;
+  out.exact_active_sets_examined = exact.result.iterations;
+  out.ipopt_iterations = ipopt.result.iterations;
+  return out;
 }
 
-nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::ostream& progress) {
+ExperimentSection bench_experiment(const BenchPlan& p, const fs::path& root, std::ostream& progress) {
   const fs::path config = root / p.experiment_config;
   const Experiment experiment = load_experiment(config);
   const TemporaryFolder scratch("formbench-bench");
   std::vector<double> wall1, wall2, speedup, cores1, cores2;
   std::uint64_t peak1 = 0, peak2 = 0;
-  bool phase_peak = true, identical = true, complete = true;
-  int runs = 0, failed = 0;
-  std::string difference;
+  bool complete = true;
+  ExperimentSection out;
+  out.config = p.experiment_config.string();
   for (int r = 0; r < p.repeats; ++r) {
     const fs::path one = scratch.path() / ("r" + std::to_string(r) + "-jobs1");
     const fs::path two = scratch.path() / ("r" + std::to_string(r) + "-jobs2");
@@ -257,13 +192,13 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
     cores2.push_back(t2.cores_used());
     peak1 = std::max(peak1, t1.peak_rss_bytes);
     peak2 = std::max(peak2, t2.peak_rss_bytes);
-    phase_peak = phase_peak && t1.peak_rss_is_phase_peak && t2.peak_rss_is_phase_peak;
+    out.peak_rss_is_phase_peak = out.peak_rss_is_phase_peak && t1.peak_rss_is_phase_peak && t2.peak_rss_is_phase_peak;
     complete = complete && t1.complete && t2.complete;
-    runs = t1.runs;
-    failed = std::max({failed, t1.failed_runs, t2.failed_runs});
+    out.runs = t1.runs;
+    out.failed_runs = std::max({out.failed_runs, t1.failed_runs, t2.failed_runs});
     const std::string d = first_output_difference(one, two);
-    if (!d.empty() && identical) difference = d;
-    identical = identical && d.empty();
+    if (!d.empty() && out.identical_outputs) out.first_difference = d;
+    out.identical_outputs = out.identical_outputs && d.empty();
     progress << "bench: experiment " << r + 1 << "/" << p.repeats << " " << p.experiment_config.string()
              << ": --jobs 1 " << format_fixed(t1.wall_s, 2) << " s, --jobs 2 " << format_fixed(t2.wall_s, 2) << " s on "
              << format_fixed(t2.cores_used(), 2) << " cores"
@@ -271,53 +206,58 @@ nlohmann::json bench_experiment(const BenchPlan& p, const fs::path& root, std::o
     fs::remove_all(one);
     fs::remove_all(two);
   }
-  nlohmann::json out = {{"config", p.experiment_config.string()},
-                        {"runs", runs},
-                        {"failed_runs", failed},
-                        {"complete", complete},
-                        {"jobs1_s", to_json(summarize(wall1))},
-                        {"jobs2_s", to_json(summarize(wall2))},
-                        {"speedup", to_json(summarize(speedup))},
-                        {"cores_used_jobs1", to_json(summarize(cores1))},
-                        {"cores_used_jobs2", to_json(summarize(cores2))},
-                        {"identical_outputs", identical},
-                        {"peak_rss_mb_jobs1", static_cast<double>(peak1) / (1024.0 * 1024.0)},
-                        {"peak_rss_mb_jobs2", static_cast<double>(peak2) / (1024.0 * 1024.0)},
-                        {"peak_rss_is_phase_peak", phase_peak}};
-  if (!identical) out["first_difference"] = difference;
+  out.complete = complete;
+  out.jobs1_s = summarize(wall1);
+  out.jobs2_s = summarize(wall2);
+  out.speedup = summarize(speedup);
+  out.cores_used_jobs1 = summarize(cores1);
+  out.cores_used_jobs2 = summarize(cores2);
+  out.peak_rss_mb_jobs1 = static_cast<double>(peak1) / (1024.0 * 1024.0);
+  out.peak_rss_mb_jobs2 = static_cast<double>(peak2) / (1024.0 * 1024.0);
   return out;
+}
+
+/// The case of `cases` flagged by `role`, or nullptr.
+const MethodCase* case_that(const std::vector<MethodCase>& cases, bool MethodCase::*role) {
+  for (const MethodCase& c : cases)
+    if (c.*role) return &c;
+  return nullptr;
 }
 
 }  // namespace
 
-nlohmann::json run_benchmarks(const BenchOptions& options, std::ostream& progress) {
-  const BenchPlan p = make_bench_plan(options);
+BenchResults run_benchmarks(const BenchOptions& options, std::ostream& progress) {
+  BenchResults results;
+  results.plan = make_bench_plan(options);
+  const BenchPlan& p = results.plan;
   const fs::path root = options.root.empty() ? find_repository_root(fs::current_path()) : fs::absolute(options.root);
   const Scene scene = load_scene(root / "environments" / "env1.yaml");
   const TrialSettings settings;  // the defaults: what `formbench trial` and configs/paper.yaml use
   const std::vector<MethodCase> cases = benchmark_method_cases(root);
 
-  nlohmann::json results;
-  results["schema"] = "formbench.bench/1";
-  results["machine"] = to_json(machine_info());
-  results["options"] = {{"quick", options.quick}, {"seed", options.seed}, {"root", root.string()}};
-  results["plan"] = to_json(p);
-  const MethodCase* fs_case = nullptr;
-  for (const MethodCase& c : cases)
-    if (c.config.kind == "fs") fs_case = &c;
-  if (wants(p, "methods"))
-    results["methods"] = bench_methods(p, scene, cases, fs_case, settings, options.seed, progress);
-  if (wants(p, "allocations"))
-    results["allocations"] = bench_allocations(p, scene, cases, settings, options.seed, progress);
-  if (wants(p, "certificate"))
-    results["certificate"] = bench_certificate(
-        p, scene, dynamic_cast<const ShapeParameters&>(*fs_case->config.parameters).certificate.certificate,
-        options.seed, progress);
-  if (wants(p, "planner")) results["planner"] = bench_planner(p, scene, cases.front(), settings, options.seed, progress);
-  if (wants(p, "scaling"))
-    results["scaling"] = bench_scaling(root, p.scaling_agents, p.scaling_steps, p.repeats, settings, options.seed, progress);
-  if (wants(p, "experiment")) results["experiment"] = bench_experiment(p, root, progress);
-  results["targets"] = evaluate_targets(results);
+  results.machine = machine_info();
+  results.quick = options.quick;
+  results.seed = options.seed;
+  results.root = root;
+  if (p.wants("methods")) results.methods = bench_methods(p, scene, cases, settings, options.seed, progress);
+  if (p.wants("allocations"))
+    results.allocations = bench_allocations(p, scene, cases, settings, options.seed, progress);
+  if (p.wants("certificate")) {
+    const MethodCase* c = case_that(cases, &MethodCase::times_certificate);
+    const CertificateSettings* certificate = c && c->kind->bench.certificate ? c->kind->bench.certificate(*c->config.parameters) : nullptr;
+    if (!certificate) throw std::runtime_error("bench: no registered method kind times the certificate");
+    results.certificate = bench_certificate(p, scene, certificate->certificate, options.seed, progress);
+  }
+  if (p.wants("planner")) {
+    const MethodCase* c = case_that(cases, &MethodCase::times_planner);
+    const PlanningParameters* planning = c && c->kind->bench.planning ? c->kind->bench.planning(*c->config.parameters) : nullptr;
+    if (!planning) throw std::runtime_error("bench: no registered method kind times the planner");
+    results.planner = bench_planner(p, scene, *c, *planning, settings, options.seed, progress);
+  }
+  if (p.wants("scaling"))
+    results.scaling = bench_scaling(root, p.scaling_agents, p.scaling_steps, p.repeats, settings, options.seed, progress);
+  if (p.wants("experiment")) results.experiment = bench_experiment(p, root, progress);
+  results.targets = evaluate_targets(results);
   return results;
 }
 

@@ -8,19 +8,26 @@
 namespace formbench {
 
 std::vector<MethodCase> benchmark_method_cases(const std::filesystem::path& root,
-                                               const std::string& fp_aw_true_cost) {
+                                               const std::string& observed_true_cost) {
   const std::filesystem::path dir = root / "configs" / "methods";
-  auto load = [&](const std::string& label, const char* file,
-                  const std::vector<std::pair<std::string, std::string>>& overrides = {}) {
-    MethodCase c;
-    c.label = label;
-    c.config = load_method_config((dir / file).string(), overrides);
-    c.observed_true_cost = c.config.observes_true_cost ? fp_aw_true_cost : "";
-    return c;
-  };
-  return {load("FP-AW (exact)", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "exact"}}),
-          load("FP-AW (ipopt)", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "ipopt"}}),
-          load("FP", "fp.yaml"), load("FS", "fs.yaml"), load("AF", "af.yaml")};
+  std::vector<MethodCase> cases;
+  for (const MethodKind& kind : method_registry())
+    for (const MethodBenchCase& listed : kind.bench.cases) {
+      MethodCase c;
+      c.label = listed.label;
+      c.config = load_method_config((dir / listed.config).string(), listed.overrides);
+      if (c.config.kind != kind.kind)
+        throw std::runtime_error("bench case '" + listed.label + "' of kind " + kind.kind + ": " + listed.config +
+                                 " is of kind " + c.config.kind);
+      c.observed_true_cost = c.config.observes_true_cost ? observed_true_cost : "";
+      c.kind = &kind;
+      c.allocates_by_design = listed.allocates_by_design;
+      c.times_planner = listed.times_planner;
+      c.times_certificate = listed.times_certificate;
+      c.step_target_steps_per_s = listed.step_target_steps_per_s;
+      cases.push_back(std::move(c));
+    }
+  return cases;
 }
 
 TrialResult run_benchmark_trial(const Scene& scene, const MethodCase& method, const TrialSettings& settings,

@@ -23,18 +23,20 @@ Scene scaling_scene(int agents) {
 
 std::vector<MethodCase> scaling_method_cases(const std::filesystem::path& root, int agents) {
   const std::filesystem::path dir = root / "configs" / "methods";
-  std::vector<std::pair<std::string, std::string>> shape;
-  if (agents != 4) shape = {{"shape.kind", "grid"}};
-  auto load = [&](const std::string& label, const char* file,
-                  const std::vector<std::pair<std::string, std::string>>& overrides) {
-    MethodCase c;
-    c.label = label;
-    c.config = load_method_config((dir / file).string(), overrides);
-    c.observed_true_cost = c.config.observes_true_cost ? "protection" : "";
-    return c;
-  };
-  return {load("FP-AW", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "exact"}}),
-          load("FP", "fp.yaml", {}), load("FS", "fs.yaml", shape), load("AF", "af.yaml", shape)};
+  std::vector<MethodCase> cases;
+  for (const MethodKind& kind : method_registry())
+    for (const MethodScalingCase& listed : kind.bench.scaling) {
+      ConfigOverrides overrides = listed.overrides;
+      if (agents != 4) overrides.insert(overrides.end(), listed.large_team_overrides.begin(), listed.large_team_overrides.end());
+      MethodCase c;
+      c.label = listed.label;
+      c.config = load_method_config((dir / listed.config).string(), overrides);
+      c.observed_true_cost = c.config.observes_true_cost ? "protection" : "";
+      c.kind = &kind;
+      c.large_team_target_steps_per_s = listed.large_team_target_steps_per_s;
+      cases.push_back(std::move(c));
+    }
+  return cases;
 }
 
 PowerLawFit fit_power_law(const std::vector<double>& n, const std::vector<double>& t) {
@@ -56,14 +58,25 @@ PowerLawFit fit_power_law(const std::vector<double>& n, const std::vector<double
   return fit;
 }
 
-nlohmann::json bench_scaling(const std::filesystem::path& root, const std::vector<int>& agents, int steps,
+std::vector<std::pair<std::string, double>> PhaseShares::named() const {
+  return {{"certificate", certificate}, {"controller", controller}, {"costs", costs},
+          {"planner", planner},         {"rest", rest},             {"sim", sim}};
+}
+
+std::pair<std::string, double> PhaseShares::largest() const {
+  std::pair<std::string, double> best{"", -1.0};
+  for (const auto& [phase, share] : named())
+    if (share > best.second) best = {phase, share};
+  return best;
+}
+
+ScalingSection bench_scaling(const std::filesystem::path& root, const std::vector<int>& agents, int steps,
                              int repeats, const TrialSettings& settings, std::uint64_t seed,
                              std::ostream& progress) {
-  nlohmann::json out = {{"steps", steps},
-                        {"scene_seed", kScalingSceneSeed},
-                        {"entities_rule", "threats = obstacles = 3 + max(0, N - 8) / 8 (integer division)"},
-                        {"sizes", nlohmann::json::array()},
-                        {"fits", nlohmann::json::array()}};
+  ScalingSection out;
+  out.steps = steps;
+  out.scene_seed = kScalingSceneSeed;
+  out.entities_rule = "threats = obstacles = 3 + max(0, N - 8) / 8 (integer division)";
   std::vector<std::string> labels;
   std::vector<std::vector<double>> us_per_step;  // [method][size]
   for (int n : agents) {
@@ -73,16 +86,21 @@ nlohmann::json bench_scaling(const std::filesystem::path& root, const std::vecto
       for (const MethodCase& c : cases) labels.push_back(c.label);
       us_per_step.resize(cases.size());
     }
-    nlohmann::json size = {{"agents", n},
-                           {"robots", scene.num_robots()},
-                           {"threats", scene.threats.size()},
-                           {"obstacles", scene.obstacles.size()},
-                           {"cases", nlohmann::json::array()}};
+    ScalingSize size;
+    size.agents = n;
+    size.robots = scene.num_robots();
+    size.threats = scene.threats.size();
+    size.obstacles = scene.obstacles.size();
     for (std::size_t i = 0; i < cases.size(); ++i) {
       const MethodCase& c = cases[i];
       std::vector<double> rates;
       for (int r = 0; r < repeats; ++r) rates.push_back(closed_loop_steps_per_second(scene, c, settings, steps, seed));
-      const SampleSummary s = summarize(rates);
+      ScalingCase entry;
+      entry.label = c.label;
+      entry.kind = c.config.kind;
+      entry.steps_per_s = summarize(rates);
+      entry.us_per_step = 1e6 / entry.steps_per_s.median;
+      entry.large_team_target_steps_per_s = c.large_team_target_steps_per_s;
       // One profiled run: the phase timers read the clock about a dozen times a step, so the
       // shares come from this run and the speed from the unprofiled ones.
       TrialRequest request;
@@ -96,40 +114,26 @@ nlohmann::json bench_scaling(const std::filesystem::path& root, const std::vecto
       const double total = profile.total_s > 0 ? profile.total_s : 1.0;
       const double rest = profile.total_s - profile.costs_s - profile.planner_s - profile.controller_s -
                           profile.certificate_s - profile.sim_s;
-      nlohmann::json shares = {{"planner", profile.planner_s / total},
-                               {"certificate", profile.certificate_s / total},
-                               {"controller", profile.controller_s / total},
-                               {"costs", profile.costs_s / total},
-                               {"sim", profile.sim_s / total},
-                               {"rest", rest / total}};
-      std::string dominant;
-      double largest = -1;
-      for (const auto& [phase, share] : shares.items())
-        if (share.get<double>() > largest) {
-          largest = share.get<double>();
-          dominant = phase;
-        }
-      us_per_step[i].push_back(1e6 / s.median);
-      nlohmann::json entry = {{"label", c.label},
-                              {"kind", c.config.kind},
-                              {"steps_per_s", to_json(s)},
-                              {"us_per_step", 1e6 / s.median},
-                              {"profile_shares", shares},
-                              {"dominant", dominant}};
-      // The planners' Adam steps per plan over the profiled run (docs/notes/adam_stopping.md).
+      entry.shares = {profile.planner_s / total, profile.certificate_s / total, profile.controller_s / total,
+                      profile.costs_s / total,   profile.sim_s / total,         rest / total};
+      // The planners' Adam steps per plan over the profiled run (docs/notes/adam_stopping.md), as
+      // the method's summary reports them: its record form is the only one a kind exposes.
       const nlohmann::json summary = trial.method().summary()->to_json();
-      if (summary.contains("adam_iterations")) entry["adam_iterations"] = summary["adam_iterations"];
-      size["cases"].push_back(entry);
-      progress << "bench: scaling N = " << n << " " << c.label << ": " << format_fixed(s.median, 0)
+      if (summary.contains("adam_iterations")) {
+        const nlohmann::json& it = summary["adam_iterations"];
+        entry.adam_iterations = AdamIterations{it.at("mean").get<double>(), it.at("p95").get<int>(), it.at("max").get<int>()};
+      }
+      us_per_step[i].push_back(entry.us_per_step);
+      const auto [dominant, largest] = entry.shares.largest();
+      progress << "bench: scaling N = " << n << " " << c.label << ": " << format_fixed(entry.steps_per_s.median, 0)
                << " steps/s, " << dominant << " " << format_fixed(100 * largest, 0) << "% of the step\n";
+      size.cases.push_back(std::move(entry));
     }
-    out["sizes"].push_back(size);
+    out.sizes.push_back(std::move(size));
   }
   std::vector<double> sizes(agents.begin(), agents.end());
-  for (std::size_t i = 0; i < labels.size() && sizes.size() >= 2; ++i) {
-    const PowerLawFit f = fit_power_law(sizes, us_per_step[i]);
-    out["fits"].push_back({{"label", labels[i]}, {"exponent", f.exponent}, {"log_coefficient", f.log_coefficient}});
-  }
+  for (std::size_t i = 0; i < labels.size() && sizes.size() >= 2; ++i)
+    out.fits.push_back({labels[i], fit_power_law(sizes, us_per_step[i])});
   return out;
 }
 

@@ -138,16 +138,41 @@ void PlannerSettings::validate() const {
   check_fields(*this);
 }
 
+namespace {
+MethodBench planning_bench() {
+  MethodBench bench;
+  bench.certificate = [](const MethodParameters& p) -> const CertificateSettings* {
+    return &dynamic_cast<const PlanningParameters&>(p).certificate;
+  };
+  bench.planning = [](const MethodParameters& p) -> const PlanningParameters* {
+    return &dynamic_cast<const PlanningParameters&>(p);
+  };
+  return bench;
+}
+}  // namespace
+
 MethodKind fp_aw_method_kind() {
-  return {"fp-aw", "formation planning with adaptive weights (Algorithm 1), Lyapunov controller", true,
-          [](YamlReader& r) { return parse_planning(r, true); }, &make_fp_aw,
-          &write_method_parameters<PlanningParameters>};
+  MethodKind kind{"fp-aw", "formation planning with adaptive weights (Algorithm 1), Lyapunov controller", true,
+                  [](YamlReader& r) { return parse_planning(r, true); }, &make_fp_aw,
+                  &write_method_parameters<PlanningParameters>, planning_bench()};
+  const ConfigOverrides exact{{"adaptive_weights.weights_solver", "exact"}};
+  MethodBenchCase exact_case{"FP-AW (exact)", "fp-aw.yaml", exact};
+  exact_case.times_planner = true;
+  MethodBenchCase ipopt_case{"FP-AW (ipopt)", "fp-aw.yaml", {{"adaptive_weights.weights_solver", "ipopt"}}};
+  ipopt_case.allocates_by_design = true;  // Ipopt allocates by design; exact is the default solver
+  kind.bench.cases = {exact_case, ipopt_case};
+  // issue 15: the large team (docs/performance.md)
+  kind.bench.scaling = {{"FP-AW", "fp-aw.yaml", exact, {}, 1000.0}};
+  return kind;
 }
 
 MethodKind fp_method_kind() {
-  return {"fp", "formation planning with static random weights, Lyapunov controller", false,
-          [](YamlReader& r) { return parse_planning(r, false); }, &make_fp,
-          &write_method_parameters<PlanningParameters>};
+  MethodKind kind{"fp", "formation planning with static random weights, Lyapunov controller", false,
+                  [](YamlReader& r) { return parse_planning(r, false); }, &make_fp,
+                  &write_method_parameters<PlanningParameters>, planning_bench()};
+  kind.bench.cases = {{"FP", "fp.yaml", {}}};
+  kind.bench.scaling = {{"FP", "fp.yaml", {}, {}, 0.0}};
+  return kind;
 }
 
 PlanningMethod::PlanningMethod(const PlanningParameters& params, const Scene& scene,

@@ -100,14 +100,30 @@ std::unique_ptr<FormationMethod> make_shape(const MethodParameters& parameters, 
 }
 }  // namespace
 
+namespace {
+/// The bench's cases of a shape kind: the box for 4 agents, the grid for larger teams.
+MethodBench shape_bench(const std::string& label, const std::string& config, double large_team_target) {
+  MethodBench bench;
+  bench.cases = {{label, config, {}}};
+  bench.scaling = {{label, config, {}, {{"shape.kind", "grid"}}, large_team_target}};
+  bench.certificate = [](const MethodParameters& p) -> const CertificateSettings* {
+    return &dynamic_cast<const ShapeParameters&>(p).certificate;
+  };
+  return bench;
+}
+}  // namespace
+
 MethodKind fs_method_kind() {
-  return {"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape,
-          &write_method_parameters<ShapeParameters>};
+  MethodKind kind{"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape,
+                  &write_method_parameters<ShapeParameters>, shape_bench("FS", "fs.yaml", 3000.0)};  // large team: issue 15, docs/performance.md
+  kind.bench.cases.front().times_certificate = true;
+  kind.bench.cases.front().step_target_steps_per_s = 110000.0;  // docs/performance.md
+  return kind;
 }
 
 MethodKind af_method_kind() {
   return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape,
-          &write_method_parameters<ShapeParameters>};
+          &write_method_parameters<ShapeParameters>, shape_bench("AF", "af.yaml", 0.0)};
 }
 
 namespace {

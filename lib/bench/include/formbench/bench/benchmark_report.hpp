@@ -1,11 +1,12 @@
 #pragma once
-// The human-readable report of `formbench bench`: one plain-text table per section of the JSON
-// from run_benchmarks (medians with min-max spread), then the targets with met / not met.
-#include <nlohmann/json.hpp>
+// The human-readable report of `formbench bench`: one plain-text table per section that ran
+// (medians with min-max spread), then the targets with met / not met.
 #include <string>
+
+#include "formbench/bench/bench_results.hpp"
 
 namespace formbench {
 
-std::string format_bench_report(const nlohmann::json& results);
+std::string format_bench_report(const BenchResults& results);
 
 }  // namespace formbench

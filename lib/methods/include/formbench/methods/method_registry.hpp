@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "formbench/core/fields.hpp"
@@ -27,6 +28,40 @@ struct MethodContext {
   Rng& rng;  ///< the run's generator (FP draws its weights from it, FP-AW its redraws)
 };
 
+struct CertificateSettings;  // certificate_settings.hpp
+struct PlanningParameters;   // planning_parameters.hpp
+using ConfigOverrides = std::vector<std::pair<std::string, std::string>>;  ///< key.path=value, as --set
+
+/// A configuration of the kind that `formbench bench` times (lib/bench, docs/performance.md).
+struct MethodBenchCase {
+  std::string label;   ///< its row in the report and the JSON: "FP-AW (exact)", "FS"
+  std::string config;  ///< a method file of configs/methods
+  ConfigOverrides overrides;
+  bool allocates_by_design = false;  ///< reported beside the no-allocation target, not held to it (Ipopt)
+  bool times_planner = false;        ///< the planner section times its Adam plan and weight fits
+  bool times_certificate = false;    ///< the certificate section times its barrier certificate
+  double step_target_steps_per_s = 0.0;  ///< > 0: its step alone is timed and held to this on one core
+};
+
+/// A configuration the scaling section times for teams of 4 to 50 agents.
+struct MethodScalingCase {
+  std::string label;
+  std::string config;  ///< a method file of configs/methods
+  ConfigOverrides overrides;
+  ConfigOverrides large_team_overrides;        ///< added for teams other than the box's 4 agents
+  double large_team_target_steps_per_s = 0.0;  ///< > 0: held to this at the large team on one core
+};
+
+/// What the bench needs of a kind: its cases, and where its parameters keep the parts it times.
+struct MethodBench {
+  std::vector<MethodBenchCase> cases;
+  std::vector<MethodScalingCase> scaling;
+  /// The certificate settings of parameters of this kind (nullptr: the kind has none).
+  const CertificateSettings* (*certificate)(const MethodParameters& parameters) = nullptr;
+  /// The planner settings of parameters of this kind (nullptr: it does not plan).
+  const PlanningParameters* (*planning)(const MethodParameters& parameters) = nullptr;
+};
+
 struct MethodKind {
   std::string kind;  ///< the `kind:` of a method config
   std::string description;
@@ -40,6 +75,7 @@ struct MethodKind {
   /// Writes the kind's sections of `parameters` (what parse read, every default included) into
   /// the method's resolved config `document`.
   void (*write)(const MethodParameters& parameters, nlohmann::json& document) = nullptr;
+  MethodBench bench{};  ///< empty: `formbench bench` does not time the kind
 };
 
 /// parse and write of a kind whose parameter struct P lists its sections of the method document in
