@@ -43,6 +43,7 @@ formbench_precompile_headers(formbench_core DIRECTORIES ${formbench_source_dirs}
   HEADERS <Eigen/Dense> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <string> <vector>)
 
 include(cmake/ManPage.cmake)   # formbench(1), from the CLI's help
+include(cmake/Completion.cmake)  # the bash completion, from `formbench completion bash`
 include(cmake/Install.cmake)
 include(cmake/Packaging.cmake)
 

@@ -7,7 +7,8 @@
 #                                                      relative paths (../environments/...) resolve
 #   P/share/formbench/scripts                          figure scripts, sweep.sh, slurm/; sweep.sh and
 #                                                      slurm/submit.sh fall back to P/bin/formbench
-#   P/share/bash-completion/completions/formbench      bash completion (loaded on demand)
+#   P/share/bash-completion/completions/formbench      bash completion (loaded on demand), made at
+#                                                      build time (cmake/Completion.cmake)
 #   P/share/man/man1/formbench.1.gz                    the man page (cmake/ManPage.cmake)
 #   P/share/doc/formbench                              README.md, tutorial.md; copyright (the licence
 #                                                      and third-party notices) and changelog.gz
@@ -27,8 +28,7 @@ install(PROGRAMS scripts/plot_costs.py scripts/plot_tables.py
 # The scripts' shared module: imported, never run, so not executable.
 install(FILES scripts/plot_common.py DESTINATION ${FORMBENCH_INSTALL_DATADIR}/scripts)
 install(DIRECTORY scripts/slurm DESTINATION ${FORMBENCH_INSTALL_DATADIR}/scripts USE_SOURCE_PERMISSIONS)
-install(FILES apps/formbench/formbench-completion.bash RENAME formbench
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+install(FILES ${FORMBENCH_COMPLETION_FILE} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 install(FILES README.md docs/tutorial.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 if(FORMBENCH_MAN_PAGE)
   install(FILES ${FORMBENCH_MAN_PAGE_FILE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -2,7 +2,7 @@
 # commands are a library so that a program with extra registry entries (tests/extension) can
 # run the same command line.
 add_library(formbench_cli STATIC cli.cpp cmd_env.cpp cmd_trial.cpp cmd_run.cpp cmd_claims.cpp cmd_report.cpp cmd_bench.cpp
-            shipped_data.cpp)
+            cmd_completion.cpp completion_script.cpp shipped_data.cpp)
 target_include_directories(formbench_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(formbench_cli PUBLIC formbench::scene formbench::sim formbench::costs
                       formbench::planner formbench::control formbench::methods formbench::experiment

@@ -11,17 +11,22 @@
 
 namespace formbench::cli {
 
-int run_cli(int argc, char** argv) {
-  CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
-  app.set_version_flag("--version", formbench::formbench_version() + " (" + formbench::formbench_git_commit() + ")");
-  app.require_subcommand(1);
-  Action action;
+void add_commands(CLI::App& app, Action& action) {
   register_env_commands(app, action);
   register_trial_command(app, action);
   register_run_commands(app, action);
   register_claims_command(app, action);
   register_report_command(app, action);
   register_bench_command(app, action);
+  register_completion_command(app, action);
+}
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"formbench: batch experiments for multi-robot formation planning"};
+  app.set_version_flag("--version", formbench::formbench_version() + " (" + formbench::formbench_git_commit() + ")");
+  app.require_subcommand(1);
+  Action action;
+  add_commands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

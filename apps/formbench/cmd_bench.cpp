@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "formbench/bench/benchmark_report.hpp"
 #include "formbench/bench/benchmark_suite.hpp"
 #include "formbench/core/atomic_file.hpp"
@@ -16,10 +17,11 @@ void register_bench_command(CLI::App& app, Action& action) {
   static int repeats = 0;
   static std::vector<std::string> only;
   bench->add_flag("--quick", quick, "smaller sizes, 3 repeats and configs/smoke.yaml instead of configs/paper.yaml");
-  bench->add_option("--json", json_file, "write every figure to this JSON file");
+  bench->add_option("--json", json_file, "write every figure to this JSON file")->type_name(value::kFile);
   bench->add_option("--repeats", repeats, "repeat each measurement R times (default 5, 3 with --quick)");
-  bench->add_option("--root", root, "repository root (default: found from the current folder)");
-  bench->add_option("--only", only, "run only these sections: methods allocations certificate planner scaling experiment");
+  bench->add_option("--root", root, "repository root (default: found from the current folder)")->type_name(value::kFolder);
+  bench->add_option("--only", only, "run only these sections: methods allocations certificate planner scaling experiment")
+      ->type_name(value::kBenchSection);
   bench->callback([&action] {
     action = [] {
       BenchOptions o;

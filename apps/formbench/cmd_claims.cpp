@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/claims.hpp"
@@ -18,9 +19,10 @@ void register_claims_command(CLI::App& app, Action& action) {
   auto* claims = app.add_subcommand(
       "claims", "check a claims file on a result folder, write claims.json; exit 1 when a required claim fails");
   static std::string folder, claims_file, junit_file;
-  claims->add_option("folder", folder, "result folder (complete: every run has its record)")->required();
-  claims->add_option("claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)");
-  claims->add_option("--junit", junit_file, "also write a JUnit XML report, one test case per claim (docs/ci.md)");
+  claims->add_option("folder", folder, "result folder (complete: every run has its record)")->required()->type_name(value::kFolder);
+  claims->add_option("claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)")->type_name(value::kYaml);
+  claims->add_option("--junit", junit_file, "also write a JUnit XML report, one test case per claim (docs/ci.md)")
+      ->type_name(value::kFile);
   claims->callback([&action] {
     action = [] {
       namespace fs = std::filesystem;

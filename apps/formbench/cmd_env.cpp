@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "flag_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
@@ -18,7 +19,7 @@ void register_env_commands(CLI::App& app, Action& action) {
 
   auto* validate = env->add_subcommand("validate", "check scene files; exit 2 on the first bad one");
   static std::vector<std::string> files;
-  validate->add_option("files", files, "scene YAML files")->required();
+  validate->add_option("files", files, "scene YAML files")->required()->type_name(value::kYaml);
   validate->callback([&action] {
     action = [] {
       for (const auto& f : files) {
@@ -31,7 +32,7 @@ void register_env_commands(CLI::App& app, Action& action) {
 
   auto* show = env->add_subcommand("show", "print a summary of a scene file");
   static std::string show_file;
-  show->add_option("file", show_file, "scene YAML file")->required();
+  show->add_option("file", show_file, "scene YAML file")->required()->type_name(value::kYaml);
   show->callback([&action] {
     action = [] {
       std::cout << describe_scene(load_scene(show_file));
@@ -60,7 +61,7 @@ void register_env_commands(CLI::App& app, Action& action) {
                   "spacing of the agents' start grid when there are not 4 agents [m]")->capture_default_str();
   gen->add_option("--name", opts.name, "scene name (default: the output file's stem)");
   gen->add_option("--description", description, "free-text description written into the file");
-  gen->add_option("--out", out, "output YAML file")->required();
+  gen->add_option("--out", out, "output YAML file")->required()->type_name(value::kFile);
   gen->callback([&action] {
     action = [] {
       SceneGeneratorOptions o = opts;

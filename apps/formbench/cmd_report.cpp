@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/folder_lock.hpp"
@@ -18,12 +19,13 @@ void register_report_command(CLI::App& app, Action& action) {
                 "figures, provenance");
   static std::string folder, out, baseline, claims_file;
   static double tolerance = 0.05;
-  report->add_option("folder", folder, "result folder (complete: every run has its record)")->required();
-  report->add_option("--out", out, "the page to write (default: FOLDER/report.html)");
-  report->add_option("--baseline", baseline, "mark every cell that moved against this folder or tables.csv, as compare does");
+  report->add_option("folder", folder, "result folder (complete: every run has its record)")->required()->type_name(value::kFolder);
+  report->add_option("--out", out, "the page to write (default: FOLDER/report.html)")->type_name(value::kFile);
+  report->add_option("--baseline", baseline, "mark every cell that moved against this folder or tables.csv, as compare does")
+      ->type_name(value::kPath);
   report->add_option("--tolerance", tolerance, "compare's tolerance for --baseline: |cur - base| <= tol * max(1, |base|)")
       ->capture_default_str();
-  report->add_option("--claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)");
+  report->add_option("--claims", claims_file, "claims YAML (default: the shipped configs/claims/paper.yaml)")->type_name(value::kYaml);
   report->callback([&action] {
     action = [] {
       namespace fs = std::filesystem;

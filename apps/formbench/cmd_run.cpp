@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/experiment/run_cache.hpp"
@@ -72,15 +73,16 @@ void register_run_commands(CLI::App& app, Action& action) {
   static std::vector<std::string> sets;
   static std::string out, shard = "0/1", cache;
   static bool force = false, quiet = false, wait = false, dry_run = false;
-  run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required();
+  run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required()->type_name(value::kYaml);
   run->add_option("--jobs,-j", jobs, "worker threads (default: all cores)");
-  run->add_option("--set", sets, "override a value: key.path=value (repeatable)");
-  run->add_option("--out", out, "output folder (default: the config's output)");
+  run->add_option("--set", sets, "override a value: key.path=value (repeatable)")->type_name(value::kSetting);
+  run->add_option("--out", out, "output folder (default: the config's output)")->type_name(value::kFolder);
   run->add_option("--shard", shard, "run only shard K of N (K/N, 0-based): runs K, K+N, ...");
   run->add_flag("--force", force, "replace results of a different config in the output folder");
   run->add_flag("--quiet,-q", quiet, "no progress line and no tables on stdout");
   run->add_flag("--wait", wait, "when another formbench writes into the output folder, wait for it (checked every second) instead of exiting 5");
-  run->add_option("--cache", cache, "reuse finished runs from (and store new ones in) this folder, keyed by each run's inputs and the build (docs/results.md)");
+  run->add_option("--cache", cache, "reuse finished runs from (and store new ones in) this folder, keyed by each run's inputs and the build (docs/results.md)")
+      ->type_name(value::kFolder);
   run->add_flag("--dry-run", dry_run, "print the runs, those already done in the output folder and the shard split; run and write nothing");
   run->callback([&action] {
     action = [] {
@@ -134,9 +136,9 @@ void register_run_commands(CLI::App& app, Action& action) {
   auto* merge = app.add_subcommand("merge", "join shard folders of one config and write the tables");
   static std::vector<std::string> shards;
   static std::string merge_out;
-  merge->add_option("shards", shards, "shard output folders")->required();
+  merge->add_option("shards", shards, "shard output folders")->required()->type_name(value::kFolder);
   static bool merge_wait = false;
-  merge->add_option("--out", merge_out, "merged output folder")->required();
+  merge->add_option("--out", merge_out, "merged output folder")->required()->type_name(value::kFolder);
   merge->add_flag("--wait", merge_wait, "when another formbench writes into --out, wait for it instead of exiting 5");
   merge->callback([&action] {
     action = [] {
@@ -153,11 +155,12 @@ void register_run_commands(CLI::App& app, Action& action) {
   auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables (and runs.csv) of an output folder");
   static std::string tables_dir, tables_zero_rule = "resolution_floor";
   static bool tables_wait = false;
-  tables->add_option("folder", tables_dir, "output folder")->required();
+  tables->add_option("folder", tables_dir, "output folder")->required()->type_name(value::kFolder);
   tables->add_option("--zero-rule", tables_zero_rule,
                      "relative cost where a best mean is near 0: resolution_floor (the paper's: the best method "
                      "gets 1, means floored at one event per trial) or lowest_positive (formbench.tables/1)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->type_name(value::kZeroRule);
   tables->add_flag("--wait", tables_wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
   tables->callback([&action] {
     action = [] {
@@ -188,11 +191,12 @@ void register_run_commands(CLI::App& app, Action& action) {
   static std::string current, baseline;
   static double tolerance = 0.05;
   static std::string compare_junit;
-  compare->add_option("current", current, "output folder or tables.csv")->required();
-  compare->add_option("baseline", baseline, "output folder or tables.csv")->required();
+  compare->add_option("current", current, "output folder or tables.csv")->required()->type_name(value::kPath);
+  compare->add_option("baseline", baseline, "output folder or tables.csv")->required()->type_name(value::kPath);
   compare->add_option("--tolerance", tolerance,
                       "allowed change: |cur - base| <= tol * max(1, |base|)")->capture_default_str();
-  compare->add_option("--junit", compare_junit, "also write a JUnit XML report, one test case per row (docs/ci.md)");
+  compare->add_option("--junit", compare_junit, "also write a JUnit XML report, one test case per row (docs/ci.md)")
+      ->type_name(value::kFile);
   compare->callback([&action] {
     action = [] {
       if (!(tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");

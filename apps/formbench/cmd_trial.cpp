@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "option_values.hpp"
 #include "flag_values.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
@@ -27,22 +28,26 @@ void register_trial_command(CLI::App& app, Action& action) {
   static std::vector<std::string> sets;
   std::string cost_list;
   for (const std::string& name : true_cost_names()) cost_list += (cost_list.empty() ? "" : ", ") + name;
-  auto* env_option = trial->add_option("--env", env, "scene YAML (required unless --from)");
-  auto* method_option = trial->add_option("--method", method, "method YAML (configs/methods/*.yaml; required unless --from)");
+  auto* env_option = trial->add_option("--env", env, "scene YAML (required unless --from)")->type_name(value::kYaml);
+  auto* method_option = trial->add_option("--method", method, "method YAML (configs/methods/*.yaml; required unless --from)")
+                            ->type_name(value::kYaml);
   // What --from replaces (checked in the callback: CLI11's excludes() would print on every line of the help).
   static std::vector<CLI::Option*> own_options;
   own_options = {
       env_option, method_option,
-      trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list),
+      trial->add_option("--true-cost", true_cost, "the true cost a method like FP-AW observes: " + cost_list)
+          ->type_name(value::kTrueCost),
       trial->add_option("--seed", seed_text, "trial seed (a non-negative integer)")->capture_default_str(),
       trial->add_option("--steps", steps, "simulation steps")->capture_default_str(),
-      trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)"),
+      trial->add_option("--set", sets, "override a method value: key.path=value (repeatable)")->type_name(value::kSetting),
       trial->add_option("--experiment", experiment,
-                        "take the leader, true-cost and perturbation settings of this experiment file"),
+                        "take the leader, true-cost and perturbation settings of this experiment file")
+          ->type_name(value::kYaml),
       trial->add_flag("--brief", brief, "print a one-line report instead of the JSON summary")};
-  trial->add_option("--trace", trace, "write one CSV row per step to this file");
+  trial->add_option("--trace", trace, "write one CSV row per step to this file")->type_name(value::kFile);
   auto* from_option = trial->add_option(
-      "--from", from, "replay a run of this output folder from its manifest and check its means bit for bit");
+      "--from", from, "replay a run of this output folder from its manifest and check its means bit for bit")
+      ->type_name(value::kFolder);
   auto* run_option = trial->add_option("--run", run_id, "the run id to replay (runs/<id>.json of --from)");
   from_option->needs(run_option);
   run_option->needs(from_option);

@@ -5,8 +5,8 @@ formbench_add_test(cli_test
           list_overrides_test.cpp folder_lock_cli_test.cpp output_errors_test.cpp dry_run_test.cpp
           replay_test.cpp
           claims_cli_test.cpp world_options_test.cpp io_faults_test.cpp checksum_cli_test.cpp kill_soak_test.cpp
-          shared_cache_test.cpp checkout_independence_test.cpp
-  LIBS nlohmann_json::nlohmann_json formbench::core
+          shared_cache_test.cpp checkout_independence_test.cpp completion_script_test.cpp
+  LIBS nlohmann_json::nlohmann_json formbench::core formbench_cli
   LABELS cli)
 
 # The I/O fault test (io_faults_test.cpp) fails the n-th open, write, fsync, rename, mkdir or read

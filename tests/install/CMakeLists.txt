@@ -19,7 +19,7 @@ add_test(NAME deb_lintian
 add_test(NAME bash_completion
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
                  --formbench $<TARGET_FILE:formbench>
-                 --completion ${formbench_install_source}/apps/formbench/formbench-completion.bash)
+                 --completion ${FORMBENCH_COMPLETION_FILE})
 add_test(NAME tutorial
          COMMAND ${FORMBENCH_INSTALL_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_test.py ${common})
 # The stamping mechanism of cmake/BuildStamp.cmake on a scratch git repository and a small

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""Bash completion test (CTest 'bash_completion'): the completion script must offer exactly the
-subcommands and flags that `formbench ... --help` shows, at every command path, so it cannot
-fall behind the CLI; and it must complete files and folders for arguments.
+"""Bash completion test (CTest 'bash_completion'): the script the build generated with
+`formbench completion bash` must be what the binary prints, pass `bash -n`, and offer exactly the
+subcommands and flags that `formbench ... --help` shows, at every command path; it must complete
+files and folders for arguments, the true costs `formbench trial --help` lists for --true-cost,
+and in --set values the basis functions and method kinds it names (which names those are, against
+the registries, is tests/cli/completion_script_test.cpp's check).
 
 The help of each command path is parsed (CLI11's "Options:" and "Subcommands:" sections); the
 completion is asked as bash asks it (COMP_WORDS, COMP_CWORD, then the function `complete -p`
@@ -64,11 +67,34 @@ def complete(script, words, cwd):
     return [line for line in proc.stdout.splitlines() if line]
 
 
+def script_words(script, variable):
+    """The words of one of the script's name lists, as bash reads them."""
+    proc = subprocess.run(["bash", "--norc", "--noprofile", "-c", f'source "{script}"; echo "${variable}"'],
+                          capture_output=True, text=True)
+    check(proc.returncode == 0 and not proc.stderr, f"sourcing the script failed: {proc.stderr}")
+    words = proc.stdout.split()
+    check(words, f"the script's {variable} is empty")
+    return words
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--formbench", required=True)
     ap.add_argument("--completion", required=True)
     args = ap.parse_args()
+
+    with open(args.completion) as f:
+        check(f.read() == run([args.formbench, "completion", "bash"]).stdout,
+              f"{args.completion} is not what `formbench completion bash` prints: rebuild")
+    syntax = subprocess.run(["bash", "-n", args.completion], capture_output=True, text=True)
+    check(syntax.returncode == 0, f"bash -n {args.completion}: {syntax.stderr}")
+
+    # The true costs --true-cost takes, as the help lists them (from the registry).
+    listed = re.search(r"observes: ([a-z_]+(?:, [a-z_]+)*)", run([args.formbench, "trial", "--help"]).stdout)
+    check(listed, "`formbench trial --help` lists no true costs")
+    true_costs = set(listed.group(1).split(", ")) if listed else set()
+    basis = script_words(args.completion, "_formbench_basis_functions")
+    kinds = script_words(args.completion, "_formbench_method_kinds")
 
     paths = command_paths(args.formbench)
     check(len(paths) >= 10, f"only {len(paths)} command paths found: {sorted(paths)}")
@@ -98,7 +124,13 @@ def main():
             (["compare", ""], {"exp.yaml", "out-a", "trace.csv"}),
             (["claims", ""], {"exp.yaml", "out-a", "trace.csv"}),
             (["claims", "out-a", "e"], {"exp.yaml"}),
-            (["trial", "--true-cost", ""], {"protection", "obstacle", "violation"}),
+            (["trial", "--true-cost", ""], true_costs),
+            # --set: basis functions inside planner.basis[...], method kinds after kind=
+            (["trial", "--set", "planner.basis[p"], {f"planner.basis[{b}]" for b in basis if b.startswith("p")}),
+            (["run", "x.yaml", "--set", "methods.FP.planner.basis["], {f"methods.FP.planner.basis[{b}]" for b in basis}),
+            (["trial", "--set", "kind", "="], set(kinds)),
+            (["run", "--set", "methods.FS.kind", "=", kinds[0][:1]], {k for k in kinds if k.startswith(kinds[0][:1])}),
+            (["trial", "--set", "planner.adam.iterations", "=", ""], set()),  # a number
             (["run", "exp.yaml", "--jobs", ""], set()),            # a number: nothing to offer
             (["run", "exp.yaml", "--q"], {"--quiet"}),
             # bash splits `--out=` and `--out=o` at '=' (COMP_WORDBREAKS) into --out, =, o

@@ -47,10 +47,10 @@ def check_layout(source, prefix):
         check(os.path.isfile(path) and os.stat(path).st_mode & stat.S_IXUSR,
               f"script {script} not installed executable at {path}")
     completion = os.path.join(prefix, "share", "bash-completion", "completions", "formbench")
-    with open(os.path.join(source, "apps", "formbench", "formbench-completion.bash")) as f:
-        expected = f.read()
-    check(os.path.isfile(completion) and open(completion).read() == expected,
-          f"bash completion not installed as {completion}")
+    expected = run([binary, "completion", "bash"]).stdout  # what the build generated it from
+    check(expected.startswith("# bash completion for formbench") and os.path.isfile(completion)
+          and open(completion).read() == expected,
+          f"bash completion not installed as {completion}, or not what `formbench completion bash` prints")
     module = os.path.join(share, "scripts", "plot_common.py")  # imported by the scripts, never run
     check(os.path.isfile(module) and not os.stat(module).st_mode & 0o111,
           f"plot_common.py not installed, or installed executable, at {module}")
