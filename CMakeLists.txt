@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.24)  # 3.24: $<LINK_LIBRARY:WHOLE_ARCHIVE> (cmake/FormbenchLibrary.cmake)
 project(formbench VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "batch experiment runner for multi-robot formation planning")
 

@@ -2,10 +2,6 @@
 # of each method, certificate QP, planner and weight fits, whole experiments, peak memory,
 # allocations per simulation step). Nothing here is on a run's path: it only times library code.
 formbench_library(bench
-  SOURCES src/sample_summary.cpp src/machine_info.cpp src/peak_memory.cpp src/method_throughput.cpp
-          src/certificate_timing.cpp src/planner_timing.cpp src/experiment_timing.cpp
-          src/step_allocations.cpp src/scaling_timing.cpp src/targets.cpp src/bench_plan.cpp src/bench_results.cpp src/benchmark_suite.cpp
-          src/benchmark_report.cpp
   DEPENDS formbench::experiment formbench::methods formbench::planner formbench::sim
           formbench::costs formbench::control formbench::core)
 # What machine_info() reports about the build (the figures mean little without it).

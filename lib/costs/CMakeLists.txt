@@ -1,9 +1,6 @@
 # formbench::costs: line of sight, the true costs (value only) and the surrogate's basis
 # functions (value + analytic gradient), each chosen by name from a registry.
 formbench_library(costs
-  SOURCES src/cost_context.cpp src/neighbour_weight.cpp
-          src/min_cost_assignment.cpp src/neighbour_selection.cpp src/true_costs.cpp
-          src/gaussian_sums.cpp src/basis_functions.cpp src/basis_set.cpp
   DEPENDS formbench::scene formbench::core)
 # GCC and Clang note that a 32-byte vector passed by value has another ABI with AVX: the lane
 # helpers (lane_exp.hpp) are always inlined, so no Double4 crosses a call. Only where they are used.
