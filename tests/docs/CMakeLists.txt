@@ -7,3 +7,11 @@ add_test(NAME doc_refs
 add_test(NAME doc_refs_self_test
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/doc_refs_test.py --self-test)
 set_tests_properties(doc_refs doc_refs_self_test PROPERTIES LABELS docs TIMEOUT 60 SKIP_RETURN_CODE 77)
+# No string comparison with a registered name (true cost, method kind, basis function) or the
+# tables' ALL / TOTAL outside the registries and serialisers (docs/architecture.md, "Registries").
+add_test(NAME name_dispatch
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/name_dispatch_test.py
+                 --formbench $<TARGET_FILE:formbench> ${formbench_repo_root})
+add_test(NAME name_dispatch_self_test
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/name_dispatch_test.py --self-test)
+set_tests_properties(name_dispatch name_dispatch_self_test PROPERTIES LABELS docs TIMEOUT 60)
