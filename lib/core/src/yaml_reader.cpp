@@ -625,7 +625,10 @@ KeyLog* KeyLog::active() { return active_key_log; }
 KeyLog::Key& KeyLog::at(const std::string& file, const std::string& path) {
   for (Key& k : keys_)
     if (k.path == path && k.file == file) return k;
-  keys_.push_back({file, path});
+  Key key;
+  key.file = file;
+  key.path = path;
+  keys_.push_back(std::move(key));
   return keys_.back();
 }
 
