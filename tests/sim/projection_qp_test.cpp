@@ -139,7 +139,7 @@ TEST_CASE("projection QP detects infeasible rows", "[sim][projection_qp]") {
   bad.robot_b = 0;
   CHECK_THROWS_AS(solver.solve({bad}, Eigen::Matrix2Xd::Zero(2, 2), out), std::invalid_argument);
   // Two independent violated rows need two iterations: a cap of one is reported as such.
-  ProjectionQpOptions options;
+  GoldfarbIdnaniOptions options;
   options.max_iterations = 1;
   ProjectionQpSolver capped(options);
   ProjectionRow first;

@@ -8,10 +8,6 @@
 namespace formbench {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-// Internally every row is written as n^T x >= b (Goldfarb and Idnani's convention): an equality
-// row k gives n = A_eq_k^T, b = b_eq_k; an inequality row G_k x <= h_k gives n = -G_k^T, b = -h_k.
 void check_sizes(const DenseQp& qp) {
   const Eigen::Index n = qp.f.size();
   auto fail = [](const std::string& what) {
@@ -33,28 +29,46 @@ bool all_finite(const DenseQp& qp) {
 
 void GoldfarbIdnaniOptions::validate() const {
   if (max_iterations < 0)
-    throw std::invalid_argument("GoldfarbIdnaniOptions.max_iterations must be >= 0 (0 = automatic)");
+    throw std::invalid_argument("QP options: max_iterations must be >= 0 (0 = automatic)");
   if (!(feasibility_tolerance > 0.0 && feasibility_tolerance < 1e-2))
-    throw std::invalid_argument("GoldfarbIdnaniOptions.feasibility_tolerance must be in (0, 1e-2)");
+    throw std::invalid_argument("QP options: feasibility_tolerance must be in (0, 1e-2)");
   if (!(dependence_tolerance > 0.0 && dependence_tolerance < 1e-2))
-    throw std::invalid_argument("GoldfarbIdnaniOptions.dependence_tolerance must be in (0, 1e-2)");
+    throw std::invalid_argument("QP options: dependence_tolerance must be in (0, 1e-2)");
 }
 
-GoldfarbIdnaniSolver::GoldfarbIdnaniSolver(GoldfarbIdnaniOptions options) : options_(options) {
-  options_.validate();
-}
+GoldfarbIdnaniSolver::GoldfarbIdnaniSolver(GoldfarbIdnaniOptions options) : GoldfarbIdnaniCore(options) {}
 
 std::vector<int> GoldfarbIdnaniSolver::active_inequalities() const {
   std::vector<int> rows;
-  for (int j = 0; j < active_count_; ++j)
-    if (active_[j] >= 0) rows.push_back(active_[j]);
+  for (int row : active_rows())
+    if (row >= 0) rows.push_back(row);
   return rows;
 }
 
-// Make the row whose J^T n is in d_ active: rotate columns active_count_..n-1 of J so that d_ has
-// zeros below position active_count_; the leading part of d_ is then the new column of R.
-void GoldfarbIdnaniSolver::add_active(int row_id) {
-  const int q = active_count_;
+double GoldfarbIdnaniSolver::scan_scale() {
+  if (qp_->G.rows() > 0) slack_.noalias() = qp_->h - qp_->G * result_.x;
+  return max_abs_entry(result_.x);
+}
+
+// Direction for the row in normal_: d = J^T n, dual step r = R^{-1} d1, |z|^2 = |d2|^2.
+RowDirectionNorms GoldfarbIdnaniSolver::directions(int q) {
+  d_.noalias() = J_.transpose() * normal_;
+  r_.head(q) = d_.head(q);
+  R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+  return {d_.tail(n_ - q).squaredNorm(), d_.squaredNorm()};
+}
+
+// Primal step z = J2 d2 (the columns of J beyond the active rows).
+void GoldfarbIdnaniSolver::primal_step(double t) {
+  const int q = static_cast<int>(active_.size());
+  z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+  result_.x += t * z_;
+}
+
+// Make the row whose J^T n is in d_ active: rotate columns q..n-1 of J so that d_ has zeros
+// below position q; the leading part of d_ is then the new column of R.
+void GoldfarbIdnaniSolver::add_factor(double) {
+  const int q = static_cast<int>(active_.size());
   for (int j = n_ - 1; j > q; --j) {
     const double a = d_[j - 1];
     const double b = d_[j];
@@ -72,25 +86,15 @@ void GoldfarbIdnaniSolver::add_active(int row_id) {
     }
   }
   R_.col(q).head(q + 1) = d_.head(q + 1);
-  active_[q] = row_id;
-  if (row_id >= 0) is_active_[row_id] = 1;
-  ++active_count_;
 }
 
 // Remove the active row at `position`: shift the later columns of R left, then restore the upper
 // triangle with Givens rotations on rows of R (and the matching columns of J).
-void GoldfarbIdnaniSolver::drop_active(int position) {
-  const int q = active_count_;
-  if (active_[position] >= 0) is_active_[active_[position]] = 0;
-  for (int j = position; j < q - 1; ++j) {
-    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
-    active_[j] = active_[j + 1];
-    u_[j] = u_[j + 1];
-  }
+void GoldfarbIdnaniSolver::drop_factor(int position) {
+  const int q = static_cast<int>(active_.size());
+  for (int j = position; j < q - 1; ++j) R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
   R_.col(q - 1).setZero();
-  u_[q - 1] = 0.0;
-  --active_count_;
-  const int new_q = active_count_;
+  const int new_q = q - 1;
   for (int j = position; j < new_q; ++j) {
     const double a = R_(j, j);
     const double b = R_(j + 1, j);
@@ -119,7 +123,9 @@ const QpResult& GoldfarbIdnaniSolver::solve(const DenseQp& qp) {
   const int n = qp.num_variables();
   const int m_eq = static_cast<int>(qp.A_eq.rows());
   const int m_in = static_cast<int>(qp.G.rows());
+  qp_ = &qp;
   n_ = n;
+  reset(m_in, n + 1, false);
   result_.status = QpStatus::kNotSet;
   result_.iterations = 0;
   result_.message.clear();
@@ -129,6 +135,7 @@ const QpResult& GoldfarbIdnaniSolver::solve(const DenseQp& qp) {
   auto finish = [&](QpStatus status, std::string message) -> const QpResult& {
     result_.status = status;
     result_.message = std::move(message);
+    result_.iterations = iterations_;
     result_.objective = qp.objective(result_.x);
     return result_;
   };
@@ -145,115 +152,38 @@ const QpResult& GoldfarbIdnaniSolver::solve(const DenseQp& qp) {
   R_.setZero(n, n);
   d_.resize(n);
   z_.resize(n);
-  r_.resize(n);
-  u_.setZero(n);
   normal_.resize(n);
-  active_.assign(static_cast<std::size_t>(n), 0);
-  is_active_.assign(static_cast<std::size_t>(m_in), 0);
-  active_count_ = 0;
   row_norms_.resize(m_in);
   slack_.resize(m_in);
   if (m_in > 0) row_norms_ = qp.G.rowwise().norm();
-  const int max_iterations =
-      options_.max_iterations > 0 ? options_.max_iterations : 100 + 10 * (n + m_eq + m_in);
-  const double tol = options_.feasibility_tolerance;
-  const double dep = options_.dependence_tolerance;
-
-  // Direction for the row in normal_: d = J^T n, primal step z = J2 d2, dual step r = R^{-1} d1.
-  // Returns |d2|^2 = z^T n, or 0 when the row depends linearly on the active rows.
-  auto directions = [&]() {
-    const int q = active_count_;
-    d_.noalias() = J_.transpose() * normal_;
-    r_.head(q) = d_.head(q);
-    R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
-    const double d2_squared = d_.tail(n - q).squaredNorm();
-    if (q == n || !(d2_squared > dep * dep * d_.squaredNorm())) return 0.0;
-    z_.noalias() = J_.rightCols(n - q) * d_.tail(n - q);
-    return d2_squared;
-  };
+  const double tol = options().feasibility_tolerance;
 
   for (int k = 0; k < m_eq; ++k) {
     normal_ = qp.A_eq.row(k).transpose();
     const double residual = qp.b_eq[k] - normal_.dot(x);
-    const double zn = directions();
-    ++result_.iterations;
+    const int q = static_cast<int>(active_.size());
+    const double zn = direction(q);
+    ++iterations_;
     if (zn == 0.0) {
       // In the span of the equality rows already active: redundant if satisfied, else no x exists.
-      if (std::abs(residual) <= tol * (1.0 + std::abs(qp.b_eq[k]) + normal_.norm() * x.norm()))
+      if (std::abs(residual) <= tol * (1.0 + std::abs(qp.b_eq[k]) + normal_.norm() * max_abs_entry(x)))
         continue;
       return finish(QpStatus::kInfeasible,
                     "equality row " + std::to_string(k) + " contradicts the other equality rows");
     }
     const double t = residual / zn;
-    const int q = active_count_;
-    x += t * z_;
-    u_.head(q) -= t * r_.head(q);
-    u_[q] = t;
-    add_active(-1 - k);
+    primal_step(t);
+    dual_step(t, q);
+    add(-1 - k, t, zn);
   }
-  const int equalities_active = active_count_;
+  fixed_ = static_cast<int>(active_.size());
 
-  Eigen::VectorXd& slack = slack_;  // h - G x
-  for (;;) {
-    if (result_.iterations >= max_iterations)
-      return finish(QpStatus::kIterationLimit, "iteration limit reached");
-    // Step 1: the most violated inequality row (violation per unit row norm).
-    if (m_in > 0) slack.noalias() = qp.h - qp.G * x;
-    const double x_norm = x.norm();
-    int p = -1;
-    double worst = 0.0;
-    for (int k = 0; k < m_in; ++k) {
-      if (is_active_[k]) continue;
-      const double violation = -slack[k];
-      if (!(violation > tol * (1.0 + std::abs(qp.h[k]) + row_norms_[k] * x_norm))) continue;
-      const double score = violation / std::max(row_norms_[k], 1e-300);
-      if (score > worst) {
-        worst = score;
-        p = k;
-      }
-    }
-    if (p < 0) break;
-
-    // Step 2: make row p active, dropping active rows whose multiplier reaches zero on the way.
-    normal_ = -qp.G.row(p).transpose();
-    double s_p = slack[p];  // n^T x - b for this row, negative while violated
-    double u_new = 0.0;
-    for (;;) {
-      if (++result_.iterations > max_iterations)
-        return finish(QpStatus::kIterationLimit, "iteration limit reached");
-      const int q = active_count_;
-      const double zn = directions();
-      double t1 = kInfinity;  // longest dual step keeping active multipliers >= 0
-      int drop = -1;
-      for (int j = equalities_active; j < q; ++j) {
-        if (r_[j] > 0.0 && u_[j] / r_[j] < t1) {
-          t1 = u_[j] / r_[j];
-          drop = j;
-        }
-      }
-      const double t2 = zn > 0.0 ? -s_p / zn : kInfinity;  // step that satisfies row p
-      const double t = std::min(t1, t2);
-      if (t == kInfinity)
-        return finish(QpStatus::kInfeasible,
-                      "inequality row " + std::to_string(p) + " cannot be satisfied together with the active rows");
-      u_.head(q) -= t * r_.head(q);
-      u_new += t;
-      if (zn == 0.0) {  // dual step only
-        drop_active(drop);
-        continue;
-      }
-      x += t * z_;
-      if (t2 <= t1) {
-        u_[q] = u_new;
-        add_active(p);
-        break;
-      }
-      drop_active(drop);
-      s_p = normal_.dot(x) + qp.h[p];
-    }
-  }
-
-  for (int j = 0; j < active_count_; ++j) {
+  const QpStatus status = add_violated_rows(options().iteration_cap(n, m_eq + m_in));
+  if (status == QpStatus::kIterationLimit) return finish(status, "iteration limit reached");
+  if (status == QpStatus::kInfeasible)
+    return finish(status, "inequality row " + std::to_string(infeasible_row()) +
+                              " cannot be satisfied together with the active rows");
+  for (std::size_t j = 0; j < active_.size(); ++j) {
     if (active_[j] >= 0) lambda_in_[active_[j]] = u_[j];
     else lambda_eq_[-1 - active_[j]] = -u_[j];
   }

@@ -51,7 +51,7 @@ struct BarrierCertificateConfig {
   double obstacle_gain = 100.0;         ///< gamma_o of the static-point rows
   InfeasibleCertificatePolicy on_infeasible = InfeasibleCertificatePolicy::kStop;
   bool warm_start = true;               ///< try the previous call's active rows first
-  ProjectionQpOptions qp;
+  GoldfarbIdnaniOptions qp;
   /// Throws FieldError naming the bad key (std::invalid_argument for qp's options).
   void validate() const;
   /// The YAML fields (qp keeps its defaults).

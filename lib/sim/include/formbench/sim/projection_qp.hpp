@@ -1,6 +1,6 @@
 #pragma once
-// ProjectionQpSolver: the Goldfarb-Idnani dual active-set method (as in
-// formbench/solvers/goldfarb_idnani.hpp) specialised to the barrier-certificate QP
+// ProjectionQpSolver: the Goldfarb-Idnani dual active-set method (GoldfarbIdnaniCore,
+// formbench/solvers/goldfarb_idnani_core.hpp) specialised to the barrier-certificate QP
 //
 //   minimize  ||U - U_hat||^2   over U = [u_1, ..., u_N] (2 x N)
 //   subject to  g_k . U <= b_k,  where each row g_k touches at most two robots
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "formbench/solvers/dense_qp.hpp"
+#include "formbench/solvers/goldfarb_idnani_core.hpp"
 
 namespace formbench {
 
@@ -39,19 +40,10 @@ struct ProjectionRow {
   double squared_norm() const { return coef_a.squaredNorm() + (robot_b >= 0 ? coef_b.squaredNorm() : 0.0); }
 };
 
-struct ProjectionQpOptions {
-  /// Iteration cap (adds plus drops); 0 means 100 + 10 (2N + rows).
-  int max_iterations = 0;
-  /// Row k is violated when g_k.U - b_k > tol (1 + |b_k| + |g_k| max|U|).
-  double feasibility_tolerance = 1e-10;
-  /// Row p counts as linearly dependent on the active rows when |z|^2 <= tol |g_p|^2.
-  double dependence_tolerance = 1e-12;
-  void validate() const;
-};
-
-class ProjectionQpSolver {
+class ProjectionQpSolver : private GoldfarbIdnaniCore<ProjectionQpSolver> {
  public:
-  explicit ProjectionQpSolver(ProjectionQpOptions options = {});
+  /// max_iterations 0 means 100 + 10 (2N + rows).
+  explicit ProjectionQpSolver(GoldfarbIdnaniOptions options = {});
 
   /// Project `nominal` onto the rows. `out` receives the optimum (resized to 2 x N); when the
   /// status is not optimal it holds the last iterate, which callers must not use as a result.
@@ -62,26 +54,35 @@ class ProjectionQpSolver {
 
   /// Rows active at the last optimum and their multipliers lambda >= 0 for the objective
   /// ||U - U_hat||^2, so that 2 (U - U_hat) + sum_k lambda_k g_k = 0.
-  const std::vector<int>& active_rows() const { return active_; }
+  using GoldfarbIdnaniCore::active_rows;
   std::vector<double> multipliers() const;
-  int iterations() const { return iterations_; }
+  using GoldfarbIdnaniCore::iterations;
 
   /// The same problem as a DenseQp (H = 2I, f = -2 U_hat, G dense), for reference solvers.
   static DenseQp to_dense(const std::vector<ProjectionRow>& rows, const Eigen::Matrix2Xd& nominal);
 
  private:
-  double gram(const ProjectionRow& a, const ProjectionRow& b) const;
-  void drop(int position);
+  friend class GoldfarbIdnaniCore<ProjectionQpSolver>;
+  double scan_scale() const { return max_abs_entry(*out_); }
+  double residual(int k) const { return row(k).dot(*out_) - row(k).rhs; }
+  double row_norm(int k) const { return row_norm_[static_cast<std::size_t>(k)]; }
+  double rhs(int k) const { return row(k).rhs; }
+  double slack(int k) const { return row(k).rhs - row(k).dot(*out_); }
+  void begin_row(int k) { current_ = &row(k); }
+  RowDirectionNorms directions(int q);
+  void primal_step(double t);
+  void add_factor(double zn);
+  void drop_factor(int position);
 
-  ProjectionQpOptions options_;
-  std::vector<int> active_;       ///< row index per active position
-  std::vector<double> u_;         ///< multiplier per active position (objective 1/2 |U - U_hat|^2)
-  std::vector<char> is_active_;
-  std::vector<int> candidates_;    ///< rows checked before a full scan
+  const ProjectionRow& row(int k) const { return (*rows_)[static_cast<std::size_t>(k)]; }
+  double gram(const ProjectionRow& a, const ProjectionRow& b) const;
+
+  const std::vector<ProjectionRow>* rows_ = nullptr;
+  Eigen::Matrix2Xd* out_ = nullptr;
+  const ProjectionRow* current_ = nullptr;  ///< the row being added
   std::vector<double> row_norm_;
   Eigen::MatrixXd L_;             ///< lower-triangular Cholesky factor of the active Gram matrix
-  Eigen::VectorXd v_, w_, r_;
-  int iterations_ = 0;
+  Eigen::VectorXd v_, w_;
 };
 
 }  // namespace formbench

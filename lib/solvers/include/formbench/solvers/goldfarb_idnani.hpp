@@ -13,27 +13,18 @@
 // J = L^{-T} Q and R such that J^T N_active = [R; 0] (Q orthogonal, R upper triangular), updated
 // by Givens rotations, so it never forms N^T H^{-1} N.
 //
-// Used for the barrier-certificate reference QP and the small simplex-constrained weight fits of
-// the adaptive-weights planner (paper eq. (adaptive_weights)); the project's exact QP solver.
+// The iteration itself is GoldfarbIdnaniCore (goldfarb_idnani_core.hpp); this solver adds the
+// dense factorisation and the equality rows. The exact reference of the tests: the barrier
+// certificate's own ProjectionQpSolver and Ipopt are checked against it.
 #include <vector>
 
 #include "formbench/solvers/dense_qp.hpp"
+#include "formbench/solvers/goldfarb_idnani_core.hpp"
 
 namespace formbench {
 
-struct GoldfarbIdnaniOptions {
-  /// Iteration cap (each add or drop of a row is one iteration); 0 means 100 + 10 (n + m_eq + m_in).
-  int max_iterations = 0;
-  /// A row counts as violated when G_k x - h_k > tol (1 + |h_k| + |G_k| |x|) (same for |A x - b|).
-  double feasibility_tolerance = 1e-10;
-  /// A new row is linearly dependent on the active ones when its component outside their span
-  /// (in the H^{-1} metric) is below this fraction of its full norm.
-  double dependence_tolerance = 1e-12;
-  void validate() const;
-};
-
 /// Solver object with its own workspace: repeated solves of same-sized problems do not allocate.
-class GoldfarbIdnaniSolver {
+class GoldfarbIdnaniSolver : private GoldfarbIdnaniCore<GoldfarbIdnaniSolver> {
  public:
   explicit GoldfarbIdnaniSolver(GoldfarbIdnaniOptions options = {});
 
@@ -52,19 +43,27 @@ class GoldfarbIdnaniSolver {
   std::vector<int> active_inequalities() const;
 
  private:
-  void add_active(int row_id);
-  void drop_active(int position);
+  // Row k as n^T x >= b (Goldfarb and Idnani's convention): n = -G_k^T, b = -h_k for an
+  // inequality; n = A_eq_k^T, b = b_eq_k for an equality (id -1-k).
+  friend class GoldfarbIdnaniCore<GoldfarbIdnaniSolver>;
+  double scan_scale();
+  double residual(int k) const { return -slack_[k]; }
+  double row_norm(int k) const { return row_norms_[k]; }
+  double rhs(int k) const { return qp_->h[k]; }
+  double slack(int k) const { return normal_.dot(result_.x) + qp_->h[k]; }
+  void begin_row(int k) { normal_ = -qp_->G.row(k).transpose(); }
+  RowDirectionNorms directions(int q);
+  void primal_step(double t);
+  void add_factor(double zn);
+  void drop_factor(int position);
 
-  GoldfarbIdnaniOptions options_;
+  const DenseQp* qp_ = nullptr;
   QpResult result_;
   int n_ = 0;
-  int active_count_ = 0;
   Eigen::LLT<Eigen::MatrixXd> llt_;  ///< H = L L^T
   Eigen::MatrixXd J_;          ///< n x n, J J^T = H^{-1}
-  Eigen::MatrixXd R_;          ///< n x n, leading active_count_ block upper triangular
-  Eigen::VectorXd d_, z_, r_, u_, normal_;
-  std::vector<int> active_;    ///< row id per active position: -1-k for equality k, k for inequality k
-  std::vector<char> is_active_;
+  Eigen::MatrixXd R_;          ///< n x n, leading active block upper triangular
+  Eigen::VectorXd d_, z_, normal_;
   Eigen::VectorXd row_norms_, slack_;
   Eigen::VectorXd lambda_in_, lambda_eq_;
 };
