@@ -164,12 +164,7 @@ void register_run_commands(CLI::App& app, Action& action) {
   tables->add_flag("--wait", tables_wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
   tables->callback([&action] {
     action = [] {
-      ZeroRule rule{};
-      if (!enum_from_name(tables_zero_rule, rule)) {
-        std::string names;
-        for (const std::string& n : enum_names<ZeroRule>()) names += (names.empty() ? "" : ", ") + n;
-        throw InputError({}, "--zero-rule", "'" + tables_zero_rule + "' is not one of " + names);
-      }
+      const ZeroRule rule = parse_enum_flag<ZeroRule>("--zero-rule", tables_zero_rule);
       // The folder's writer may still be adding records: take its lock (a missing folder has no
       // manifest, which tables_from_folder reports).
       std::optional<FolderLock> lock;

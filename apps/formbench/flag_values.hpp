@@ -1,12 +1,14 @@
 #pragma once
-// Command-line values CLI11 would accept wrongly: it converts "-1" or a number past 2^64 for an
-// unsigned option into 18446744073709551615 without a word. These parse the flag's text.
+// Command-line values parsed from the flag's text, with errors naming the flag: unsigned integers
+// (CLI11 converts "-1" or a number past 2^64 for an unsigned option into 18446744073709551615
+// without a word) and enum names.
 #include <charconv>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <system_error>
 
+#include "formbench/core/enum_names.hpp"
 #include "formbench/core/input_error.hpp"
 
 namespace formbench::cli {
@@ -22,6 +24,16 @@ inline std::uint64_t parse_unsigned_flag(const std::string& flag, const std::str
   if (text.empty() || ec != std::errc() || stop != end)
     throw InputError({}, flag, "expected a non-negative integer, got '" + text + "'");
   return value;
+}
+
+/// `text` as a name of E (parse_enum); InputError naming `flag` and the known names otherwise.
+template <ChoiceEnum E>
+E parse_enum_flag(const std::string& flag, const std::string& text) {
+  try {
+    return parse_enum<E>(text, "value");
+  } catch (const std::invalid_argument& e) {
+    throw InputError({}, flag, e.what());
+  }
 }
 
 }  // namespace formbench::cli

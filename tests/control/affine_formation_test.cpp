@@ -261,8 +261,7 @@ TEST_CASE("AF rejects invalid designs with the failing check named", "[control][
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("speed_limit_m_s"));
   CHECK_THROWS_AS(AffineFormationController(r, UndirectedGraph::complete(4), AffineFormationConfig{}),
                   std::invalid_argument);
-  CHECK(affine_leader_frame_from_string("leader_heading") == AffineLeaderFrame::kLeaderHeading);
-  CHECK_THROWS_WITH(affine_leader_frame_from_string("rotating"), Catch::Contains("world_fixed"));
+  CHECK(enum_names<AffineLeaderFrame>() == std::vector<std::string>{"world_fixed", "leader_heading"});
   // The spokes + diagonals graph is valid and gives the same targets.
   UndirectedGraph sparse(5);
   for (int c = 1; c <= 4; ++c) sparse.add_edge(0, c);
@@ -302,7 +301,7 @@ TEST_CASE("AF on a grid or ring of any team: the section 4.3 checks pass and fol
       FormationShapeConfig shape;
       shape.kind = kind;
       const Eigen::Matrix2Xd r = shape_nominal_configuration(shape, BoxShapeConfig{}, agents);
-      INFO(enum_name(kind) << ", " << agents << " agents");
+      INFO(to_string(kind) << ", " << agents << " agents");
       if (kind == ShapeKind::kRing && agents == 2) {
         // Two ring slots are opposite, collinear with L: the team does not span the plane.
         CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::complete(3), AffineFormationConfig{}),

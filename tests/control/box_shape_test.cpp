@@ -99,9 +99,7 @@ TEST_CASE("box config validation and orientation names", "[control][box]") {
   config.heading_time_constant_s = -1.0;
   CHECK_THROWS_WITH(config.validate(), Catch::Contains("heading_time_constant_s"));
   CHECK_THROWS_AS(BoxShape(config), std::invalid_argument);
-  CHECK(box_orientation_from_string("leader_heading") == BoxOrientation::kLeaderHeading);
-  CHECK(box_orientation_from_string(to_string(BoxOrientation::kWorldFixed)) == BoxOrientation::kWorldFixed);
-  CHECK_THROWS_WITH(box_orientation_from_string("heading"), Catch::Contains("world_fixed, leader_heading"));
+  CHECK(enum_names<BoxOrientation>() == std::vector<std::string>{"world_fixed", "leader_heading"});
   BoxShape box{BoxShapeConfig{}};
   CHECK_THROWS_AS(box.update_heading(Vec2(1, 0), 0.0), std::invalid_argument);
 }

@@ -342,13 +342,7 @@ TEST_CASE("basis registry and spec validation", "[basis]") {
   CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("cutoff_width_m"));
   spec.neighbours.cutoff_width_m = spec.neighbours.radius_m;
   CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("cutoff_width_m"));
-  CHECK(neighbour_kind_from_string("within_radius") == NeighbourKind::within_radius);
-  CHECK(neighbour_kind_from_string("assigned") == NeighbourKind::assigned);
-  CHECK(neighbour_kind_from_string("nearest") == NeighbourKind::nearest);
-  CHECK_THROWS_WITH(neighbour_kind_from_string("nearst"),
-                    Catch::Contains("all, within_radius, assigned, nearest"));
-  for (const std::string& kind : neighbour_kind_names())
-    CHECK(to_string(neighbour_kind_from_string(kind)) == kind);
+  CHECK(enum_names<NeighbourKind>() == std::vector<std::string>{"all", "within_radius", "assigned", "nearest"});
   spec = spec_named("protection", NeighbourKind::nearest);
   spec.neighbours.nearest_count = 0;
   CHECK_THROWS_WITH(make_basis_function(spec), Catch::Contains("neighbours.k"));

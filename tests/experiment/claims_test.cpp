@@ -140,7 +140,7 @@ TEST_CASE("claims: on the paper's own tables every claim holds, direction and ma
     INFO("claim " << c.id);
     CHECK(c.required);
     REQUIRE(c.aspect);
-    ++aspects[enum_name(*c.aspect)];
+    ++aspects[to_string(*c.aspect)];
     const double v = c.kind->value(t, c.parameters);
     CHECK(std::fabs(v - expected.at(c.id).first) < 0.005);
     CHECK(c.rule.holds(v));

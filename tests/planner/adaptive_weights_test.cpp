@@ -51,9 +51,9 @@ void check_outcome(const AdaptiveWeights& aw, const AdaptiveWeightsConfig& confi
 TEST_CASE("validation point names", "[adaptive][validation]") {
   CHECK(std::string(to_string(ValidationPoint::kPlan)) == "plan");
   CHECK(std::string(to_string(ValidationPoint::kNextState)) == "next_state");
-  CHECK(validation_point_from_string("plan") == ValidationPoint::kPlan);
-  CHECK(validation_point_from_string("next_state") == ValidationPoint::kNextState);
-  CHECK_FALSE(validation_point_from_string("next").has_value());
+  CHECK(enum_from_string<ValidationPoint>("plan") == ValidationPoint::kPlan);
+  CHECK(enum_from_string<ValidationPoint>("next_state") == ValidationPoint::kNextState);
+  CHECK_FALSE(enum_from_string<ValidationPoint>("next").has_value());
   CHECK(AdaptiveWeightsConfig{}.validation == ValidationPoint::kPlan);  // the default
 }
 

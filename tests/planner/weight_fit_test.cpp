@@ -576,11 +576,11 @@ TEST_CASE("weight fit statuses, config validation and names", "[weights]") {
   CHECK_THROWS_AS(quarter.fit(empty), std::invalid_argument);
 
   for (FitMode m : {FitMode::kSimplex, FitMode::kScaled, FitMode::kAffine})
-    CHECK(formbench::fit_mode_from_string(formbench::to_string(m)) == m);
+    CHECK(formbench::enum_from_string<formbench::FitMode>(formbench::to_string(m)) == m);
   for (WeightsSolverKind k : {WeightsSolverKind::kIpopt, WeightsSolverKind::kExact})
-    CHECK(formbench::weights_solver_from_string(formbench::to_string(k)) == k);
-  CHECK_FALSE(formbench::fit_mode_from_string("Simplex").has_value());
-  CHECK_FALSE(formbench::weights_solver_from_string("gurobi").has_value());
+    CHECK(formbench::enum_from_string<formbench::WeightsSolverKind>(formbench::to_string(k)) == k);
+  CHECK_FALSE(formbench::enum_from_string<formbench::FitMode>("Simplex").has_value());
+  CHECK_FALSE(formbench::enum_from_string<formbench::WeightsSolverKind>("gurobi").has_value());
   CHECK(std::string(formbench::to_string(WeightFitStatus::kSolverFailed)) == "solver_failed");
 
   WeightFitConfig bad_ipopt = config_for(FitMode::kSimplex, WeightsSolverKind::kIpopt);

@@ -279,8 +279,8 @@ TEST_CASE("infeasible certificate QP: policy, status and count", "[sim][barrier]
   CHECK(stop.apply(same, Eigen::Matrix2Xd::Zero(2, 2), {}, certified) == CertificateStatus::kInfeasible);
   CHECK(stop.infeasible_count() == 2);
   CHECK(std::string(to_string(stop.last_status())) == "infeasible");
-  CHECK(infeasible_certificate_policy_from_string("pass_nominal") == InfeasibleCertificatePolicy::kPassNominal);
-  CHECK_THROWS_AS(infeasible_certificate_policy_from_string("zero"), std::invalid_argument);
+  CHECK(enum_from_string<InfeasibleCertificatePolicy>("pass_nominal") == InfeasibleCertificatePolicy::kPassNominal);
+  CHECK_FALSE(enum_from_string<InfeasibleCertificatePolicy>("zero").has_value());
 }
 
 TEST_CASE("certificate edge cases and config checks", "[sim][barrier]") {

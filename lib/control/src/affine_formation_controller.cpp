@@ -11,18 +11,6 @@
 
 namespace formbench {
 
-const char* to_string(AffineLeaderFrame frame) {
-  return enum_name(frame);
-}
-
-AffineLeaderFrame affine_leader_frame_from_string(std::string_view name) {
-  AffineLeaderFrame frame{};
-  if (enum_from_name(name, frame)) return frame;
-  std::string known;
-  for (const std::string& n : enum_names<AffineLeaderFrame>()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("affine leader frame: unknown name '" + std::string(name) + "' (known: " + known + ")");
-}
-
 void AffineFormationConfig::validate() const {
   check_fields(*this);
   if (informed_leaders.empty()) {

@@ -13,18 +13,6 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 
-const char* to_string(BoxOrientation orientation) {
-  return enum_name(orientation);
-}
-
-BoxOrientation box_orientation_from_string(std::string_view name) {
-  BoxOrientation orientation{};
-  if (enum_from_name(name, orientation)) return orientation;
-  std::string known;
-  for (const std::string& n : enum_names<BoxOrientation>()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("box orientation: unknown name '" + std::string(name) + "' (known: " + known + ")");
-}
-
 double BoxShapeConfig::min_slot_separation_m() const {
   return std::min({2.0 * half_length_m, 2.0 * half_width_m, std::hypot(half_length_m, half_width_m)});
 }

@@ -47,22 +47,6 @@ int affine_rank(const Eigen::Matrix2Xd& nominal, const std::vector<int>& nodes, 
 
 }  // namespace
 
-const char* to_string(StressCheck check) {
-  switch (check) {
-    case StressCheck::kPassed: return "passed";
-    case StressCheck::kDimensions: return "dimensions";
-    case StressCheck::kNominalSpans: return "nominal_spans";
-    case StressCheck::kSymmetric: return "symmetric";
-    case StressCheck::kBalanced: return "balanced";
-    case StressCheck::kNonEdgesZero: return "non_edges_zero";
-    case StressCheck::kPsdRank: return "psd_rank";
-    case StressCheck::kLeadersSpan: return "leaders_span";
-    case StressCheck::kFollowerBlockPd: return "follower_block_pd";
-    case StressCheck::kFollowerGammaPositive: return "follower_gamma_positive";
-  }
-  return "unknown";
-}
-
 std::vector<int> follower_nodes(int num_nodes, const std::vector<int>& leaders) {
   std::vector<int> followers;
   for (int i = 0; i < num_nodes; ++i) {

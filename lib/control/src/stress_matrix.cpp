@@ -100,15 +100,6 @@ MinEigenvalueMaximum maximise_min_eigenvalue(const std::vector<Eigen::MatrixXd>&
   return best;
 }
 
-const char* to_string(StressDesignMethod method) {
-  switch (method) {
-    case StressDesignMethod::kClosedForm: return "closed_form";
-    case StressDesignMethod::kIdentityProjection: return "identity_projection";
-    case StressDesignMethod::kMinEigenvalueSearch: return "min_eigenvalue_search";
-  }
-  return "unknown";
-}
-
 Eigen::MatrixXd design_stress_matrix(const Eigen::Matrix2Xd& nominal, const UndirectedGraph& graph) {
   return design_stress(nominal, graph).omega;
 }

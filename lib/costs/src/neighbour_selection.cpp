@@ -17,7 +17,7 @@ NeighbourSelection::NeighbourSelection(const NeighbourSpec& spec) : spec_(spec) 
   spec_.validate();
   if (!chosen_per_plan(spec_.kind)) {
     throw std::invalid_argument("a neighbour selection is for kinds assigned and nearest, not " +
-                                to_string(spec_.kind));
+                                std::string(to_string(spec_.kind)));
   }
 }
 

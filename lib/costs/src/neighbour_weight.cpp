@@ -5,23 +5,6 @@
 
 namespace formbench {
 
-std::string to_string(NeighbourKind kind) {
-  return enum_name(kind);
-}
-
-const std::vector<std::string>& neighbour_kind_names() {
-  static const std::vector<std::string> names = enum_names<NeighbourKind>();
-  return names;
-}
-
-NeighbourKind neighbour_kind_from_string(const std::string& text) {
-  NeighbourKind kind{};
-  if (enum_from_name(text, kind)) return kind;
-  std::string known;
-  for (const std::string& n : enum_names<NeighbourKind>()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown neighbour set '" + text + "'; known: " + known);
-}
-
 bool chosen_per_plan(NeighbourKind kind) {
   return kind == NeighbourKind::assigned || kind == NeighbourKind::nearest;
 }

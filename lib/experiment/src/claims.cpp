@@ -68,7 +68,7 @@ HoldsRule read_holds_rule(YamlReader& c) {
     }
     for (const std::string& n : names) {
       if (!h.has(n)) continue;
-      (void)enum_from_name(n, rule.kind);
+      rule.kind = *enum_from_string<HoldsIf>(n);
       if (rule.kind == HoldsIf::kWithin) {
         const std::vector<double> band = h.numbers(n, 2);
         rule.low = band[0];
@@ -88,7 +88,7 @@ HoldsRule read_holds_rule(YamlReader& c) {
     if (peek.string("holds_if") == "within")
       c.fail("holds_if", "a band is written holds_if: {within: [low, high]}");
   }
-  (void)enum_from_name(c.choice("holds_if", one_sided), rule.kind);
+  rule.kind = *enum_from_string<HoldsIf>(c.choice("holds_if", one_sided));
   rule.threshold = c.number("threshold");
   return rule;
 }
@@ -187,7 +187,7 @@ ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tab
   out.bootstrap.level = b.number_in("level", 0, 1, 0.95);
   if (out.bootstrap.level <= 0 || out.bootstrap.level >= 1) b.fail("level", "must lie strictly between 0 and 1");
   b.finish();
-  (void)enum_from_name(r.choice("zero_rule", enum_names<ZeroRule>(), "resolution_floor"), out.zero_rule);
+  out.zero_rule = *enum_from_string<ZeroRule>(r.choice("zero_rule", enum_names<ZeroRule>(), "resolution_floor"));
   if (r.has("paper_tables")) {
     const std::filesystem::path p = (file.parent_path() / r.string("paper_tables")).lexically_normal();
     if (const std::string problem = unreadable_file_reason(p); !problem.empty())
@@ -204,9 +204,7 @@ ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tab
     if (!ids.insert(claim.id).second) c.fail("id", "claim id '" + claim.id + "' is given twice");
     claim.text = c.string("text");
     if (c.has("aspect")) {
-      ClaimAspect aspect{};
-      (void)enum_from_name(c.choice("aspect", enum_names<ClaimAspect>()), aspect);
-      claim.aspect = aspect;
+      claim.aspect = *enum_from_string<ClaimAspect>(c.choice("aspect", enum_names<ClaimAspect>()));
     }
     claim.kind = find_claim_kind(c.choice("kind", claim_kind_names()));
     YamlReader parameters = c.child("parameters");
@@ -332,10 +330,10 @@ std::string claims_to_json(const ClaimsReport& report) {
     const bool band = c.rule.kind == HoldsIf::kWithin;
     claims.push_back({{"id", c.id},
                       {"text", c.text},
-                      {"aspect", c.aspect ? nlohmann::json(enum_name(*c.aspect)) : nlohmann::json(nullptr)},
+                      {"aspect", c.aspect ? nlohmann::json(to_string(*c.aspect)) : nlohmann::json(nullptr)},
                       {"kind", c.kind->name()},
                       {"parameters", c.kind->to_json(c.parameters)},
-                      {"holds_if", enum_name(c.rule.kind)},
+                      {"holds_if", to_string(c.rule.kind)},
                       {"threshold", band ? nlohmann::json(nullptr) : nlohmann::json(c.rule.threshold)},
                       {"band", band ? nlohmann::json({c.rule.low, c.rule.high}) : nlohmann::json(nullptr)},
                       {"required", c.required},
@@ -363,7 +361,7 @@ std::string claims_to_json(const ClaimsReport& report) {
       {"claims_file", relative_to_folder(report.claims_file, report.folder)},
       {"config_digest", report.config_digest},
       {"source", report.source},
-      {"zero_rule", {{"name", enum_name(rule.zero_rule)},
+      {"zero_rule", {{"name", to_string(rule.zero_rule)},
                      {"floor", rule.floor > 0 ? nlohmann::json(rule.floor) : nlohmann::json(nullptr)},
                      {"basis", rule.basis},
                      {"rule", rule.describe()}}},
@@ -403,7 +401,7 @@ std::string claims_to_text(const ClaimsReport& report) {
     const Claim& c = r.claim;
     const std::string vote = std::to_string(r.vote.holding) + " of " + std::to_string(r.vote.environments.size()) +
                              (r.vote.holds ? " holds" : " fails");
-    os << std::setw(iw) << c.id << std::setw(11) << (c.aspect ? enum_name(*c.aspect) : "-") << std::setw(9)
+    os << std::setw(iw) << c.id << std::setw(11) << (c.aspect ? to_string(*c.aspect) : "-") << std::setw(9)
        << (r.holds ? "holds" : "fails") << std::setw(8) << fixed(r.value) << std::setw(18) << c.rule.describe()
        << std::setw(17) << interval_text(r.trials) << std::setw(17) << interval_text(r.environments)
        << std::setw(16) << vote << "  " << (c.required ? "yes" : "no") << "\n";

@@ -163,7 +163,7 @@ ReplayResult replay_run(const fs::path& folder, const std::string& run_id, const
     result.differences.push_back({field, a.value_or(kAbsent), b.value_or(kAbsent)});
   };
   auto quoted = [](const std::string& text) { return nlohmann::json(text).dump(); };  // as the record writes it
-  compare("status", quoted(enum_name(recorded.status)), quoted(enum_name(replayed.status)),
+  compare("status", quoted(to_string(recorded.status)), quoted(to_string(replayed.status)),
           recorded.status == replayed.status);
   if (!recorded.ok()) compare("reason", quoted(recorded.reason), quoted(replayed.reason), recorded.reason == replayed.reason);
   const std::map<std::string, double> none;

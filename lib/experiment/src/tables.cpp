@@ -341,7 +341,7 @@ std::string tables_to_json(const Tables& t) {
   nlohmann::json j;
   j["schema"] = "formbench.tables/2";
   j["relative_rule"] = t.relative_rule.describe();
-  j["zero_rule"] = {{"name", enum_name(t.relative_rule.zero_rule)},
+  j["zero_rule"] = {{"name", to_string(t.relative_rule.zero_rule)},
                     {"floor", t.relative_rule.floor > 0 ? nlohmann::json(t.relative_rule.floor) : nlohmann::json(nullptr)},
                     {"basis", t.relative_rule.basis}};
   j["rank_rule"] =
@@ -550,8 +550,9 @@ Tables tables_from_json(const nlohmann::json& j) {
     t.relative_rule = RelativeRule::lowest_positive();  // the only rule of formbench.tables/1
     if (schema == "formbench.tables/2") {
       const nlohmann::json& z = j.at("zero_rule");
-      ZeroRule rule{};
-      if (!enum_from_name(z.at("name").get<std::string>(), rule)) fail("unknown zero_rule.name");
+      const std::optional<ZeroRule> found = enum_from_string<ZeroRule>(z.at("name").get<std::string>());
+      if (!found) fail("unknown zero_rule.name");
+      const ZeroRule rule = *found;
       const double floor = z.at("floor").is_null() ? 0.0 : z.at("floor").get<double>();
       const std::string basis = z.at("basis").get<std::string>();
       t.relative_rule = rule == ZeroRule::kResolutionFloor ? RelativeRule::resolution(floor, basis)

@@ -29,8 +29,8 @@ UndirectedGraph affine_graph(AffineGraphKind kind) {
 UndirectedGraph affine_graph(AffineGraphKind kind, const FormationShapeConfig& shape, int agents) {
   if (shape.kind == ShapeKind::kBox) return affine_graph(kind);
   if (kind != AffineGraphKind::kComplete)
-    throw std::invalid_argument("the affine graph '" + std::string(enum_name(kind)) +
-                                "' is a graph of the box; shape '" + enum_name(shape.kind) + "' takes graph complete");
+    throw std::invalid_argument("the affine graph '" + std::string(to_string(kind)) +
+                                "' is a graph of the box; shape '" + to_string(shape.kind) + "' takes graph complete");
   return UndirectedGraph::complete(agents + 1);
 }
 
@@ -88,8 +88,8 @@ std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
       a.fail("graph", std::string("invalid affine formation design: ") + e.what());
     }
   } else if (p->affine.graph != AffineGraphKind::kComplete) {
-    a.fail("graph", std::string("graph '") + enum_name(p->affine.graph) + "' is a graph of the box; shape '" +
-                        enum_name(p->shape.kind) + "' takes graph complete");
+    a.fail("graph", std::string("graph '") + to_string(p->affine.graph) + "' is a graph of the box; shape '" +
+                        to_string(p->shape.kind) + "' takes graph complete");
   }
   return p;
 }
@@ -143,7 +143,7 @@ Eigen::Matrix2Xd team_offsets(const ShapeParameters& params, const Scene& scene)
     std::snprintf(reason, sizeof reason,
                   "the %s of %d agents puts slots %.3g m apart, closer than the barrier certificate's "
                   "safety radius %.3g m (use a larger ring_radius_m, or the grid)",
-                  enum_name(params.shape.kind), m, separation, c.certificate.safety_radius_m);
+                  to_string(params.shape.kind), m, separation, c.certificate.safety_radius_m);
     throw std::invalid_argument(reason);
   }
   return offsets;

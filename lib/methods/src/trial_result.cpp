@@ -5,14 +5,6 @@
 
 namespace formbench {
 
-const char* to_string(RunStatus status) { return status == RunStatus::kOk ? "ok" : "failed"; }
-
-std::optional<RunStatus> run_status_from_string(std::string_view text) {
-  if (text == "ok") return RunStatus::kOk;
-  if (text == "failed") return RunStatus::kFailed;
-  return std::nullopt;
-}
-
 double TrialResult::mean(const std::string& name) const {
   for (const auto& [cost, value] : means)
     if (cost == name) return value;

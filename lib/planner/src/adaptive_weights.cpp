@@ -5,16 +5,6 @@
 
 namespace formbench {
 
-const char* to_string(ValidationPoint point) {
-  return enum_name(point);
-}
-
-std::optional<ValidationPoint> validation_point_from_string(std::string_view name) {
-  ValidationPoint point{};
-  if (enum_from_name(name, point)) return point;
-  return std::nullopt;
-}
-
 void AdaptiveWeightsConfig::validate() const {
   check_fields(*this);
   for (const auto& [key, range] : {std::pair{"forgetting_range", forgetting_range}, std::pair{"tau_x_range_m", tau_x_range_m}})

@@ -230,37 +230,6 @@ struct WeightFitter::ExactSolver {
   VecV xu_, xv_, r1_, dx_;
 };
 
-const char* to_string(FitMode mode) {
-  return enum_name(mode);
-}
-
-std::optional<FitMode> fit_mode_from_string(std::string_view name) {
-  FitMode mode{};
-  if (enum_from_name(name, mode)) return mode;
-  return std::nullopt;
-}
-
-const char* to_string(WeightsSolverKind kind) {
-  return enum_name(kind);
-}
-
-std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name) {
-  WeightsSolverKind kind{};
-  if (enum_from_name(name, kind)) return kind;
-  return std::nullopt;
-}
-
-const char* to_string(WeightFitStatus status) {
-  switch (status) {
-    case WeightFitStatus::kNotSet: return "not_set";
-    case WeightFitStatus::kOptimal: return "optimal";
-    case WeightFitStatus::kInsufficientData: return "insufficient_data";
-    case WeightFitStatus::kSolverFailed: return "solver_failed";
-    case WeightFitStatus::kScaleAtMinimum: return "scale_at_minimum";
-  }
-  return "unknown";
-}
-
 void IpoptOptionsField::read_field(YamlReader& r, const std::string& key) {
   YAML::Node n = r.raw(key);
   if (!n.IsDefined() || n.IsNull()) return;

@@ -6,28 +6,6 @@
 
 namespace formbench {
 
-const char* to_string(InfeasibleCertificatePolicy policy) {
-  return enum_name(policy);
-}
-
-InfeasibleCertificatePolicy infeasible_certificate_policy_from_string(std::string_view name) {
-  InfeasibleCertificatePolicy policy{};
-  if (enum_from_name(name, policy)) return policy;
-  std::string known;
-  for (const std::string& n : enum_names<InfeasibleCertificatePolicy>()) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown infeasible-certificate policy '" + std::string(name) + "' (known: " + known + ")");
-}
-
-const char* to_string(CertificateStatus status) {
-  switch (status) {
-    case CertificateStatus::kNotSet: return "not_set";
-    case CertificateStatus::kOptimal: return "optimal";
-    case CertificateStatus::kInfeasible: return "infeasible";
-    case CertificateStatus::kIterationLimit: return "iteration_limit";
-  }
-  return "unknown";
-}
-
 void BarrierCertificateConfig::validate() const {
   check_fields(*this);
   qp.validate();

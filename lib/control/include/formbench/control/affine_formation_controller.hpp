@@ -25,9 +25,6 @@ namespace formbench {
 
 /// The informed leaders' map A(t) from the nominal frame to the world.
 enum class AffineLeaderFrame { kWorldFixed, kLeaderHeading };
-const char* to_string(AffineLeaderFrame frame);
-/// "world_fixed" | "leader_heading"; throws std::invalid_argument listing the known names.
-AffineLeaderFrame affine_leader_frame_from_string(std::string_view name);
 inline std::span<const EnumChoice<AffineLeaderFrame>> enum_choices(AffineLeaderFrame) {
   static constexpr EnumChoice<AffineLeaderFrame> kChoices[] = {
       {AffineLeaderFrame::kWorldFixed, "world_fixed"}, {AffineLeaderFrame::kLeaderHeading, "leader_heading"}};

@@ -17,9 +17,6 @@
 namespace formbench {
 
 enum class BoxOrientation { kWorldFixed, kLeaderHeading };
-const char* to_string(BoxOrientation orientation);
-/// "world_fixed" | "leader_heading"; throws std::invalid_argument listing the known names.
-BoxOrientation box_orientation_from_string(std::string_view name);
 inline std::span<const EnumChoice<BoxOrientation>> enum_choices(BoxOrientation) {
   static constexpr EnumChoice<BoxOrientation> kChoices[] = {
       {BoxOrientation::kWorldFixed, "world_fixed"}, {BoxOrientation::kLeaderHeading, "leader_heading"}};

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "formbench/control/undirected_graph.hpp"
+#include "formbench/core/enum_names.hpp"
 
 namespace formbench {
 
@@ -29,7 +30,20 @@ enum class StressCheck {
   kFollowerBlockPd,
   kFollowerGammaPositive,
 };
-const char* to_string(StressCheck check);
+inline std::span<const EnumChoice<StressCheck>> enum_choices(StressCheck) {
+  static constexpr EnumChoice<StressCheck> kChoices[] = {
+      {StressCheck::kPassed, "passed"},
+      {StressCheck::kDimensions, "dimensions"},
+      {StressCheck::kNominalSpans, "nominal_spans"},
+      {StressCheck::kSymmetric, "symmetric"},
+      {StressCheck::kBalanced, "balanced"},
+      {StressCheck::kNonEdgesZero, "non_edges_zero"},
+      {StressCheck::kPsdRank, "psd_rank"},
+      {StressCheck::kLeadersSpan, "leaders_span"},
+      {StressCheck::kFollowerBlockPd, "follower_block_pd"},
+      {StressCheck::kFollowerGammaPositive, "follower_gamma_positive"}};
+  return kChoices;
+}
 
 struct StressCheckResult {
   StressCheck failed = StressCheck::kPassed;  ///< the first check that failed

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "formbench/control/undirected_graph.hpp"
+#include "formbench/core/enum_names.hpp"
 
 namespace formbench {
 
@@ -34,7 +35,13 @@ Eigen::MatrixXd complete_graph_stress(const Eigen::Matrix2Xd& nominal, double sc
 
 /// Which step of the procedure above produced a design.
 enum class StressDesignMethod { kClosedForm, kIdentityProjection, kMinEigenvalueSearch };
-const char* to_string(StressDesignMethod method);
+inline std::span<const EnumChoice<StressDesignMethod>> enum_choices(StressDesignMethod) {
+  static constexpr EnumChoice<StressDesignMethod> kChoices[] = {
+      {StressDesignMethod::kClosedForm, "closed_form"},
+      {StressDesignMethod::kIdentityProjection, "identity_projection"},
+      {StressDesignMethod::kMinEigenvalueSearch, "min_eigenvalue_search"}};
+  return kChoices;
+}
 
 struct StressDesign {
   Eigen::MatrixXd omega;  ///< n x n, largest eigenvalue 1

@@ -3,7 +3,7 @@
 //
 //   template <class Archive> void serialize(Archive& a) {
 //     a.field("gain_per_s", gain_per_s);
-//     a.field("orientation", orientation);   // an enum: names from enum_choices(BoxOrientation)
+//     a.field("orientation", orientation);   // an enum: its name table (enum_names.hpp)
 //     a.field("adam", adam);                 // a nested struct with its own serialize()
 //   }
 //
@@ -32,51 +32,13 @@
 #include <utility>
 #include <vector>
 
+#include "formbench/core/enum_names.hpp"
 #include "formbench/core/field_error.hpp"
 #include "formbench/core/schema_version.hpp"
 #include "formbench/core/value_range.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
 namespace formbench {
-
-/// An enum's YAML names: each enum declares, next to itself,
-///   std::span<const EnumChoice<E>> enum_choices(E);
-template <class E>
-struct EnumChoice {
-  E value;
-  const char* name;
-};
-
-template <class E>
-concept ChoiceEnum = std::is_enum_v<E> && requires(E e) {
-  { enum_choices(e) } -> std::convertible_to<std::span<const EnumChoice<E>>>;
-};
-
-/// The YAML name of `value`.
-template <ChoiceEnum E>
-const char* enum_name(E value) {
-  for (const EnumChoice<E>& c : enum_choices(value))
-    if (c.value == value) return c.name;
-  throw std::logic_error("enum value without a name");
-}
-
-/// The value named `name`, or false when there is none.
-template <ChoiceEnum E>
-bool enum_from_name(std::string_view name, E& out) {
-  for (const EnumChoice<E>& c : enum_choices(E{}))
-    if (name == c.name) {
-      out = c.value;
-      return true;
-    }
-  return false;
-}
-
-template <ChoiceEnum E>
-std::vector<std::string> enum_names() {
-  std::vector<std::string> names;
-  for (const EnumChoice<E>& c : enum_choices(E{})) names.emplace_back(c.name);
-  return names;
-}
 
 template <class T, class Archive>
 concept Serializable = requires(T& t, Archive& a) { t.serialize(a); };
@@ -159,8 +121,7 @@ class FieldReader {
   }
   template <ChoiceEnum E>
   void field(const char* key, E& v) {
-    const std::string name = r_.choice(key, enum_names<E>(), std::string(enum_name(v)));
-    enum_from_name(name, v);
+    v = *enum_from_string<E>(r_.choice(key, enum_names<E>(), std::string(to_string(v))));
   }
   template <CustomField T>
   void field(const char* key, T& v) {
@@ -226,7 +187,7 @@ class FieldWriter {
   template <class T>
   void field(const char* key, T& v) {
     if constexpr (ChoiceEnum<T>) {
-      j_[key] = enum_name(v);
+      j_[key] = to_string(v);
     } else if constexpr (CustomField<T>) {
       j_[key] = v.write_field();
     } else if constexpr (Serializable<T, FieldWriter>) {

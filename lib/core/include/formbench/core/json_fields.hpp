@@ -15,6 +15,7 @@
 
 #include "formbench/core/fields.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/core/schema_version.hpp"
 
 namespace formbench {
@@ -44,13 +45,11 @@ class JsonFieldReader {
   }
   template <ChoiceEnum E>
   void field(const char* key, E& v) {
-    std::string name = enum_name(v);
+    std::string name = to_string(v);
     field(key, name);
-    if (!enum_from_name(name, v)) {
-      std::string known;
-      for (const std::string& n : enum_names<E>()) known += (known.empty() ? "" : ", ") + n;
-      fail(key, "unknown value '" + name + "' (known: " + known + ")");
-    }
+    const std::optional<E> value = enum_from_string<E>(name);
+    if (!value) fail(key, "unknown value '" + name + "' (known: " + join(enum_names<E>()) + ")");
+    v = *value;
   }
   /// A nested object, validated when read.
   template <Serializable<JsonFieldReader> T>

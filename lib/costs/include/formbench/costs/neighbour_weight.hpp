@@ -19,12 +19,6 @@
 namespace formbench {
 
 enum class NeighbourKind { all, within_radius, assigned, nearest };
-
-std::string to_string(NeighbourKind kind);
-/// Throws std::invalid_argument listing the known kinds.
-NeighbourKind neighbour_kind_from_string(const std::string& text);
-/// The kinds' names in declaration order: all, within_radius, assigned, nearest.
-const std::vector<std::string>& neighbour_kind_names();
 /// True for the kinds whose sets are chosen from the positions before each plan (assigned,
 /// nearest): their basis functions must be prepared (BasisFunction::prepare).
 bool chosen_per_plan(NeighbourKind kind);

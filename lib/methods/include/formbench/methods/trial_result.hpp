@@ -20,9 +20,6 @@ inline std::span<const EnumChoice<RunStatus>> enum_choices(RunStatus) {
   static constexpr EnumChoice<RunStatus> kChoices[] = {{RunStatus::kOk, "ok"}, {RunStatus::kFailed, "failed"}};
   return kChoices;
 }
-const char* to_string(RunStatus status);
-/// "ok" | "failed"; nullopt for anything else.
-std::optional<RunStatus> run_status_from_string(std::string_view text);
 
 struct TrialResult {
   RunStatus status = RunStatus::kOk;

@@ -37,9 +37,6 @@ namespace formbench {
 
 /// Where Algorithm 1's line 11 observes c*_{t+1} (see above).
 enum class ValidationPoint { kPlan, kNextState };
-const char* to_string(ValidationPoint point);
-/// "plan", "next_state"; nullopt for anything else.
-std::optional<ValidationPoint> validation_point_from_string(std::string_view name);
 inline std::span<const EnumChoice<ValidationPoint>> enum_choices(ValidationPoint) {
   static constexpr EnumChoice<ValidationPoint> kChoices[] = {{ValidationPoint::kPlan, "plan"},
                                                              {ValidationPoint::kNextState, "next_state"}};

@@ -37,9 +37,6 @@ inline constexpr int kMaxWeightBasis = 8;
 inline constexpr std::size_t kSolverMessageCapacity = 128;
 
 enum class FitMode { kSimplex, kScaled, kAffine };
-const char* to_string(FitMode mode);
-/// "simplex", "scaled", "affine"; nullopt for anything else.
-std::optional<FitMode> fit_mode_from_string(std::string_view name);
 inline std::span<const EnumChoice<FitMode>> enum_choices(FitMode) {
   static constexpr EnumChoice<FitMode> kChoices[] = {
       {FitMode::kSimplex, "simplex"}, {FitMode::kScaled, "scaled"}, {FitMode::kAffine, "affine"}};
@@ -47,9 +44,6 @@ inline std::span<const EnumChoice<FitMode>> enum_choices(FitMode) {
 }
 
 enum class WeightsSolverKind { kIpopt, kExact };
-const char* to_string(WeightsSolverKind kind);
-/// "ipopt", "exact"; nullopt for anything else.
-std::optional<WeightsSolverKind> weights_solver_from_string(std::string_view name);
 inline std::span<const EnumChoice<WeightsSolverKind>> enum_choices(WeightsSolverKind) {
   static constexpr EnumChoice<WeightsSolverKind> kChoices[] = {
       {WeightsSolverKind::kIpopt, "ipopt"}, {WeightsSolverKind::kExact, "exact"}};
@@ -113,7 +107,15 @@ enum class WeightFitStatus {
   /// terms of order min_scale and mean nothing; the fit should not be used.
   kScaleAtMinimum,
 };
-const char* to_string(WeightFitStatus status);
+inline std::span<const EnumChoice<WeightFitStatus>> enum_choices(WeightFitStatus) {
+  static constexpr EnumChoice<WeightFitStatus> kChoices[] = {
+      {WeightFitStatus::kNotSet, "not_set"},
+      {WeightFitStatus::kOptimal, "optimal"},
+      {WeightFitStatus::kInsufficientData, "insufficient_data"},
+      {WeightFitStatus::kSolverFailed, "solver_failed"},
+      {WeightFitStatus::kScaleAtMinimum, "scale_at_minimum"}};
+  return kChoices;
+}
 
 struct WeightFitResult {
   WeightFitStatus status = WeightFitStatus::kNotSet;

@@ -32,9 +32,6 @@ enum class InfeasibleCertificatePolicy {
   kStop,          ///< zero velocity for every robot (v2's behaviour on a failed QP)
   kPassNominal,   ///< the magnitude-scaled nominal velocities, uncertified
 };
-const char* to_string(InfeasibleCertificatePolicy policy);
-/// Inverse of to_string; throws std::invalid_argument listing the known names.
-InfeasibleCertificatePolicy infeasible_certificate_policy_from_string(std::string_view name);
 inline std::span<const EnumChoice<InfeasibleCertificatePolicy>> enum_choices(InfeasibleCertificatePolicy) {
   static constexpr EnumChoice<InfeasibleCertificatePolicy> kChoices[] = {
       {InfeasibleCertificatePolicy::kStop, "stop"}, {InfeasibleCertificatePolicy::kPassNominal, "pass_nominal"}};
@@ -70,7 +67,13 @@ struct BarrierCertificateConfig {
 };
 
 enum class CertificateStatus { kNotSet, kOptimal, kInfeasible, kIterationLimit };
-const char* to_string(CertificateStatus status);
+inline std::span<const EnumChoice<CertificateStatus>> enum_choices(CertificateStatus) {
+  static constexpr EnumChoice<CertificateStatus> kChoices[] = {{CertificateStatus::kNotSet, "not_set"},
+                                                               {CertificateStatus::kOptimal, "optimal"},
+                                                               {CertificateStatus::kInfeasible, "infeasible"},
+                                                               {CertificateStatus::kIterationLimit, "iteration_limit"}};
+  return kChoices;
+}
 
 /// u_hat: every column of `nominal` longer than `limit` scaled to length `limit` (copy; v1
 /// mutated the caller's array in place).
