@@ -8,6 +8,7 @@
 #include "option_values.hpp"
 #include "flag_values.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
@@ -26,8 +27,7 @@ void register_trial_command(CLI::App& app, Action& action) {
   static int steps = 3000;
   static bool brief = false;
   static std::vector<std::string> sets;
-  std::string cost_list;
-  for (const std::string& name : true_cost_names()) cost_list += (cost_list.empty() ? "" : ", ") + name;
+  const std::string cost_list = join(true_cost_names());
   auto* env_option = trial->add_option("--env", env, "scene YAML (required unless --from)")->type_name(value::kYaml);
   auto* method_option = trial->add_option("--method", method, "method YAML (configs/methods/*.yaml; required unless --from)")
                             ->type_name(value::kYaml);
@@ -86,8 +86,7 @@ void register_trial_command(CLI::App& app, Action& action) {
       if (steps < 1) throw InputError({}, "--steps", "must be >= 1");
       if (m.observes_true_cost) {
         const std::vector<std::string> names = true_cost_names();
-        std::string list;
-        for (const std::string& name : names) list += (list.empty() ? "" : "|") + name;
+        const std::string list = join(names, "|");
         if (true_cost.empty())
           throw InputError({m.source_file}, "--true-cost",
                            "method '" + m.name + "' observes a true cost: give --true-cost " + list);

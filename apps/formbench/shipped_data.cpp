@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 
 namespace formbench::cli {
 namespace fs = std::filesystem;
@@ -15,11 +16,9 @@ fs::path shipped_file(const std::string& relative, const std::string& what) {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) candidates.push_back(exe.parent_path().parent_path() / FORMBENCH_INSTALL_DATADIR / relative);
   candidates.push_back(fs::path(FORMBENCH_SOURCE_DIR) / relative);
-  std::string looked;
-  for (const fs::path& c : candidates) {
+  for (const fs::path& c : candidates)
     if (fs::is_regular_file(c, ec)) return c.lexically_normal();
-    looked += (looked.empty() ? "" : ", ") + c.lexically_normal().string();
-  }
+  const std::string looked = join(candidates, ", ", [](const fs::path& c) { return c.lexically_normal().string(); });
   throw InputError({}, what, "no shipped " + relative + " found (looked at " + looked + "); give the file");
 }
 

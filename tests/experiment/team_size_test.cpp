@@ -9,6 +9,7 @@
 #include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 #include "formbench/methods/method_config.hpp"
@@ -42,13 +43,12 @@ fs::path method_file(const fs::path& dir, const std::string& shipped, const std:
 /// An experiment of the given scenes and methods, `steps` steps, one trial, scored on protection.
 fs::path experiment_file(const fs::path& dir, const std::vector<int>& agents,
                          const std::vector<std::string>& methods, int steps) {
-  std::string envs, list;
-  for (int n : agents) {
+  const std::string envs = join(agents, ", ", [&](int n) {
     const fs::path scene = dir / ("team" + std::to_string(n) + ".yaml");
     write_file_atomically(scene, scene_to_yaml(team_scene(n, 300 + n)));
-    envs += (envs.empty() ? "" : ", ") + scene.filename().string();
-  }
-  for (const std::string& m : methods) list += (list.empty() ? "" : ", ") + m;
+    return scene.filename().string();
+  });
+  const std::string list = join(methods);
   const fs::path file = dir / "teams.yaml";
   write_file_atomically(file, "name: teams\nseed: 15\nsteps: " + std::to_string(steps) +
                                   "\ntrials: 1\nenvironments: [" + envs + "]\nmethods: [" + list +

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
+#include "formbench/core/join.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -246,17 +247,16 @@ std::vector<PathStep> resolve_override_path(const YAML::Node& root, const std::s
                                        (n > 0 ? " (indices 0 to " + std::to_string(n - 1) + ")" : ""));
     } else {
       std::vector<std::size_t> matches;
-      std::string names;
+      std::vector<std::string> names;
       for (std::size_t e = 0; e < n; ++e) {
         const YAML::Node& element = c[e];
         const bool named = element.IsMap() && element["name"].IsDefined() && element["name"].IsScalar();
-        names += (names.empty() ? "" : ", ") +
-                 (named ? element["name"].Scalar() : "[" + std::to_string(e) + "] has no name");
+        names.push_back(named ? element["name"].Scalar() : "[" + std::to_string(e) + "] has no name");
         if (named && element["name"].Scalar() == s.key) matches.push_back(e);
       }
       if (matches.empty())
         throw InputError({}, path, "no element of '" + list + "' is named '" + s.key + "' (elements: " +
-                                       (names.empty() ? "none" : names) + ")");
+                                       (names.empty() ? "none" : join(names)) + ")");
       if (matches.size() > 1)
         throw InputError({}, path, std::to_string(matches.size()) + " elements of '" + list + "' are named '" +
                                        s.key + "' (indices " + std::to_string(matches[0]) + " and " +
@@ -513,9 +513,7 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
   const std::string v = string(key, fallback);
   for (const auto& c : choices)
     if (c == v) return v;
-  std::string known;
-  for (const auto& c : choices) known += (known.empty() ? "" : ", ") + c;
-  fail(key, "unknown value '" + v + "' (known: " + known + ")");
+  fail(key, "unknown value '" + v + "' (known: " + join(choices) + ")");
 }
 
 std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size,
@@ -606,8 +604,7 @@ void YamlReader::finish() {
     if (!kv.first.IsScalar()) fail("", "a key must be a plain name, not a list or map");
     const std::string key = kv.first.Scalar();
     if (used_.count(key)) continue;
-    std::string known;
-    for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+    const std::string known = join(used_);
     SourceLocation loc = source_location(file_, kv.first.Mark());
     if (const std::string* o = override_of(path(key))) loc = {"--set " + *o, 0, 0};
     throw InputError(loc, path(key), "unknown key (known keys here: " + known + ")");

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "formbench/core/join.hpp"
 #include "formbench/costs/basis_function.hpp"
 #include "formbench/costs/gaussian_sums.hpp"
 #include "formbench/costs/neighbour_selection.hpp"
@@ -441,17 +442,11 @@ class PayloadAvoidanceBasis final : public EvaluatedBasis<PayloadAvoidanceBasis>
   mutable GaussianSums sums_;
 };
 
-std::string known_basis_names() {
-  std::string text;
-  for (const std::string& name : basis_function_names()) text += (text.empty() ? "" : ", ") + name;
-  return text;
-}
-
 void check_softmin(const BasisSpec& spec) {
   if (spec.neighbours.kind != NeighbourKind::all)
     throw FieldError(std::vector<std::string>{"neighbours.kind", "name"},
                      "name " + spec.name + " takes neighbours.kind all (it takes a smooth min over every agent "
-                     "for every threat), got " + to_string(spec.neighbours.kind));
+                     "for every threat), got " + std::string(to_string(spec.neighbours.kind)));
 }
 
 template <class Basis>
@@ -524,7 +519,7 @@ bool basis_takes_key(const std::string& name, const std::string& key) {
 std::unique_ptr<BasisFunction> make_basis_function(const BasisSpec& spec) {
   const BasisDefinition* definition = find_basis_function(spec.name);
   if (!definition) {
-    throw std::invalid_argument("unknown basis function '" + spec.name + "'; known: " + known_basis_names());
+    throw std::invalid_argument("unknown basis function '" + spec.name + "'; known: " + join(basis_function_names()));
   }
   spec.validate();
   return definition->make(spec);

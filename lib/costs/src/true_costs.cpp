@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "formbench/core/join.hpp"
 #include "formbench/costs/line_of_sight.hpp"
 
 namespace formbench {
@@ -44,12 +45,6 @@ std::vector<TrueCostDefinition>& registry() {
        {"obstacle_distance_floor_m"}, true, &obstacle_nearest_value},
   };
   return entries;
-}
-
-std::string known_true_cost_names() {
-  std::string text;
-  for (const std::string& name : true_cost_names()) text += (text.empty() ? "" : ", ") + name;
-  return text;
 }
 
 }  // namespace
@@ -120,7 +115,7 @@ int true_cost_index(const std::string& name) {
 
 const TrueCostDefinition& true_cost(const std::string& name) {
   const int i = true_cost_index(name);
-  if (i < 0) throw std::invalid_argument("unknown true cost '" + name + "'; known: " + known_true_cost_names());
+  if (i < 0) throw std::invalid_argument("unknown true cost '" + name + "'; known: " + join(true_cost_names()));
   return registry()[static_cast<std::size_t>(i)];
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "formbench/core/join.hpp"
 #include "formbench/core/random.hpp"
 
 namespace formbench {
@@ -78,9 +79,7 @@ Tables bootstrap_resample_environments(const Tables& t, const std::vector<CellTr
                                        const std::vector<std::string>& environments, std::uint64_t seed,
                                        int index) {
   if (environments.empty()) throw std::invalid_argument("bootstrap: no environment to resample");
-  std::string joined;
-  for (const std::string& e : environments) joined += (joined.empty() ? "" : ",") + e;
-  Rng rng(derive_seed(seed, {"bootstrap-environments", joined, std::to_string(index)}));
+  Rng rng(derive_seed(seed, {"bootstrap-environments", join(environments, ","), std::to_string(index)}));
   std::vector<std::size_t> sources;
   for (std::size_t j = 0; j < environments.size(); ++j)
     sources.push_back(position_of(t.environments, environments[rng.below(environments.size())]));

@@ -7,16 +7,11 @@
 #include <memory>
 #include <sstream>
 
+#include "formbench/core/join.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
 namespace formbench {
 namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 bool contains(const std::vector<std::string>& names, const std::string& n) {
   return std::find(names.begin(), names.end(), n) != names.end();

@@ -8,6 +8,7 @@
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/core/parallel_for.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/core/schema_version.hpp"
@@ -61,11 +62,7 @@ HoldsRule read_holds_rule(YamlReader& c) {
     const std::vector<std::string> names = enum_names<HoldsIf>();
     int given = 0;
     for (const std::string& n : names) given += h.has(n) ? 1 : 0;
-    if (given != 1) {
-      std::string list;
-      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-      h.fail("", "needs exactly one of " + list);
-    }
+    if (given != 1) h.fail("", "needs exactly one of " + join(names));
     for (const std::string& n : names) {
       if (!h.has(n)) continue;
       rule.kind = *enum_from_string<HoldsIf>(n);

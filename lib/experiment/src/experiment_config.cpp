@@ -9,6 +9,7 @@
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/field_error.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
@@ -58,11 +59,8 @@ void Experiment::validate() const {
   const std::vector<std::string> known = true_cost_names();
   for (std::size_t i = 0; i < true_costs.size(); ++i) {
     const std::string& c = true_costs[i];
-    if (std::find(known.begin(), known.end(), c) == known.end()) {
-      std::string list;
-      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw FieldError("true_costs", "names an unknown true cost '" + c + "' (known: " + list + ")");
-    }
+    if (std::find(known.begin(), known.end(), c) == known.end())
+      throw FieldError("true_costs", "names an unknown true cost '" + c + "' (known: " + join(known) + ")");
     if (std::find(true_costs.begin(), true_costs.begin() + i, c) != true_costs.begin() + i)
       throw FieldError("true_costs", "has true cost '" + c + "' listed twice");
   }
@@ -152,12 +150,10 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
         r.fail("methods", "two methods are named '" + e.methods.back().name + "'");
   }
   for (const auto& [target, list] : method_overrides)
-    if (!used_override_targets.count(target)) {
-      std::string known;
-      for (const auto& m : e.methods) known += (known.empty() ? "" : ", ") + m.name;
+    if (!used_override_targets.count(target))
       throw InputError({}, "methods." + target + "." + list.front().first,
-                       "no method named '" + target + "' in this experiment (known: " + known + ")");
-    }
+                       "no method named '" + target + "' in this experiment (known: " +
+                           join(e.methods, ", ", [](const MethodConfig& m) { return m.name; }) + ")");
 
   // Every method must suit every environment (FS's shape and AF's stress design depend on the
   // team size): build each pair once, so a mismatch is an input error before any run is written.

@@ -2,17 +2,13 @@
 
 #include <cmath>
 
+#include "formbench/core/join.hpp"
+
 namespace formbench {
 namespace {
 
 std::string number(double v) { return std::isfinite(v) ? format_number(v) : "n/a"; }
 std::string number(const std::optional<double>& v) { return v ? number(*v) : "n/a"; }
-
-std::string join(const std::vector<std::string>& parts, const std::string& separator) {
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
-  return out;
-}
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "formbench/core/join.hpp"
+
 namespace formbench {
 namespace {
 
@@ -24,12 +26,6 @@ std::string significant(const std::optional<double>& v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", *v);
   return buf;
-}
-
-std::string joined(const std::vector<std::string>& names, const char* sep = ", ") {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : sep) + n;
-  return out;
 }
 
 /// The methods whose value is the least (exact ties share it); none when no value.
@@ -102,7 +98,7 @@ PaperComparison compare_with_paper(const PaperTables& paper, const Tables& ours)
   out.mean_tau_b = out.pooled_tau_b = kNaN;
   for (const std::string& m : paper.methods)
     if (std::find(ours.methods.begin(), ours.methods.end(), m) == ours.methods.end()) {
-      out.reason = "the folder has no method '" + m + "' (the paper's methods: " + joined(paper.methods) + ")";
+      out.reason = "the folder has no method '" + m + "' (the paper's methods: " + join(paper.methods) + ")";
       return out;
     }
   std::vector<double> pooled_paper, pooled_ours;
@@ -166,7 +162,7 @@ PaperComparison compare_with_paper(const PaperTables& paper, const Tables& ours)
     }
   }
   if (out.rows.empty()) {
-    out.reason = "the folder has none of the paper's rows (environments " + joined(paper.environments) + ")";
+    out.reason = "the folder has none of the paper's rows (environments " + join(paper.environments) + ")";
     return out;
   }
   out.applicable = true;
@@ -234,10 +230,10 @@ std::string to_text(const PaperComparison& c) {
   for (const PaperRow& r : c.rows) name_width = std::max(name_width, row_name(r).size());
   const int nw = static_cast<int>(name_width) + 2;
   os << std::left << std::setw(nw) << "" << std::setw(20) << "best: paper / ours" << std::setw(7) << "agree"
-     << std::setw(7) << "tau-b" << "relative cost, paper | ours (" << joined(c.methods, " ") << ")\n";
+     << std::setw(7) << "tau-b" << "relative cost, paper | ours (" << join(c.methods, " ") << ")\n";
   for (const PaperRow& r : c.rows) {
-    const std::string best = (r.paper_best.empty() ? "-" : joined(r.paper_best, "=")) + " / " +
-                             (r.our_best.empty() ? "-" : joined(r.our_best, "="));
+    const std::string best = (r.paper_best.empty() ? "-" : join(r.paper_best, "=")) + " / " +
+                             (r.our_best.empty() ? "-" : join(r.our_best, "="));
     os << std::setw(nw) << row_name(r) << std::setw(20) << best << std::setw(7) << (r.agree ? "yes" : "no")
        << std::setw(7) << decimals(r.tau_b) << std::right;
     for (double v : r.paper) os << std::setw(w) << decimals(v);
@@ -246,7 +242,7 @@ std::string to_text(const PaperComparison& c) {
     os << std::left << "\n";
   }
   os << c.summary() << "\n";
-  if (!c.missing.empty()) os << "rows of the paper the folder lacks: " << joined(c.missing) << "\n";
+  if (!c.missing.empty()) os << "rows of the paper the folder lacks: " << join(c.missing) << "\n";
   const int tw = 9, lw = std::max(nw, 24);
   os << "\n" << std::setw(lw) << "totals over these rows" << std::right;
   for (const std::string& m : c.methods) os << std::setw(tw) << m;
@@ -264,7 +260,7 @@ std::string to_text(const PaperComparison& c) {
   if (!c.printed_table2.empty()) totals("Table 2, paper printed", c.printed_table2);
   if (!c.raw_printed_columns.empty()) {
     os << std::left << "\nraw means per step, ours | the commented-out \"Average True Cost\" (its columns "
-       << joined(c.raw_printed_columns, ", ") << " are " << joined(c.methods, ", ") << ")\n";
+       << join(c.raw_printed_columns, ", ") << " are " << join(c.methods, ", ") << ")\n";
     for (const PaperRow& r : c.rows) {
       os << std::left << std::setw(nw) << row_name(r) << std::right;
       for (const auto& v : r.our_means) os << std::setw(w + 1) << significant(v);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "formbench/core/join.hpp"
 #include "formbench/core/yaml_reader.hpp"
 
 namespace formbench {
@@ -10,11 +11,7 @@ namespace {
 std::size_t index_in(const YamlReader& r, const std::string& key, const std::vector<std::string>& names,
                      const std::string& name, const std::string& what) {
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    r.fail(key, "'" + name + "' is not one of the " + what + " (" + list + ")");
-  }
+  if (it == names.end()) r.fail(key, "'" + name + "' is not one of the " + what + " (" + join(names) + ")");
   return static_cast<std::size_t>(it - names.begin());
 }
 

@@ -9,6 +9,7 @@
 #include "formbench/core/checksum.hpp"
 #include "formbench/core/fields.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/experiment/output_folder.hpp"
 #include "formbench/experiment/trial_runner.hpp"
@@ -48,9 +49,7 @@ std::string nearest_ids(const std::vector<std::string>& ids, const std::string& 
                    [&](std::size_t a, std::size_t b) { return common(ids[a]) > common(ids[b]); });
   order.resize(std::min(count, order.size()));
   std::sort(order.begin(), order.end());
-  std::string list;
-  for (std::size_t i : order) list += (list.empty() ? "" : ", ") + ids[i];
-  return list;
+  return join(order, ", ", [&](std::size_t i) { return ids[i]; });
 }
 
 /// Two doubles as the same bits (so -0.0 differs from 0.0).

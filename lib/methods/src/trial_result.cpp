@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "formbench/core/join.hpp"
+
 namespace formbench {
 
 double TrialResult::mean(const std::string& name) const {
@@ -13,12 +15,11 @@ double TrialResult::mean(const std::string& name) const {
 
 std::string TrialResult::brief() const {
   if (!ok()) return std::string("failed: ") + reason;
-  std::string text = "ok:";
-  char buf[64];
-  for (std::size_t i = 0; i < means.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%s %s %.4g", i ? "," : "", means[i].first.c_str(), means[i].second);
-    text += buf;
-  }
+  std::string text = "ok:" + join(means, ",", [](const std::pair<std::string, double>& mean) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " %s %.4g", mean.first.c_str(), mean.second);
+    return std::string(buf);
+  });
   text += "; collisions " + std::to_string(safety.collision) + ", boundary " + std::to_string(safety.boundary);
   if (method_summary) text += "; " + method_summary->brief();
   return text;
