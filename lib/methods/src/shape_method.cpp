@@ -65,32 +65,32 @@ struct ShapeSummary final : MethodSummary {
   }
 };
 
-std::shared_ptr<MethodParameters> parse_fs(YamlReader& r) {
-  ShapeParameters initial;
-  initial.kind = ShapeParameters::Controller::kLyapunov;
-  return read_method_parameters(r, std::move(initial));
-}
-
-std::shared_ptr<MethodParameters> parse_af(YamlReader& r) {
-  ShapeParameters initial;
-  initial.kind = ShapeParameters::Controller::kAffine;
-  std::shared_ptr<ShapeParameters> p = read_method_parameters(r, std::move(initial));
-  // An invalid stress design is a config error now, not a silent bad controller later. The box
-  // fixes the team (4 agents) and is checked here; a ring or grid depends on the team size and
-  // is checked (section 4.3 of docs/design/affine_formation.md) for each environment when an
-  // experiment is loaded, and again when a trial builds the method.
+/// AF's design check: an invalid stress design is a config error now, not a silent bad controller
+/// later. The box fixes the team (4 agents) and is checked here; a ring or grid depends on the
+/// team size and is checked (section 4.3 of docs/design/affine_formation.md) for each environment
+/// when an experiment is loaded, and again when a trial builds the method.
+void check_affine_design(YamlReader& r, const ShapeParameters& p) {
   const YamlReader a = r.child("affine", true);
-  if (p->shape.kind == ShapeKind::kBox) {
+  if (p.shape.kind == ShapeKind::kBox) {
     try {
-      AffineFormationController probe(box_nominal_configuration(p->box), affine_graph(p->affine.graph),
-                                      p->affine.control);
+      AffineFormationController probe(box_nominal_configuration(p.box), affine_graph(p.affine.graph),
+                                      p.affine.control);
     } catch (const std::invalid_argument& e) {
       a.fail("graph", std::string("invalid affine formation design: ") + e.what());
     }
-  } else if (p->affine.graph != AffineGraphKind::kComplete) {
-    a.fail("graph", std::string("graph '") + to_string(p->affine.graph) + "' is a graph of the box; shape '" +
-                        to_string(p->shape.kind) + "' takes graph complete");
+  } else if (p.affine.graph != AffineGraphKind::kComplete) {
+    a.fail("graph", std::string("graph '") + to_string(p.affine.graph) + "' is a graph of the box; shape '" +
+                        to_string(p.shape.kind) + "' takes graph complete");
   }
+}
+
+/// fs and af: the shape kinds' fields (ShapeParameters::serialize), then af's design check.
+template <ShapeParameters::Controller kKind>
+std::shared_ptr<MethodParameters> parse_shape(YamlReader& r) {
+  ShapeParameters initial;
+  initial.kind = kKind;
+  std::shared_ptr<ShapeParameters> p = read_method_parameters(r, std::move(initial));
+  if constexpr (kKind == ShapeParameters::Controller::kAffine) check_affine_design(r, *p);
   return p;
 }
 
@@ -114,7 +114,8 @@ MethodBench shape_bench(const std::string& label, const std::string& config, dou
 }  // namespace
 
 MethodKind fs_method_kind() {
-  MethodKind kind{"fs", "fixed box shape, Lyapunov controller + barrier certificate", false, &parse_fs, &make_shape,
+  MethodKind kind{"fs", "fixed box shape, Lyapunov controller + barrier certificate", false,
+                  &parse_shape<ShapeParameters::Controller::kLyapunov>, &make_shape,
                   &write_method_parameters<ShapeParameters>, shape_bench("FS", "fs.yaml", 3000.0)};  // large team: issue 15, docs/performance.md
   kind.bench.cases.front().times_certificate = true;
   kind.bench.cases.front().step_target_steps_per_s = 110000.0;  // docs/performance.md
@@ -122,8 +123,9 @@ MethodKind fs_method_kind() {
 }
 
 MethodKind af_method_kind() {
-  return {"af", "affine formation control of the box + barrier certificate", false, &parse_af, &make_shape,
-          &write_method_parameters<ShapeParameters>, shape_bench("AF", "af.yaml", 0.0)};
+  return {"af", "affine formation control of the box + barrier certificate", false,
+          &parse_shape<ShapeParameters::Controller::kAffine>, &make_shape, &write_method_parameters<ShapeParameters>,
+          shape_bench("AF", "af.yaml", 0.0)};
 }
 
 namespace {
