@@ -10,43 +10,49 @@
 
 namespace formbench::cli {
 
+namespace {
+
+struct BenchFlags {
+  bool quick = false;
+  std::string json_file, root;
+  int repeats = 0;
+  std::vector<std::string> only;
+};
+
+int bench_command(const BenchFlags& f) {
+  BenchOptions o;
+  o.quick = f.quick;
+  o.repeats = f.repeats;
+  o.root = f.root;
+  o.sections = f.only;
+  if (f.repeats < 0) throw InputError({}, "--repeats", "must be >= 1");
+  try {
+    o.validate();
+  } catch (const std::invalid_argument& e) {
+    throw InputError({}, "--only", e.what());
+  }
+  BenchResults results = run_benchmarks(o, std::cerr);
+  results.command = "formbench bench";
+  if (f.quick) results.command += " --quick";
+  if (f.repeats > 0) results.command += " --repeats " + std::to_string(f.repeats);
+  for (const std::string& s : f.only) results.command += " --only " + s;
+  std::cout << format_bench_report(results);
+  if (!f.json_file.empty()) write_file_atomically(f.json_file, to_json(results).dump(2) + "\n");
+  const bool diverged = results.experiment && !results.experiment->identical_outputs;
+  if (diverged) std::cerr << "formbench bench: --jobs 1 and --jobs 2 wrote different outputs (exit code 1)\n";
+  return diverged ? kExitCheckFailed : kExitOk;
+}
+
+}  // namespace
+
 void register_bench_command(CLI::App& app, Action& action) {
-  auto* bench = app.add_subcommand("bench", "time every method, the certificate QP, the planner and a whole experiment");
-  static bool quick = false;
-  static std::string json_file, root;
-  static int repeats = 0;
-  static std::vector<std::string> only;
-  bench->add_flag("--quick", quick, "smaller sizes, 3 repeats and configs/smoke.yaml instead of configs/paper.yaml");
-  bench->add_option("--json", json_file, "write every figure to this JSON file")->type_name(value::kFile);
-  bench->add_option("--repeats", repeats, "repeat each measurement R times (default 5, 3 with --quick)");
-  bench->add_option("--root", root, "repository root (default: found from the current folder)")->type_name(value::kFolder);
-  bench->add_option("--only", only, "run only these sections: methods allocations certificate planner scaling experiment")
-      ->type_name(value::kBenchSection);
-  bench->callback([&action] {
-    action = [] {
-      BenchOptions o;
-      o.quick = quick;
-      o.repeats = repeats;
-      o.root = root;
-      o.sections = only;
-      if (repeats < 0) throw InputError({}, "--repeats", "must be >= 1");
-      try {
-        o.validate();
-      } catch (const std::invalid_argument& e) {
-        throw InputError({}, "--only", e.what());
-      }
-      BenchResults results = run_benchmarks(o, std::cerr);
-      results.command = "formbench bench";
-      if (quick) results.command += " --quick";
-      if (repeats > 0) results.command += " --repeats " + std::to_string(repeats);
-      for (const std::string& s : only) results.command += " --only " + s;
-      std::cout << format_bench_report(results);
-      if (!json_file.empty()) write_file_atomically(json_file, to_json(results).dump(2) + "\n");
-      const bool diverged = results.experiment && !results.experiment->identical_outputs;
-      if (diverged) std::cerr << "formbench bench: --jobs 1 and --jobs 2 wrote different outputs (exit code 1)\n";
-      return diverged ? kExitCheckFailed : kExitOk;
-    };
-  });
+  auto [bench, f] = add_command_with_flags(app, action, &bench_command, "bench",
+                                "time every method, the certificate QP, the planner and a whole experiment");
+  bench->add_flag("--quick", f->quick, "smaller sizes, 3 repeats and configs/smoke.yaml instead of configs/paper.yaml");
+  bench->add_option("--json", f->json_file, "write every figure to this JSON file")->type_name(value::kFile);
+  bench->add_option("--repeats", f->repeats, "repeat each measurement R times (default 5, 3 with --quick)");
+  bench->add_option("--root", f->root, "repository root (default: found from the current folder)")->type_name(value::kFolder);
+  bench->add_option("--only", f->only, "run only these sections: methods allocations certificate planner scaling experiment")->type_name(value::kBenchSection);
 }
 
 }  // namespace formbench::cli

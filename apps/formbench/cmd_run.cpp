@@ -10,8 +10,10 @@
 
 #include "commands.hpp"
 #include "option_values.hpp"
+#include "flag_values.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/experiment/run_cache.hpp"
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/folder_lock.hpp"
@@ -33,13 +35,13 @@ int default_jobs() {
 /// `run --dry-run`: what a run would do, one "key: value" line each (stable for scripts).
 void print_run_plan(const Experiment& e, const RunExperimentOptions& o, const RunPlan& p) {
   // A method observing the true cost runs once per true cost (enumerate_runs).
+  auto runs_per_trial = [&](const MethodConfig& m) { return m.observes_true_cost ? e.true_costs.size() : 1; };
   std::size_t per_trial = 0;
-  std::string methods;
-  for (const MethodConfig& m : e.methods) {
-    const std::size_t n = m.observes_true_cost ? e.true_costs.size() : 1;
-    per_trial += n;
-    methods += (methods.empty() ? "" : ", ") + m.name + (n > 1 ? " x " + std::to_string(n) + " true costs" : "");
-  }
+  for (const MethodConfig& m : e.methods) per_trial += runs_per_trial(m);
+  const std::string methods = join(e.methods, ", ", [&](const MethodConfig& m) {
+    const std::size_t n = runs_per_trial(m);
+    return m.name + (n > 1 ? " x " + std::to_string(n) + " true costs" : "");
+  });
   std::cout << "experiment: " << e.name << " (" << e.source_file << ", config digest " << e.digest << ")\n"
             << "runs: " << p.total << " = " << e.environments.size() << " environment(s) x " << e.trials
             << " trial(s) x " << per_trial << " (" << methods << ")\n"
@@ -63,154 +65,155 @@ void print_run_plan(const Experiment& e, const RunExperimentOptions& o, const Ru
   if (p.busy) std::cout << "in use: by " << describe(*p.busy) << " (a run would exit 5, or wait with --wait)\n";
 }
 
+struct RunFlags {
+  std::string config;
+  int jobs = 0;
+  std::vector<std::string> sets;
+  std::string out, shard = "0/1", cache;
+  bool force = false, quiet = false, wait = false, dry_run = false;
+};
+
+int run_command(const RunFlags& f) {
+  const Experiment e = load_experiment(f.config, f.sets);
+  RunExperimentOptions o;
+  o.jobs = f.jobs > 0 ? f.jobs : default_jobs();
+  o.shard = parse_shard(f.shard);
+  o.force = f.force;
+  o.progress = !f.quiet && ::isatty(STDERR_FILENO);
+  if (!f.out.empty()) o.output = f.out;
+  o.stop = &g_stop;
+  o.lock.wait = f.wait;
+  if (f.dry_run) {
+    print_run_plan(e, o, plan_run(e, o));
+    return kExitOk;
+  }
+  std::signal(SIGINT, on_sigint);
+  RunCacheStats cache_stats;
+  const RunFunction function = f.cache.empty() ? make_run_function(e)
+                                               : cached_run_function(e, make_run_function(e), f.cache, &cache_stats);
+  const RunExperimentResult r = run_experiment(e, function, o);
+  std::signal(SIGINT, SIG_DFL);
+  std::cerr << "formbench run: " << r.batch.ran << " run(s) done, " << r.batch.skipped
+            << " already finished, " << r.failed_runs << " failed in " << r.output.string()
+            << " (" << r.batch.wall_s << " s)\n";
+  if (!f.cache.empty())
+    std::cerr << "formbench run: cache " << f.cache << ": " << cache_stats.read << " run(s) read, "
+              << cache_stats.stored << " stored, " << cache_stats.damaged << " damaged entr"
+              << (cache_stats.damaged == 1 ? "y" : "ies") << " run again\n";
+  if (g_stop.load() && r.batch.not_started > 0) {
+    std::cerr << "formbench run: interrupted; " << r.batch.not_started
+              << " run(s) not started. Resume with the same command: finished runs are kept.\n";
+    return kExitInterrupted;
+  }
+  if (!r.complete) {
+    std::cerr << "formbench run: shard " << o.shard.index << "/" << o.shard.count
+              << " finished; join the shards with: formbench merge SHARD_DIR... --out DIR\n";
+  } else if (!f.quiet) {
+    std::cout << tables_to_markdown(*r.tables);
+  }
+  if (r.failed_runs > 0) {
+    std::cerr << "formbench run: " << r.failed_runs
+              << " run(s) failed; their reasons are in runs/<id>.json (exit code 1)\n";
+    return kExitCheckFailed;
+  }
+  return kExitOk;
+}
+
+struct MergeFlags {
+  std::vector<std::string> shards;
+  std::string out;
+  bool wait = false;
+};
+
+int merge_command(const MergeFlags& f) {
+  std::vector<std::filesystem::path> dirs(f.shards.begin(), f.shards.end());
+  FolderLockOptions lock{"formbench merge"};
+  lock.wait = f.wait;
+  const Tables t = merge_folders(dirs, f.out, lock);
+  std::cout << tables_to_markdown(t);
+  return kExitOk;
+}
+
+struct TablesFlags {
+  std::string folder, zero_rule = "resolution_floor";
+  bool wait = false;
+};
+
+int tables_command(const TablesFlags& f) {
+  const ZeroRule rule = parse_enum_flag<ZeroRule>("--zero-rule", f.zero_rule);
+  // The folder's writer may still be adding records: take its lock (a missing folder has no
+  // manifest, which tables_from_folder reports).
+  std::optional<FolderLock> lock;
+  if (std::filesystem::is_directory(f.folder)) {
+    FolderLockOptions options{"formbench tables"};
+    options.wait = f.wait;
+    lock.emplace(f.folder, options);
+  }
+  const FolderRuns runs = read_folder_runs(f.folder);
+  const Tables t = build_tables(runs, rule);
+  write_tables(f.folder, t, runs);
+  std::cout << tables_to_markdown(t);
+  return kExitOk;
+}
+
+struct CompareFlags {
+  std::string current, baseline;
+  double tolerance = 0.05;
+  std::string junit;
+};
+
+int compare_command(const CompareFlags& f) {
+  if (!(f.tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");
+  const TablesComparison comparison = compare_cells(read_compared_tables(f.current), read_compared_tables(f.baseline), f.tolerance);
+  if (!f.junit.empty()) write_file_atomically(f.junit, junit_to_xml(comparison_to_junit(comparison)));
+  std::size_t moves = 0;
+  for (const CellComparison& row : comparison.cells)
+    for (const std::string& what : row.moves) {
+      std::cout << row.true_cost << "," << row.environment << "," << row.method << ": " << what << "\n";
+      ++moves;
+    }
+  if (moves == 0) {
+    std::cout << "compare: no cell moved more than " << f.tolerance << "\n";
+    return kExitOk;
+  }
+  std::cout << "compare: " << moves << " cell(s) moved more than " << f.tolerance << "\n";
+  return kExitCheckFailed;
+}
+
 }  // namespace
 
 void register_run_commands(CLI::App& app, Action& action) {
-  // ---- run
-  auto* run = app.add_subcommand("run", "run every trial of an experiment and write its tables");
-  static std::string config;
-  static int jobs = 0;
-  static std::vector<std::string> sets;
-  static std::string out, shard = "0/1", cache;
-  static bool force = false, quiet = false, wait = false, dry_run = false;
-  run->add_option("config", config, "experiment YAML (configs/paper.yaml)")->required()->type_name(value::kYaml);
-  run->add_option("--jobs,-j", jobs, "worker threads (default: all cores)");
-  run->add_option("--set", sets, "override a value: key.path=value (repeatable)")->type_name(value::kSetting);
-  run->add_option("--out", out, "output folder (default: the config's output)")->type_name(value::kFolder);
-  run->add_option("--shard", shard, "run only shard K of N (K/N, 0-based): runs K, K+N, ...");
-  run->add_flag("--force", force, "replace results of a different config in the output folder");
-  run->add_flag("--quiet,-q", quiet, "no progress line and no tables on stdout");
-  run->add_flag("--wait", wait, "when another formbench writes into the output folder, wait for it (checked every second) instead of exiting 5");
-  run->add_option("--cache", cache, "reuse finished runs from (and store new ones in) this folder, keyed by each run's inputs and the build (docs/results.md)")
-      ->type_name(value::kFolder);
-  run->add_flag("--dry-run", dry_run, "print the runs, those already done in the output folder and the shard split; run and write nothing");
-  run->callback([&action] {
-    action = [] {
-      const Experiment e = load_experiment(config, sets);
-      RunExperimentOptions o;
-      o.jobs = jobs > 0 ? jobs : default_jobs();
-      o.shard = parse_shard(shard);
-      o.force = force;
-      o.progress = !quiet && ::isatty(STDERR_FILENO);
-      if (!out.empty()) o.output = out;
-      o.stop = &g_stop;
-      o.lock.wait = wait;
-      if (dry_run) {
-        print_run_plan(e, o, plan_run(e, o));
-        return kExitOk;
-      }
-      std::signal(SIGINT, on_sigint);
-      RunCacheStats cache_stats;
-      const RunFunction function = cache.empty() ? make_run_function(e)
-                                                 : cached_run_function(e, make_run_function(e), cache, &cache_stats);
-      const RunExperimentResult r = run_experiment(e, function, o);
-      std::signal(SIGINT, SIG_DFL);
-      std::cerr << "formbench run: " << r.batch.ran << " run(s) done, " << r.batch.skipped
-                << " already finished, " << r.failed_runs << " failed in " << r.output.string()
-                << " (" << r.batch.wall_s << " s)\n";
-      if (!cache.empty())
-        std::cerr << "formbench run: cache " << cache << ": " << cache_stats.read << " run(s) read, "
-                  << cache_stats.stored << " stored, " << cache_stats.damaged << " damaged entr"
-                  << (cache_stats.damaged == 1 ? "y" : "ies") << " run again\n";
-      if (g_stop.load() && r.batch.not_started > 0) {
-        std::cerr << "formbench run: interrupted; " << r.batch.not_started
-                  << " run(s) not started. Resume with the same command: finished runs are kept.\n";
-        return kExitInterrupted;
-      }
-      if (!r.complete) {
-        std::cerr << "formbench run: shard " << o.shard.index << "/" << o.shard.count
-                  << " finished; join the shards with: formbench merge SHARD_DIR... --out DIR\n";
-      } else if (!quiet) {
-        std::cout << tables_to_markdown(*r.tables);
-      }
-      if (r.failed_runs > 0) {
-        std::cerr << "formbench run: " << r.failed_runs
-                  << " run(s) failed; their reasons are in runs/<id>.json (exit code 1)\n";
-        return kExitCheckFailed;
-      }
-      return kExitOk;
-    };
-  });
+  auto [run, r] = add_command_with_flags(app, action, &run_command, "run", "run every trial of an experiment and write its tables");
+  run->add_option("config", r->config, "experiment YAML (configs/paper.yaml)")->required()->type_name(value::kYaml);
+  run->add_option("--jobs,-j", r->jobs, "worker threads (default: all cores)");
+  run->add_option("--set", r->sets, "override a value: key.path=value (repeatable)")->type_name(value::kSetting);
+  run->add_option("--out", r->out, "output folder (default: the config's output)")->type_name(value::kFolder);
+  run->add_option("--shard", r->shard, "run only shard K of N (K/N, 0-based): runs K, K+N, ...");
+  run->add_flag("--force", r->force, "replace results of a different config in the output folder");
+  run->add_flag("--quiet,-q", r->quiet, "no progress line and no tables on stdout");
+  run->add_flag("--wait", r->wait, "when another formbench writes into the output folder, wait for it (checked every second) instead of exiting 5");
+  run->add_option("--cache", r->cache, "reuse finished runs from (and store new ones in) this folder, keyed by each run's inputs and the build (docs/results.md)")->type_name(value::kFolder);
+  run->add_flag("--dry-run", r->dry_run, "print the runs, those already done in the output folder and the shard split; run and write nothing");
 
-  // ---- merge
-  auto* merge = app.add_subcommand("merge", "join shard folders of one config and write the tables");
-  static std::vector<std::string> shards;
-  static std::string merge_out;
-  merge->add_option("shards", shards, "shard output folders")->required()->type_name(value::kFolder);
-  static bool merge_wait = false;
-  merge->add_option("--out", merge_out, "merged output folder")->required()->type_name(value::kFolder);
-  merge->add_flag("--wait", merge_wait, "when another formbench writes into --out, wait for it instead of exiting 5");
-  merge->callback([&action] {
-    action = [] {
-      std::vector<std::filesystem::path> dirs(shards.begin(), shards.end());
-      FolderLockOptions lock{"formbench merge"};
-      lock.wait = merge_wait;
-      const Tables t = merge_folders(dirs, merge_out, lock);
-      std::cout << tables_to_markdown(t);
-      return kExitOk;
-    };
-  });
+  auto [merge, m] = add_command_with_flags(app, action, &merge_command, "merge", "join shard folders of one config and write the tables");
+  merge->add_option("shards", m->shards, "shard output folders")->required()->type_name(value::kFolder);
+  merge->add_option("--out", m->out, "merged output folder")->required()->type_name(value::kFolder);
+  merge->add_flag("--wait", m->wait, "when another formbench writes into --out, wait for it instead of exiting 5");
 
-  // ---- tables
-  auto* tables = app.add_subcommand("tables", "rebuild, write and print the tables (and runs.csv) of an output folder");
-  static std::string tables_dir, tables_zero_rule = "resolution_floor";
-  static bool tables_wait = false;
-  tables->add_option("folder", tables_dir, "output folder")->required()->type_name(value::kFolder);
-  tables->add_option("--zero-rule", tables_zero_rule,
+  auto [tables, t] = add_command_with_flags(app, action, &tables_command, "tables", "rebuild, write and print the tables (and runs.csv) of an output folder");
+  tables->add_option("folder", t->folder, "output folder")->required()->type_name(value::kFolder);
+  tables->add_option("--zero-rule", t->zero_rule,
                      "relative cost where a best mean is near 0: resolution_floor (the paper's: the best method "
                      "gets 1, means floored at one event per trial) or lowest_positive (formbench.tables/1)")
-      ->capture_default_str()
-      ->type_name(value::kZeroRule);
-  tables->add_flag("--wait", tables_wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
-  tables->callback([&action] {
-    action = [] {
-      const ZeroRule rule = parse_enum_flag<ZeroRule>("--zero-rule", tables_zero_rule);
-      // The folder's writer may still be adding records: take its lock (a missing folder has no
-      // manifest, which tables_from_folder reports).
-      std::optional<FolderLock> lock;
-      if (std::filesystem::is_directory(tables_dir)) {
-        FolderLockOptions options{"formbench tables"};
-        options.wait = tables_wait;
-        lock.emplace(tables_dir, options);
-      }
-      const FolderRuns runs = read_folder_runs(tables_dir);
-      const Tables t = build_tables(runs, rule);
-      write_tables(tables_dir, t, runs);
-      std::cout << tables_to_markdown(t);
-      return kExitOk;
-    };
-  });
+      ->capture_default_str()->type_name(value::kZeroRule);
+  tables->add_flag("--wait", t->wait, "when another formbench writes into the folder, wait for it instead of exiting 5");
 
-  // ---- compare
-  auto* compare = app.add_subcommand("compare", "exit 1 when a relative cost or total moved");
-  static std::string current, baseline;
-  static double tolerance = 0.05;
-  static std::string compare_junit;
-  compare->add_option("current", current, "output folder or tables.csv")->required()->type_name(value::kPath);
-  compare->add_option("baseline", baseline, "output folder or tables.csv")->required()->type_name(value::kPath);
-  compare->add_option("--tolerance", tolerance,
+  auto [compare, c] = add_command_with_flags(app, action, &compare_command, "compare", "exit 1 when a relative cost or total moved");
+  compare->add_option("current", c->current, "output folder or tables.csv")->required()->type_name(value::kPath);
+  compare->add_option("baseline", c->baseline, "output folder or tables.csv")->required()->type_name(value::kPath);
+  compare->add_option("--tolerance", c->tolerance,
                       "allowed change: |cur - base| <= tol * max(1, |base|)")->capture_default_str();
-  compare->add_option("--junit", compare_junit, "also write a JUnit XML report, one test case per row (docs/ci.md)")
-      ->type_name(value::kFile);
-  compare->callback([&action] {
-    action = [] {
-      if (!(tolerance >= 0)) throw InputError({}, "--tolerance", "must be >= 0");
-      const TablesComparison comparison = compare_cells(read_compared_tables(current), read_compared_tables(baseline), tolerance);
-      if (!compare_junit.empty()) write_file_atomically(compare_junit, junit_to_xml(comparison_to_junit(comparison)));
-      std::size_t moves = 0;
-      for (const CellComparison& row : comparison.cells)
-        for (const std::string& what : row.moves) {
-          std::cout << row.true_cost << "," << row.environment << "," << row.method << ": " << what << "\n";
-          ++moves;
-        }
-      if (moves == 0) {
-        std::cout << "compare: no cell moved more than " << tolerance << "\n";
-        return kExitOk;
-      }
-      std::cout << "compare: " << moves << " cell(s) moved more than " << tolerance << "\n";
-      return kExitCheckFailed;
-    };
-  });
+  compare->add_option("--junit", c->junit, "also write a JUnit XML report, one test case per row (docs/ci.md)")->type_name(value::kFile);
 }
 
 }  // namespace formbench::cli
