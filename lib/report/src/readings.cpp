@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 
 namespace formbench {
 namespace {
@@ -32,9 +33,7 @@ void flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std
     if (v.is_object()) {
       flatten(v, name, out);
     } else if (v.is_array()) {
-      std::string joined;
-      for (const nlohmann::json& e : v) joined += (joined.empty() ? "" : ", ") + (e.is_string() ? e.get<std::string>() : e.dump());
-      out.emplace_back(name, joined);
+      out.emplace_back(name, join(v, ", ", [](const nlohmann::json& e) { return e.is_string() ? e.get<std::string>() : e.dump(); }));
     } else {
       out.emplace_back(name, v.is_string() ? v.get<std::string>() : v.dump());
     }

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "formbench/core/join.hpp"
 #include "formbench/report/html.hpp"
 #include "formbench/report/report.hpp"
 #include "formbench/report/svg_plots.hpp"
@@ -117,12 +118,6 @@ constexpr const char* kScript = R"js(
 )js";
 
 std::string h(std::string_view text) { return escape_html(text); }
-
-std::string join(const std::vector<std::string>& parts, const std::string& separator) {
-  std::string out;
-  for (const std::string& p : parts) out += (out.empty() ? "" : separator) + p;
-  return out;
-}
 
 std::string interval_text(const ClaimInterval& i) {
   if (!i.available) return "n/a";
@@ -607,11 +602,7 @@ class Page {
         << "<dt>date</dt><dd>" << h(known(m.start_time)) << "</dd>"
         << "<dt>machine</dt><dd>" << h(known(m.host)) << "</dd>";
     os_ << "<dt>shards</dt><dd>" << h(m.shard.count > 1 ? "shard " + std::to_string(m.shard.index) + "/" + std::to_string(m.shard.count) : "unsharded or merged");
-    if (!m.merged_from.empty()) {
-      std::string from;
-      for (const std::string& f : m.merged_from) from += (from.empty() ? "" : ", ") + f;
-      os_ << " (merged from " << h(from) << ")";
-    }
+    if (!m.merged_from.empty()) os_ << " (merged from " << h(join(m.merged_from)) << ")";
     os_ << "</dd>";
     os_ << "<dt>this page</dt><dd>" << h(in_.generator) << "; claims <code>" << h(in_.claims.claims_file) << "</code>"
         << (in_.claims.paper ? "; the paper's tables <code>" + h(in_.claims.paper->paper_file) + "</code>" : "") << "</dd>"

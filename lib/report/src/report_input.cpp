@@ -3,6 +3,7 @@
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
 #include "formbench/report/html.hpp"
 #include "formbench/report/report.hpp"
 
@@ -28,11 +29,7 @@ std::string paper_mismatch(const ClaimsReport& claims, const Tables& tables, con
   if (!claims.paper || !paper) return "the claims file names no paper_tables";
   const PaperComparison& c = *claims.paper;
   if (!c.applicable) return c.reason;
-  if (!c.missing.empty()) {
-    std::string rows;
-    for (const std::string& m : c.missing) rows += (rows.empty() ? "" : ", ") + m;
-    return "the folder lacks the paper's rows " + rows;
-  }
+  if (!c.missing.empty()) return "the folder lacks the paper's rows " + join(c.missing);
   if (tables.true_costs.size() != paper->true_costs.size())
     return "the folder tabulates " + std::to_string(tables.true_costs.size()) + " true costs, the paper " +
            std::to_string(paper->true_costs.size()) + " (P, O, V): its Table 2 totals are over other costs";
