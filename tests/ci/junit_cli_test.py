@@ -19,35 +19,20 @@ back with Python's XML parser:
 Usage: junit_cli_test.py --formbench BIN --source REPO --schema XSD [--keep]
 """
 
-import argparse
 import csv
 import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 import xml.etree.ElementTree as ET
 
 import yaml
 
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, exit_code, remove_unless_failed, run  # noqa: E402
 
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print(f"FAIL: {message}", flush=True)
-    return condition
-
-
-def run(cmd, **kwargs):
-    started = time.monotonic()
-    proc = subprocess.run(cmd, capture_output=True, text=True, **kwargs)
-    print(f"[{time.monotonic() - started:6.2f} s, rc {proc.returncode}] {' '.join(map(str, cmd))}", flush=True)
-    return proc
 
 
 def validate(xmllint, schema, document):
@@ -329,12 +314,7 @@ def check_ci_samples(formbench, xmllint, schema, source, work):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--schema", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source", "--schema", keep=True)
 
     xmllint = shutil.which("xmllint")
     if not xmllint:
@@ -353,15 +333,8 @@ def main():
         check_errors(args.formbench, folder, work)
         check_ci_samples(args.formbench, xmllint, args.schema, args.source, work)
     finally:
-        if failures or args.keep:
-            print(f"files kept in {work}")
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all checks passed")
-    return 0
+        remove_unless_failed(work, args.keep)
+    return exit_code()
 
 
 if __name__ == "__main__":

@@ -12,29 +12,28 @@ Usage: build_stamp_clone_test.py --build BUILD --source REPO --scratch DIR --gen
                                  --launcher LAUNCHER --build-type TYPE [--keep]
 """
 
-import argparse
 import json
 import os
 import shutil
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import check, finish, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, finish, run_ok  # noqa: E402
 
 GIT_ID = ["-c", "user.name=stamp test", "-c", "user.email=stamp@test.invalid"]
 
 
 def git(repo, *args, **kwargs):
-    return run(["git", "-C", repo] + GIT_ID + list(args), **kwargs).stdout.strip()
+    return run_ok(["git", "-C", repo] + GIT_ID + list(args), **kwargs).stdout.strip()
 
 
 def clone_working_tree(source, clone):
     """The source's HEAD, then its working tree on top as one commit (what is being tested)."""
-    run(["git", "clone", "-q", "--local", "--no-checkout", source, clone])
+    run_ok(["git", "clone", "-q", "--local", "--no-checkout", source, clone])
     git(clone, "checkout", "-q", "--detach", git(source, "rev-parse", "HEAD"))
-    diff = run(["git", "-C", source, "diff", "--binary", "HEAD"]).stdout
+    diff = run_ok(["git", "-C", source, "diff", "--binary", "HEAD"]).stdout
     if diff:
-        run(["git", "-C", clone, "apply", "--index", "-"], input=diff)
+        run_ok(["git", "-C", clone, "apply", "--index", "-"], input=diff)
     for path in git(source, "ls-files", "--others", "--exclude-standard").splitlines():
         os.makedirs(os.path.dirname(os.path.join(clone, path)) or clone, exist_ok=True)
         shutil.copy2(os.path.join(source, path), os.path.join(clone, path))
@@ -52,20 +51,20 @@ class Clone:
                      f"-DCMAKE_BUILD_TYPE={args.build_type}", "-DFORMBENCH_TESTS=OFF"]
         if args.launcher:
             configure.append(f"-DCMAKE_CXX_COMPILER_LAUNCHER={args.launcher}")
-        run(configure)
+        run_ok(configure)
 
     def rebuild(self):
         """Builds `formbench`; returns the C++ objects compiled and whether CMake re-configured."""
-        out = run(["cmake", "--build", self.build, "--target", "formbench", "-j", str(os.cpu_count() or 2)]).stdout
+        out = run_ok(["cmake", "--build", self.build, "--target", "formbench", "-j", str(os.cpu_count() or 2)]).stdout
         compiled = [line for line in out.splitlines() if "Building CXX object" in line]
         return compiled, "Configuring done" in out or "Re-running CMake" in out
 
     def identity(self):
         """(what --version says, the manifest's tool commit of a fresh 5-step run)."""
-        version = run([self.binary, "--version"]).stdout.strip()
+        version = run_ok([self.binary, "--version"]).stdout.strip()
         self.runs += 1
         out = os.path.join(self.path, f"run-{self.runs}")
-        run([self.binary, "run", os.path.join(self.path, "configs", "smoke.yaml"), "--out", out,
+        run_ok([self.binary, "run", os.path.join(self.path, "configs", "smoke.yaml"), "--out", out,
              "--set", "steps=5", "--set", "trials=1", "--quiet"])
         with open(os.path.join(out, "manifest.json")) as f:
             commit = json.load(f)["tool"]["commit"]
@@ -74,12 +73,8 @@ class Clone:
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    for flag in ("--build", "--source", "--scratch", "--generator", "--build-type"):
-        ap.add_argument(flag, required=True)
-    ap.add_argument("--launcher", default="")
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", "--scratch", "--generator", "--build-type",
+                     optional={"--launcher": ""}, keep=True)
 
     shutil.rmtree(args.scratch, ignore_errors=True)
     try:

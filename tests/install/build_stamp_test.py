@@ -15,15 +15,14 @@ version and commit of the stamp source this build generated.
 Usage: build_stamp_test.py --build BUILD --source REPO --formbench BIN --generator GEN [--keep]
 """
 
-import argparse
 import json
 import os
 import re
 import shutil
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, finish, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, finish, run_ok, scratch_folder  # noqa: E402
 
 PROBE_CMAKE = """cmake_minimum_required(VERSION 3.20)
 project(stamp_probe VERSION 9.8.7 LANGUAGES CXX)
@@ -54,7 +53,7 @@ def write(path, text):
 
 
 def git(repo, *args):
-    return run(["git", "-C", repo, "-c", "user.name=stamp test", "-c", "user.email=stamp@test.invalid"]
+    return run_ok(["git", "-C", repo, "-c", "user.name=stamp test", "-c", "user.email=stamp@test.invalid"]
                + list(args)).stdout.strip()
 
 
@@ -63,14 +62,14 @@ class Probe:
         self.repo, self.build = repo, os.path.join(repo, "build")
         self.binary = os.path.join(self.build, "probe")
         self.stamp = os.path.join(self.build, "generated", "build_stamp.cpp")
-        run(["cmake", "-S", repo, "-B", self.build, "-G", generator])
+        run_ok(["cmake", "-S", repo, "-B", self.build, "-G", generator])
 
     def rebuild(self, what):
         """Builds; returns (what the probe prints, the C++ objects compiled, whether CMake re-ran)."""
-        out = run(["cmake", "--build", self.build]).stdout
+        out = run_ok(["cmake", "--build", self.build]).stdout
         compiled = [line for line in out.splitlines() if "Building CXX object" in line]
         reconfigured = "Configuring done" in out or "Re-running CMake" in out
-        printed = run([self.binary]).stdout.strip()
+        printed = run_ok([self.binary]).stdout.strip()
         print(f"    {what}: {printed!r}, compiled {len(compiled)}, reconfigured {reconfigured}", flush=True)
         return printed, compiled, reconfigured
 
@@ -91,7 +90,7 @@ def check_mechanism(source, generator, tmp):
     write(os.path.join(repo, "include", "formbench", "experiment", "output_folder.hpp"), PROBE_HEADER)
     write(os.path.join(repo, "notes.txt"), "first\n")
     write(os.path.join(repo, ".gitignore"), "/build/\n/export/\n")
-    run(["git", "init", "-q", repo])
+    run_ok(["git", "init", "-q", repo])
     git(repo, "add", "-A")
     git(repo, "commit", "-q", "-m", "first")
     head_a = git(repo, "rev-parse", "--short=12", "HEAD")
@@ -142,11 +141,11 @@ def check_mechanism(source, generator, tmp):
 
     # Other compiler flags at the same commit move it too (the compiler and its version enter
     # the same way): the numbers a binary computes depend on them.
-    run(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS=-DSTAMP_PROBE_FLAG"])
+    run_ok(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS=-DSTAMP_PROBE_FLAG"])
     probe.rebuild("same commit, other CMAKE_CXX_FLAGS")
     check(probe.code_digest() not in (None, digest_c),
           f"a change of CMAKE_CXX_FLAGS kept the code digest {digest_c}")
-    run(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS="])
+    run_ok(["cmake", "-S", repo, "-B", probe.build, "-DCMAKE_CXX_FLAGS="])
     probe.rebuild("flags back")
     check(probe.code_digest() == digest_c,
           f"the same commit and flags gave another code digest: {digest_c} -> {probe.code_digest()}")
@@ -172,10 +171,10 @@ def check_real_build(build, source, formbench, tmp):
         return
     version, commit = version.group(1), commit.group(1)
     check(re.fullmatch(r"[0-9a-f]{12}(-dirty)?|unknown", commit), f"odd commit {commit!r} in the stamp")
-    said = run([formbench, "--version"]).stdout.strip()
+    said = run_ok([formbench, "--version"]).stdout.strip()
     check(said == f"{version} ({commit})", f"formbench --version says {said!r}, the stamp {version} ({commit})")
     out = os.path.join(tmp, "manifest-run")
-    run([formbench, "run", os.path.join(source, "configs", "smoke.yaml"), "--out", out, "--set", "steps=5",
+    run_ok([formbench, "run", os.path.join(source, "configs", "smoke.yaml"), "--out", out, "--set", "steps=5",
          "--set", "trials=1", "--quiet"])
     with open(os.path.join(out, "manifest.json")) as f:
         tool = json.load(f)["tool"]
@@ -184,13 +183,7 @@ def check_real_build(build, source, formbench, tmp):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--generator", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", "--formbench", "--generator", keep=True)
     with scratch_folder("formbench-stamp-", args.keep) as tmp:
         check_mechanism(args.source, args.generator, tmp)
         check_real_build(args.build, args.source, args.formbench, tmp)

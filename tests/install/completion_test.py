@@ -12,14 +12,13 @@ names), in a bash without the bash-completion package.
 Usage: completion_test.py --formbench BIN --completion SCRIPT
 """
 
-import argparse
 import os
 import re
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, finish, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, finish, run_ok, scratch_folder  # noqa: E402
 
 
 def parse_help(text):
@@ -44,7 +43,7 @@ def command_paths(formbench):
     found, todo = {}, [[]]
     while todo:
         path = todo.pop(0)
-        proc = run([formbench] + path + ["--help"])
+        proc = run_ok([formbench] + path + ["--help"])
         flags, subcommands = parse_help(proc.stdout)
         check(flags, f"no flags parsed from `formbench {' '.join(path)} --help`")
         found[" ".join(path)] = (flags, subcommands)
@@ -78,19 +77,16 @@ def script_words(script, variable):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--completion", required=True)
-    args = ap.parse_args()
+    args = arguments("--formbench", "--completion")
 
     with open(args.completion) as f:
-        check(f.read() == run([args.formbench, "completion", "bash"]).stdout,
+        check(f.read() == run_ok([args.formbench, "completion", "bash"]).stdout,
               f"{args.completion} is not what `formbench completion bash` prints: rebuild")
     syntax = subprocess.run(["bash", "-n", args.completion], capture_output=True, text=True)
     check(syntax.returncode == 0, f"bash -n {args.completion}: {syntax.stderr}")
 
     # The true costs --true-cost takes, as the help lists them (from the registry).
-    listed = re.search(r"observes: ([a-z_]+(?:, [a-z_]+)*)", run([args.formbench, "trial", "--help"]).stdout)
+    listed = re.search(r"observes: ([a-z_]+(?:, [a-z_]+)*)", run_ok([args.formbench, "trial", "--help"]).stdout)
     check(listed, "`formbench trial --help` lists no true costs")
     true_costs = set(listed.group(1).split(", ")) if listed else set()
     basis = script_words(args.completion, "_formbench_basis_functions")

@@ -17,7 +17,6 @@ A missing tool (lintian, man, python3-debian) fails the test and says which pack
 Usage: deb_lintian_test.py --build BUILD --source REPO --version X.Y.Z --formbench BIN [--keep]
 """
 
-import argparse
 import glob
 import gzip
 import os
@@ -27,8 +26,8 @@ import stat
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, finish, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, finish, run, run_ok, scratch_folder  # noqa: E402
 
 DOC = "usr/share/doc/formbench"
 MAN_PAGE = "usr/share/man/man1/formbench.1.gz"
@@ -49,7 +48,7 @@ def require_tools():
 def broken_copy(deb, tmp):
     """The package renamed formbench-broken, without copyright and changelog.gz."""
     root = os.path.join(tmp, "broken")
-    run(["dpkg-deb", "-R", deb, root])
+    run_ok(["dpkg-deb", "-R", deb, root])
     for name in ("copyright", "changelog.gz"):
         os.remove(os.path.join(root, DOC, name))
     control = os.path.join(root, "DEBIAN", "control")
@@ -63,14 +62,14 @@ def broken_copy(deb, tmp):
     with open(md5sums, "w") as f:
         f.writelines(kept)
     out = os.path.join(tmp, f"{BROKEN}.deb")
-    run(["dpkg-deb", "-b", "--root-owner-group", root, out])
+    run_ok(["dpkg-deb", "-b", "--root-owner-group", root, out])
     return out
 
 
 def check_lintian(deb, broken):
     """One lintian run over both packages: the real one clean of errors and warnings, the broken
     copy with the two errors it must have."""
-    proc = run(["lintian", "--display-info", "--no-tag-display-limit", deb, broken], check_rc=False)
+    proc = run(["lintian", "--display-info", "--no-tag-display-limit", deb, broken])
     tags = re.findall(r"^([EWIPX]): (\S+): (\S+)(.*)$", proc.stdout, re.MULTILINE)
     print("lintian on the package:")
     for level, package, tag, context in tags:
@@ -139,7 +138,7 @@ def check_changelog(root, version):
 def command_paths(formbench):
     """Every command path of the CLI: the subcommands of `formbench --help` and theirs."""
     def subcommands(*words):
-        text = run([formbench, *words, "--help"]).stdout
+        text = run_ok([formbench, *words, "--help"]).stdout
         section = text.split("\nSubcommands:\n", 1)
         return re.findall(r"^  ([a-z][a-z0-9-]*) ", section[1], re.MULTILINE) if len(section) == 2 else []
     paths = []
@@ -156,9 +155,9 @@ def check_man_page(root, source, formbench):
     check(stat.S_IMODE(os.stat(path).st_mode) == 0o644, f"{MAN_PAGE} is not mode 0644")
     # As lintian's documentation/manual check renders it: warnings on, UTF-8, 80 columns.
     env = dict(os.environ, MANWIDTH="80", LC_ALL="C.UTF-8")
-    warnings = run(["man", "--warnings", "-E", "UTF-8", "-l", "-Tutf8", "-Z", path], env=env)
+    warnings = run_ok(["man", "--warnings", "-E", "UTF-8", "-l", "-Tutf8", "-Z", path], env=env)
     check(not warnings.stderr.strip(), f"groff warns on the man page: {warnings.stderr}")
-    text = run(["man", "-l", path], env=dict(env, MAN_KEEP_FORMATTING="", MANPAGER="cat")).stdout
+    text = run_ok(["man", "-l", path], env=dict(env, MAN_KEEP_FORMATTING="", MANPAGER="cat")).stdout
     text = re.sub(r".\x08", "", text)  # overstrike bold and underline
     paths = command_paths(formbench)
     check(len(paths) >= 8, f"formbench --help lists only {paths}")
@@ -176,24 +175,18 @@ def check_man_page(root, source, formbench):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--version", required=True)
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", "--version", "--formbench", keep=True)
     if not require_tools():
         return
 
     with scratch_folder("formbench-lintian-", args.keep) as tmp:
-        run(["cpack", "-G", "DEB", "--config", os.path.join(args.build, "CPackConfig.cmake"),
+        run_ok(["cpack", "-G", "DEB", "--config", os.path.join(args.build, "CPackConfig.cmake"),
              "-B", os.path.join(tmp, "pkg")], cwd=args.build)
         debs = glob.glob(os.path.join(tmp, "pkg", "*.deb"))
         if not check(len(debs) == 1, f"cpack wrote {debs}, expected one .deb"):
             return
         root = os.path.join(tmp, "root")
-        run(["dpkg-deb", "-x", debs[0], root])
+        run_ok(["dpkg-deb", "-x", debs[0], root])
         check_lintian(debs[0], broken_copy(debs[0], tmp))
         check_copyright(root, args.source)
         check_changelog(root, args.version)

@@ -10,14 +10,13 @@ package must be in Depends.
 Usage: deb_package_test.py --build BUILD --source REPO --version X.Y.Z [--keep]
 """
 
-import argparse
 import glob
 import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, check_png, env_without_formbench, finish, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, check_png, env_without_formbench, finish, run, run_ok, scratch_folder  # noqa: E402
 
 SCRIPT_DEPENDS = ["python3", "python3-matplotlib", "python3-numpy", "python3-yaml"]
 MUST_CONTAIN = ["./usr/bin/formbench", "./usr/share/formbench/configs/paper.yaml",
@@ -32,32 +31,27 @@ MUST_CONTAIN = ["./usr/bin/formbench", "./usr/share/formbench/configs/paper.yaml
 def linked_packages(binary):
     """Debian packages of the shared libraries the binary links directly (its NEEDED entries,
     resolved by ldd), e.g. libyaml-cpp0.7; their own dependencies come with those packages."""
-    needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", run(["readelf", "-d", binary]).stdout)
+    needed = re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", run_ok(["readelf", "-d", binary]).stdout)
     check(needed, f"readelf found no NEEDED entries in {binary}")
-    resolved = dict(re.findall(r"^\s*(\S+) => (/\S+)", run(["ldd", binary]).stdout, re.MULTILINE))
+    resolved = dict(re.findall(r"^\s*(\S+) => (/\S+)", run_ok(["ldd", binary]).stdout, re.MULTILINE))
     packages = {}
     for soname in needed:
         path = resolved.get(soname)
         if not check(path, f"ldd does not resolve {soname}"):
             continue
-        owner = run(["dpkg", "-S", os.path.realpath(path)], check_rc=False)
+        owner = run(["dpkg", "-S", os.path.realpath(path)])
         if owner.returncode != 0:  # dpkg may know the file by its other (/lib vs /usr/lib) path
-            owner = run(["dpkg", "-S", path], check_rc=False)
+            owner = run(["dpkg", "-S", path])
         if check(owner.returncode == 0, f"no Debian package owns {path}"):
             packages[path] = owner.stdout.split(":")[0].strip()
     return packages
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--version", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", "--version", keep=True)
 
     with scratch_folder("formbench-deb-", args.keep) as tmp:
-        cpack = run(["cpack", "-G", "DEB", "--config", os.path.join(args.build, "CPackConfig.cmake"),
+        cpack = run_ok(["cpack", "-G", "DEB", "--config", os.path.join(args.build, "CPackConfig.cmake"),
                      "-B", os.path.join(tmp, "pkg")], cwd=args.build)
         print(cpack.stdout, end="")
         debs = glob.glob(os.path.join(tmp, "pkg", "*.deb"))
@@ -66,7 +60,7 @@ def main():
         deb = debs[0]
         check(os.path.basename(deb).startswith(f"formbench_{args.version}_"), f"package file name {deb}")
 
-        fields = run(["dpkg-deb", "-f", deb, "Package", "Version", "Depends", "Description"]).stdout
+        fields = run_ok(["dpkg-deb", "-f", deb, "Package", "Version", "Depends", "Description"]).stdout
         print(fields, end="")
         check("Package: formbench\n" in fields, "Package is not formbench")
         check(f"Version: {args.version}\n" in fields, f"Version is not {args.version}")
@@ -81,23 +75,23 @@ def main():
         for package in SCRIPT_DEPENDS:
             check(package in depends, f"Depends lacks {package} (the figure scripts): {depends_line}")
 
-        contents = run(["dpkg-deb", "-c", deb]).stdout
+        contents = run_ok(["dpkg-deb", "-c", deb]).stdout
         listed = {line.split()[-1] for line in contents.splitlines() if line.split()}
         for path in MUST_CONTAIN:
             check(path in listed, f"the package has no {path}")
 
         root = os.path.join(tmp, "root")
-        run(["dpkg-deb", "-x", deb, root])
+        run_ok(["dpkg-deb", "-x", deb, root])
         binary = os.path.join(root, "usr", "bin", "formbench")
         share = os.path.join(root, "usr", "share", "formbench")
         elsewhere = os.path.join(tmp, "elsewhere")
         os.makedirs(elsewhere)
         env = env_without_formbench()
-        run([binary, "run", os.path.join(share, "configs", "smoke.yaml"), "--out", "smoke", "--jobs", "2",
+        run_ok([binary, "run", os.path.join(share, "configs", "smoke.yaml"), "--out", "smoke", "--jobs", "2",
              "--quiet"], cwd=elsewhere, env=env)
-        run([binary, "compare", "smoke", os.path.join(args.source, "tests", "baselines", "smoke")],
+        run_ok([binary, "compare", "smoke", os.path.join(args.source, "tests", "baselines", "smoke")],
             cwd=elsewhere, env=env)
-        run([os.path.join(share, "scripts", "plot_tables.py"), "smoke/tables.csv", "--out", "smoke.png"],
+        run_ok([os.path.join(share, "scripts", "plot_tables.py"), "smoke/tables.csv", "--out", "smoke.png"],
             cwd=elsewhere, env=env)
         check_png(os.path.join(elsewhere, "smoke.png"), "packaged plot_tables.py")
 

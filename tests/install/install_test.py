@@ -11,14 +11,13 @@ P/bin/formbench and write into the working directory, and that an installed plot
 Usage: install_test.py --build BUILD --source REPO --version X.Y.Z [--keep]
 """
 
-import argparse
 import csv
 import os
 import stat
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, check_png, env_without_formbench, finish, install_into, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, check_png, env_without_formbench, finish, install_into, run, run_ok, scratch_folder  # noqa: E402
 
 SCRIPTS = ["plot_costs.py", "plot_tables.py", "plot_trajectories.py", "plot_sweep.py", "sweep.sh",
            "slurm/submit.sh", "slurm/formbench-array.sbatch", "slurm/formbench-merge.sbatch"]
@@ -47,7 +46,7 @@ def check_layout(source, prefix):
         check(os.path.isfile(path) and os.stat(path).st_mode & stat.S_IXUSR,
               f"script {script} not installed executable at {path}")
     completion = os.path.join(prefix, "share", "bash-completion", "completions", "formbench")
-    expected = run([binary, "completion", "bash"]).stdout  # what the build generated it from
+    expected = run_ok([binary, "completion", "bash"]).stdout  # what the build generated it from
     check(expected.startswith("# bash completion for formbench") and os.path.isfile(completion)
           and open(completion).read() == expected,
           f"bash completion not installed as {completion}, or not what `formbench completion bash` prints")
@@ -61,12 +60,7 @@ def check_layout(source, prefix):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--version", required=True)
-    ap.add_argument("--keep", action="store_true", help="keep the scratch folder")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", "--version", keep=True)
 
     with scratch_folder("formbench-install-", args.keep) as tmp:
         prefix = os.path.join(tmp, "prefix")
@@ -77,13 +71,13 @@ def main():
         binary, share = check_layout(args.source, prefix)
         env = env_without_formbench()
 
-        version = run([binary, "--version"], cwd=elsewhere, env=env)
+        version = run_ok([binary, "--version"], cwd=elsewhere, env=env)
         check(version.stdout.startswith(f"{args.version} ("), f"--version says '{version.stdout.strip()}'")
-        run([binary, "env", "validate"] + [os.path.join(share, "environments", f"env{i}.yaml") for i in range(1, 5)],
+        run_ok([binary, "env", "validate"] + [os.path.join(share, "environments", f"env{i}.yaml") for i in range(1, 5)],
             cwd=elsewhere, env=env)
 
         # The shipped paper config from the installed share/ (cut to 20 steps and one trial).
-        proc = run([binary, "run", os.path.join(share, "configs", "paper.yaml"), "--out", "paper",
+        proc = run_ok([binary, "run", os.path.join(share, "configs", "paper.yaml"), "--out", "paper",
                     "--set", "steps=20", "--set", "trials=1", "--jobs", "2", "--quiet"], cwd=elsewhere, env=env)
         tables = os.path.join(elsewhere, "paper", "tables.csv")
         if proc.returncode == 0 and check(os.path.isfile(tables), "paper run wrote no tables.csv"):
@@ -93,7 +87,7 @@ def main():
             check({r["method"] for r in rows} >= {"FP-AW", "FP", "FS", "AF"}, "paper tables lack a method")
             # `formbench claims` without a claims file checks the installed configs/claims/paper.yaml
             # (found next to P/bin, not in the source tree); 1 = a required claim fails, fine here.
-            proc = run([binary, "claims", "paper"], check_rc=False, cwd=elsewhere, env=env)
+            proc = run([binary, "claims", "paper"], cwd=elsewhere, env=env)
             installed_claims = os.path.join(share, "configs", "claims", "paper.yaml")
             check(proc.returncode in (0, 1), f"claims exited {proc.returncode}: {proc.stderr}")
             check(f"claims of {installed_claims} on paper" in proc.stdout,
@@ -102,7 +96,7 @@ def main():
 
         # The installed sweep.sh: default config (smoke.yaml of share/), binary found beside it,
         # results in the working directory.
-        proc = run([os.path.join(share, "scripts", "sweep.sh"), "-k", "trials", "-j", "2", "1", "2",
+        proc = run_ok([os.path.join(share, "scripts", "sweep.sh"), "-k", "trials", "-j", "2", "1", "2",
                     "--", "--set", "steps=20"], cwd=elsewhere, env=env)
         for value in (1, 2):
             check(os.path.isfile(os.path.join(elsewhere, "results", "sweep", f"trials={value}", "tables.csv")),
@@ -111,7 +105,7 @@ def main():
         check(not os.path.exists(os.path.join(share, "results")), "something wrote into share/formbench/results")
 
         # An installed plot script on those tables.
-        run([os.path.join(share, "scripts", "plot_tables.py"), tables, "--out", "tables.png"], cwd=elsewhere, env=env)
+        run_ok([os.path.join(share, "scripts", "plot_tables.py"), tables, "--out", "tables.png"], cwd=elsewhere, env=env)
         check_png(os.path.join(elsewhere, "tables.png"), "installed plot_tables.py")
 
         check_slurm(share, binary, elsewhere, env)
@@ -127,7 +121,7 @@ def check_slurm(share, binary, elsewhere, env):
         f.write(f'#!/bin/bash\nprintf "%s\\n" "$@" >> {log}\necho 4242\n')
     os.chmod(os.path.join(fake, "sbatch"), 0o755)
     slurm = os.path.join(share, "scripts", "slurm")
-    proc = run([os.path.join(slurm, "submit.sh"), os.path.join(share, "configs", "smoke.yaml"), "cluster", "1",
+    proc = run_ok([os.path.join(slurm, "submit.sh"), os.path.join(share, "configs", "smoke.yaml"), "cluster", "1",
                 "--set", "steps=20"], cwd=elsewhere, env=env_without_formbench([fake]))
     if proc.returncode != 0:
         return
@@ -136,9 +130,9 @@ def check_slurm(share, binary, elsewhere, env):
           f"submit.sh did not hand the jobs the installed binary: {args}")
     check(os.path.join(slurm, "formbench-array.sbatch") in args, f"submit.sh queued no installed array script: {args}")
     job_env = dict(env, FORMBENCH_BIN=os.path.realpath(binary), SLURM_ARRAY_TASK_ID="0", SLURM_CPUS_PER_TASK="2")
-    run([os.path.join(slurm, "formbench-array.sbatch"), os.path.join(share, "configs", "smoke.yaml"),
+    run_ok([os.path.join(slurm, "formbench-array.sbatch"), os.path.join(share, "configs", "smoke.yaml"),
          "cluster", "1", "--set", "steps=20"], cwd=elsewhere, env=job_env)
-    run([os.path.join(slurm, "formbench-merge.sbatch"), "cluster", "1"], cwd=elsewhere, env=job_env)
+    run_ok([os.path.join(slurm, "formbench-merge.sbatch"), "cluster", "1"], cwd=elsewhere, env=job_env)
     check(os.path.isfile(os.path.join(elsewhere, "cluster", "tables.csv")), "installed Slurm scripts wrote no merged tables")
 
 

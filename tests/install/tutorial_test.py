@@ -8,13 +8,12 @@ Beyond the exit code, every file a block names with --out, --trace or -o must ex
 Usage: tutorial_test.py --build BUILD --source REPO [--keep]
 """
 
-import argparse
 import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from install_common import scratch_folder, check, env_without_formbench, finish, install_into, run  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, env_without_formbench, finish, install_into, run, scratch_folder  # noqa: E402
 
 MIN_BLOCKS = 10  # the tutorial has more; fewer means the fences were broken
 
@@ -35,11 +34,7 @@ def bash_blocks(markdown):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--build", "--source", keep=True)
 
     with open(os.path.join(args.source, "docs", "tutorial.md")) as f:
         blocks = bash_blocks(f.read())
@@ -57,7 +52,7 @@ def main():
             script.append(code)
         env = env_without_formbench([os.path.join(prefix, "bin")])
         env["MPLBACKEND"] = "Agg"
-        proc = run(["bash", "--norc", "--noprofile", "-c", "\n".join(script)], cwd=work, env=env, check_rc=False)
+        proc = run(["bash", "--norc", "--noprofile", "-c", "\n".join(script)], cwd=work, env=env)
         print(proc.stdout[-4000:], end="")
         print(proc.stderr[-4000:], end="")
         if not check(proc.returncode == 0, f"the tutorial stopped with exit code {proc.returncode} "

@@ -26,7 +26,6 @@ Usage: report_browser_test.py --formbench BIN --source REPO [--chromium BIN] [--
 (--screenshot FILE also saves the first screen: docs/report.png is made so).
 """
 
-import argparse
 import base64
 import csv
 import fcntl
@@ -44,22 +43,10 @@ import zlib
 
 import yaml
 
-failures = []
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, exit_code, remove_unless_failed, run  # noqa: E402
+
 WIDTH, HEIGHT = 1280, 900
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print(f"FAIL: {message}", flush=True)
-    return condition
-
-
-def run(cmd, **kwargs):
-    started = time.monotonic()
-    proc = subprocess.run(cmd, capture_output=True, text=True, **kwargs)
-    print(f"[{time.monotonic() - started:6.2f} s, rc {proc.returncode}] {' '.join(map(str, cmd))}", flush=True)
-    return proc
 
 
 # ---- the page as a file, without a browser
@@ -440,13 +427,7 @@ def chromium_binary(given):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--chromium")
-    ap.add_argument("--screenshot", help="also save the first screen of results/paper's page here")
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source", optional={"--chromium": None, "--screenshot": None}, keep=True)
     args.formbench, args.source = os.path.abspath(args.formbench), os.path.abspath(args.source)
     browser_path = chromium_binary(args.chromium)
     if not browser_path:
@@ -552,15 +533,8 @@ def main():
     finally:
         if browser:
             browser.close()
-        if failures or args.keep:
-            print(f"files kept in {work}")
-        else:
-            shutil.rmtree(work, ignore_errors=True)
-    if failures:
-        print(f"{len(failures)} check(s) failed")
-        return 1
-    print("all checks passed")
-    return 0
+        remove_unless_failed(work, args.keep)
+    return exit_code()
 
 
 def check_errors(formbench, folder, work):

@@ -8,7 +8,6 @@ its records and writes the same choice; --write-world refuses to run without a c
 Usage: calibrate_test.py --formbench FORMBENCH --source REPO
 """
 
-import argparse
 import csv
 import glob
 import json
@@ -17,15 +16,14 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, exit_code, fail  # noqa: E402
+
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source")
     script = os.path.join(args.source, "scripts", "calibrate.py")
     env = dict(os.environ, FORMBENCH_BIN=args.formbench)
-    failures = []
     with tempfile.TemporaryDirectory(prefix="formbench-calibrate-test-") as tmp:
         out = os.path.join(tmp, "cal")
         run = [sys.executable, script, "--smoke", "--jobs", "2", "--out", out]
@@ -39,41 +37,38 @@ def main():
             with open(path) as f:
                 methods.add(json.load(f)["method"])
         if methods != {"FS", "AF"}:
-            failures.append(f"the calibration ran {sorted(methods)}, expected FS and AF only")
+            fail(f"the calibration ran {sorted(methods)}, expected FS and AF only")
         stages = {r["stage"].split(".")[0] for r in rows}
         if stages != {"0", "1", "2"}:
-            failures.append(f"stages in candidates.csv: {sorted(stages)}")
+            fail(f"stages in candidates.csv: {sorted(stages)}")
         # Smoke grid of round 2: two candidates of each of its 6 coordinates x 2 normalisations.
         stage1 = [r for r in rows if r["stage"] == "1"]
         if len(stage1) != 128:
-            failures.append(f"{len(stage1)} stage 1 candidates, expected 128")
+            fail(f"{len(stage1)} stage 1 candidates, expected 128")
         if choice.get("round") != 2:
-            failures.append("the default round is not 2")
+            fail("the default round is not 2")
         best1 = min(float(r["D"]) for r in stage1)
         today = next(float(r["D"]) for r in rows if r["note"] == "today's world")
         if not choice["D"] <= best1 + 1e-12 or not choice["D"] <= today + 1e-12:
-            failures.append(f"choice D {choice['D']} above stage 1's best {best1} or today's {today}")
+            fail(f"choice D {choice['D']} above stage 1's best {best1} or today's {today}")
         if choice["D_today"] != today:
-            failures.append("choice.json's D_today is not today's world's row")
+            fail("choice.json's D_today is not today's world's row")
         for r in rows:
             if not 0.0 <= float(r["D"]):
-                failures.append(f"negative distance in {r}")
+                fail(f"negative distance in {r}")
         # A rerun finds every run done (the run folders are named by their overrides).
         before = sorted(glob.glob(os.path.join(out, "runs", "*")))
         subprocess.run(run, check=True, env=env, capture_output=True)
         with open(os.path.join(out, "choice.json")) as f:
             if json.load(f) != choice:
-                failures.append("a rerun chose differently")
+                fail("a rerun chose differently")
         if sorted(glob.glob(os.path.join(out, "runs", "*"))) != before:
-            failures.append("a rerun made new run folders")
+            fail("a rerun made new run folders")
         missing = subprocess.run([sys.executable, script, "--write-world", "--out", os.path.join(tmp, "none")],
                                  env=env, capture_output=True, text=True)
         if missing.returncode == 0:
-            failures.append("--write-world without a choice.json succeeded")
-    for f in failures:
-        print("FAIL:", f)
-    print("calibrate_test:", "failed" if failures else "ok")
-    return 1 if failures else 0
+            fail("--write-world without a choice.json succeeded")
+    return exit_code("calibrate_test: ok")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,6 @@
 Usage: calibrated_world_test.py --formbench FORMBENCH --source REPO
 """
 
-import argparse
 import copy
 import json
 import os
@@ -18,6 +17,9 @@ import sys
 import tempfile
 
 import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, exit_code, fail  # noqa: E402
 
 REPORTED = [(f"cenv{k}", 3100 + k, f"Calibrated-world environment {k} (reported)") for k in range(1, 5)]
 EVALUATION = [(f"ceval{k:02d}", 3200 + k, f"Calibrated-world evaluation environment {k}: never used for the calibration")
@@ -37,13 +39,9 @@ def set_key(tree, dotted, value):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source")
     root = args.source
     choice = load(os.path.join(root, "results/calibration/round2/choice.json"))
-    failures = []
 
     # Method files: the shipped ones plus the choice's keys.
     own = {"FS": [], "AF": []}
@@ -57,8 +55,8 @@ def main():
             set_key(expected, *k.split("=", 1))
         actual = load(os.path.join(root, "configs/methods/calibrated", file))
         if actual != expected:
-            failures.append(f"configs/methods/calibrated/{file} is not configs/methods/{file} with {keys}:\n"
-                            f"  expected {json.dumps(expected, sort_keys=True)}\n  actual   {json.dumps(actual, sort_keys=True)}")
+            fail(f"configs/methods/calibrated/{file} is not configs/methods/{file} with {keys}:\n"
+                 f"  expected {json.dumps(expected, sort_keys=True)}\n  actual   {json.dumps(actual, sort_keys=True)}")
 
     # Study configs: today's report sets with the calibrated world.
     methods = [f"../methods/calibrated/{m}.yaml" for m in ("fp-aw", "fp", "fs", "af")]
@@ -70,14 +68,14 @@ def main():
             set_key(expected, *k.split("=", 1))
         actual = load(os.path.join(root, "configs/study", name + ".yaml"))
         if actual != expected:
-            failures.append(f"configs/study/{name}.yaml differs from configs/study/{base}.yaml with the calibrated world:\n"
-                            f"  expected {json.dumps(expected, sort_keys=True)}\n  actual   {json.dumps(actual, sort_keys=True)}")
+            fail(f"configs/study/{name}.yaml differs from configs/study/{base}.yaml with the calibrated world:\n"
+                 f"  expected {json.dumps(expected, sort_keys=True)}\n  actual   {json.dumps(actual, sort_keys=True)}")
 
     # Scenes: regenerated from the choice's generator flags.
     flags = [str(x) for k, v in sorted(choice["generator_flags"].items()) for x in (k, v)]
     committed = sorted(os.listdir(os.path.join(root, "environments/calibrated")))
     if committed != sorted(f"{s}.yaml" for s, _, _ in REPORTED + EVALUATION):
-        failures.append(f"environments/calibrated/ holds {committed}")
+        fail(f"environments/calibrated/ holds {committed}")
     with tempfile.TemporaryDirectory(prefix="formbench-calibrated-test-") as tmp:
         for scene, seed, description in REPORTED + EVALUATION:
             out = os.path.join(tmp, scene + ".yaml")
@@ -86,11 +84,8 @@ def main():
                            check=True, capture_output=True)
             with open(out) as a, open(os.path.join(root, "environments/calibrated", scene + ".yaml")) as b:
                 if a.read() != b.read():
-                    failures.append(f"environments/calibrated/{scene}.yaml is not seed {seed} with {' '.join(flags)}")
-    for f in failures:
-        print("FAIL:", f)
-    print("calibrated_world_test:", "failed" if failures else "ok")
-    return 1 if failures else 0
+                    fail(f"environments/calibrated/{scene}.yaml is not seed {seed} with {' '.join(flags)}")
+    return exit_code("calibrated_world_test: ok")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ figures (SVG, whose text is searchable) and reproduction tables that show the ne
 Usage: plot_scripts_test.py --formbench BIN --source REPO [--keep]
 """
 
-import argparse
 import csv
 import importlib
 import json
@@ -20,25 +19,14 @@ import re
 import os
 import shutil
 import struct
-import subprocess
 import sys
 import tempfile
-import time
 
-# The failure-collecting check() of the install tests.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "install"))
-from install_common import PNG_SIGNATURE, check, exit_code, failures, remove_unless_failed  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import PNG_SIGNATURE, arguments, check, exit_code, failures, remove_unless_failed, run  # noqa: E402
 
 MIN_PNG_BYTES = 10 * 1024
 STEPS = 200
-
-
-def run(cmd, **kwargs):
-    started = time.monotonic()
-    proc = subprocess.run(cmd, capture_output=True, text=True, **kwargs)
-    print(f"[{time.monotonic() - started:5.2f} s, rc {proc.returncode}] "
-          + " ".join(os.path.basename(c) if i == 1 else c for i, c in enumerate(cmd)), flush=True)
-    return proc
 
 
 def check_trace_cost_columns(scripts, trace_path, summary, what):
@@ -234,11 +222,7 @@ def check_names_from_files(args, run, script, out, traces):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--formbench", required=True, help="the built formbench CLI")
-    p.add_argument("--source", required=True, help="the repository root")
-    p.add_argument("--keep", action="store_true", help="keep the temporary folder")
-    args = p.parse_args()
+    args = arguments("--formbench", "--source", keep=True, description=__doc__.splitlines()[0])
     python = sys.executable
     scripts = os.path.join(args.source, "scripts")
     env_file = os.path.join(args.source, "environments", "env1.yaml")

@@ -5,7 +5,6 @@ a malformed --binary exits non-zero with a message.
 Usage: rounding_spread_test.py --formbench FORMBENCH --source REPO
 """
 
-import argparse
 import importlib.util
 import os
 import re
@@ -13,17 +12,16 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, exit_code, fail  # noqa: E402
+
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source")
     script = os.path.join(args.source, "scripts", "rounding_spread.py")
     spec = importlib.util.spec_from_file_location("rounding_spread", script)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    failures = []
 
     with tempfile.TemporaryDirectory(prefix="formbench-rounding-test-") as tmp:
         scene = os.path.join(tmp, "s.yaml")
@@ -35,33 +33,31 @@ def main():
         before, after = text.split("\n"), moved.split("\n")
         changed = [i for i, (a, b) in enumerate(zip(before, after)) if a != b]
         if len(before) != len(after) or len(changed) != 1:
-            failures.append(f"expected one changed line, got {changed}")
+            fail(f"expected one changed line, got {changed}")
         else:
             pose = lambda line: [float(v) for v in re.search(r"\[([^\]]*)\]", line).group(1).split(",")]  # noqa: E731
             old, new = pose(before[changed[0]]), pose(after[changed[0]])
             if not (abs((new[0] - old[0]) - 1e-12) < 1e-15 and new[1:] == old[1:]):
-                failures.append(f"agent 2 moved from {old} to {new}, expected x + 1e-12 only")
+                fail(f"agent 2 moved from {old} to {new}, expected x + 1e-12 only")
             agent_lines = [i for i, line in enumerate(before) if "pose:" in line and line.startswith("  - ")]
             if changed[0] != agent_lines[2]:
-                failures.append(f"moved line {changed[0]}, expected agent 2's line {agent_lines[2]}")
+                fail(f"moved line {changed[0]}, expected agent 2's line {agent_lines[2]}")
 
     proc = subprocess.run([sys.executable, script, "--agents", "5", "--nudges", "1",
                            "--binary", f"a={args.formbench}", "--binary", f"b={args.formbench}"],
                           capture_output=True, text=True)
     lines = proc.stdout.strip().split("\n")
     if proc.returncode != 0 or len(lines) != 3:
-        failures.append(f"two binaries: exit {proc.returncode}, output {proc.stdout!r} {proc.stderr!r}")
+        fail(f"two binaries: exit {proc.returncode}, output {proc.stdout!r} {proc.stderr!r}")
     elif lines[1].replace("  a:", "") != lines[2].replace("  b:", "") or "crossings" not in lines[1]:
-        failures.append(f"the same binary twice printed different figures: {lines[1:]}")
+        fail(f"the same binary twice printed different figures: {lines[1:]}")
 
     bad = subprocess.run([sys.executable, script, "--agents", "5", "--binary", "no-equals-sign"],
                          capture_output=True, text=True)
     if bad.returncode == 0 or "LABEL=PATH" not in bad.stderr:
-        failures.append(f"a malformed --binary: exit {bad.returncode}, stderr {bad.stderr!r}")
+        fail(f"a malformed --binary: exit {bad.returncode}, stderr {bad.stderr!r}")
 
-    for failure in failures:
-        print("FAIL:", failure, file=sys.stderr)
-    return 1 if failures else 0
+    return exit_code("rounding_spread_test: ok")
 
 
 if __name__ == "__main__":

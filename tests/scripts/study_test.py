@@ -5,7 +5,6 @@ a folder made under another plan digest is refused (and --force makes its runs a
 --report-only checks the claims of existing folders without simulating.
 Usage: study_test.py --formbench BIN --source REPO
 """
-import argparse
 import glob
 import hashlib
 import json
@@ -15,16 +14,12 @@ import subprocess
 import sys
 import tempfile
 
-failures = []
-
-
-def check(ok, message):
-    if not ok:
-        failures.append(message)
-        print("FAIL:", message, flush=True)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from test_common import arguments, check, exit_code  # noqa: E402
 
 
 def run(cmd, env, expect=0):
+    """cmd's process; a test-ending failure when it does not exit `expect` (None: any code)."""
     done = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if expect is not None and done.returncode != expect:
         print(done.stdout, done.stderr, sep="\n")
@@ -83,10 +78,7 @@ def cell_files(out):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--formbench", required=True)
-    parser.add_argument("--source", required=True)
-    args = parser.parse_args()
+    args = arguments("--formbench", "--source")
     env = dict(os.environ, FORMBENCH_BIN=args.formbench)
     study = [sys.executable, os.path.join(args.source, "scripts/study.py")]
     tmp = tempfile.mkdtemp(prefix="formbench-study-")
@@ -143,10 +135,8 @@ def main():
         check(forced.returncode == 0, f"--force did not make the runs again: {forced.stderr}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        sys.exit(f"{len(failures)} check(s) failed")
-    print("study_plan: all checks passed")
+    return exit_code("study_plan: all checks passed")
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

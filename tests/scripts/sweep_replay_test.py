@@ -10,7 +10,6 @@ Bad input exits 2 without a traceback.
 Usage: sweep_replay_test.py --formbench BIN --source REPO [--keep]
 """
 
-import argparse
 import csv
 import os
 import sys
@@ -18,7 +17,7 @@ import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_scripts_test import check, check_input_error, check_png, check_script_ok, run  # noqa: E402
-from install_common import exit_code, remove_unless_failed  # noqa: E402
+from test_common import arguments, exit_code, remove_unless_failed  # noqa: E402
 
 ITERATIONS = "methods.FP-AW.planner.adam.iterations"
 ZETA = "methods.FP-AW.planner.basis[obstacle].zeta_per_m2"
@@ -37,11 +36,7 @@ def totals_of(tables):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--formbench", required=True)
-    ap.add_argument("--source", required=True)
-    ap.add_argument("--keep", action="store_true")
-    args = ap.parse_args()
+    args = arguments("--formbench", "--source", keep=True)
     scripts = os.path.join(args.source, "scripts")
     env = dict(os.environ, FORMBENCH_BIN=args.formbench, MPLBACKEND="Agg")
     work = tempfile.mkdtemp(prefix="formbench-sweep-replay-")

@@ -1,6 +1,13 @@
-"""Helpers shared by the tests in tests/install: checks that collect failures, commands that log
-their time and exit code, an install of the build into a scratch prefix, and a PNG check."""
+"""Helpers shared by the Python tests (tests/ci, tests/install, tests/report, tests/scripts): checks
+that collect failures, commands that log their time and exit code, the tests' command lines, scratch
+folders, an install of the build into a scratch prefix, and a PNG check.
 
+A test puts this folder on sys.path and imports what it uses:
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    from test_common import check, exit_code, run  # noqa: E402
+"""
+
+import argparse
 import contextlib
 import os
 import shutil
@@ -15,27 +22,50 @@ failures = []
 
 
 def check(condition, message):
+    """A failure when `condition` is false (printed at once, counted at the end); returns it."""
     if not condition:
         failures.append(message)
         print(f"FAIL: {message}", flush=True)
     return condition
 
 
-def run(cmd, check_rc=True, **kwargs):
-    """Runs cmd, prints its time and exit code; with check_rc a non-zero exit is a failure
-    (stdout and stderr are printed then)."""
+def fail(message):
+    """A failure (printed at once, counted at the end)."""
+    check(False, message)
+
+
+def run(cmd, **kwargs):
+    """Runs cmd and prints its time and exit code; the exit code is the caller's to check."""
     started = time.monotonic()
     proc = subprocess.run(cmd, capture_output=True, text=True, **kwargs)
-    shown = " ".join(str(c) for c in cmd)
-    print(f"[{time.monotonic() - started:6.2f} s, rc {proc.returncode}] {shown}", flush=True)
-    if check_rc and not check(proc.returncode == 0, f"exit {proc.returncode}: {shown}"):
+    print(f"[{time.monotonic() - started:6.2f} s, rc {proc.returncode}] {' '.join(str(c) for c in cmd)}", flush=True)
+    return proc
+
+
+def run_ok(cmd, **kwargs):
+    """run(), with a non-zero exit a failure (stdout and stderr are printed then)."""
+    proc = run(cmd, **kwargs)
+    if not check(proc.returncode == 0, f"exit {proc.returncode}: {' '.join(str(c) for c in cmd)}"):
         print(f"--- stdout\n{proc.stdout}--- stderr\n{proc.stderr}---", flush=True)
     return proc
 
 
+def arguments(*required, optional=None, keep=False, description=None):
+    """The test's command line: every flag of `required` is required; `optional` maps a flag to its
+    default; `keep` adds --keep (keep the scratch folder)."""
+    ap = argparse.ArgumentParser(description=description)
+    for flag in required:
+        ap.add_argument(flag, required=True)
+    for flag, default in (optional or {}).items():
+        ap.add_argument(flag, default=default)
+    if keep:
+        ap.add_argument("--keep", action="store_true", help="keep the scratch folder")
+    return ap.parse_args()
+
+
 def install_into(build_dir, prefix):
     """`cmake --install build --prefix prefix`, the rule a user runs; returns the process."""
-    return run(["cmake", "--install", build_dir, "--prefix", prefix])
+    return run_ok(["cmake", "--install", build_dir, "--prefix", prefix])
 
 
 def env_without_formbench(extra_path=()):
@@ -70,13 +100,6 @@ def scratch_folder(prefix, keep):
             shutil.rmtree(tmp, ignore_errors=True)
 
 
-def finish():
-    if failures:
-        print(f"{len(failures)} check(s) failed", flush=True)
-        sys.exit(1)
-    print("all checks passed", flush=True)
-
-
 def remove_unless_failed(work, keep):
     """Remove a test's folder `work` unless `keep` or a check failed (then say where it is)."""
     if failures or keep:
@@ -85,10 +108,15 @@ def remove_unless_failed(work, keep):
         shutil.rmtree(work, ignore_errors=True)
 
 
-def exit_code(passed_message):
+def exit_code(passed_message="all checks passed"):
     """Report the failures so far; 1 if there were any, else print `passed_message` and 0."""
     if failures:
-        print(f"{len(failures)} check(s) failed")
+        print(f"{len(failures)} check(s) failed", flush=True)
         return 1
-    print(passed_message)
+    print(passed_message, flush=True)
     return 0
+
+
+def finish():
+    """Exit with exit_code()."""
+    sys.exit(exit_code())
