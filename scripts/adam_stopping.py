@@ -24,7 +24,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
-import tune  # noqa: E402  (the binary lookup: one place)
+import run_common  # noqa: E402
 
 PLANNERS = ["FP-AW", "FP"]
 READING_SETS = {"readings of the day": "methods", "literal readings": "methods/literal"}
@@ -56,7 +56,7 @@ def candidate_sets(tolerance_mm):
 
 
 def run(config, folder, sets, args, extra=()):
-    cmd = [tune.binary(), "run", config, "--quiet", "--out", folder, f"--set=trials={args.trials}"]
+    cmd = [run_common.binary(), "run", config, "--quiet", "--out", folder, f"--set=trials={args.trials}"]
     if args.jobs:
         cmd.append(f"--jobs={args.jobs}")
     cmd += [f"--set={s}" for s in list(sets) + list(extra)]
@@ -104,7 +104,7 @@ def probe(config, folder, sets, args):
     for planner in PLANNERS:
         distances, gaps = [], []
         for env in range(1, 5):
-            subprocess.run([tune.binary(), "trial", "--from", folder, "--run", f"tune{env}__{planner}__"
+            subprocess.run([run_common.binary(), "trial", "--from", folder, "--run", f"tune{env}__{planner}__"
                             + ("protection" if planner == "FP-AW" else "all") + "__t0",
                             "--trace", os.path.join(folder, f"trace-{planner}-{env}.csv")], check=True,
                            stdout=subprocess.DEVNULL)
@@ -163,7 +163,7 @@ def main():
     choice = min(admissible, key=lambda v: v["mean_steps"]) if admissible else None
 
     lines = ["# Adam's stopping rule on the tuning environments (scripts/adam_stopping.py)", "",
-             f"formbench {subprocess.run([tune.binary(), '--version'], capture_output=True, text=True).stdout.strip()}; "
+             f"formbench {run_common.version()}; "
              f"{args.trials} trials, 3000 steps, environments/tuning/, FP-AW and FP; the rule: docs/notes/adam_stopping.md.", "",
              "| reading set | candidate | Adam steps per plan (mean) | p95 (largest over runs) | wall [s] |",
              "|---|---|---:|---:|---:|"]
@@ -186,16 +186,13 @@ def main():
                              f"{p['distance_p95_mm']:.3f} / {p['distance_max_mm']:.3f} | {p['surrogate_gap_mean']:.3g} / "
                              f"{p['surrogate_gap_max']:.3g} |")
         lines.append("")
-    with open(os.path.join(args.out, "adam_stopping.md"), "w") as f:
-        f.write("\n".join(lines))
-    with open(os.path.join(args.out, "adam_stopping.json"), "w") as f:
-        json.dump({"rule": "docs/notes/adam_stopping.md", "trials": args.trials, "verdicts": verdicts,
-                   "choice": None if choice is None else {"tolerance_m": choice["tolerance_mm"] / 1000,
-                                                          "patience": PATIENCE, "iterations": CAP},
-                   "candidates": [{"reading_set": n, "tolerance_mm": t, "mean_steps": e["mean_steps"], "p95": e["p95"],
-                                   "wall_s": e["wall_s"], "probe": e.get("probe")} for (n, t), e in data.items()]},
-                  f, indent=1)
-        f.write("\n")
+    run_common.write_markdown(args.out, "adam_stopping.md", lines)
+    run_common.write_json(args.out, "adam_stopping.json", {
+        "rule": "docs/notes/adam_stopping.md", "trials": args.trials, "verdicts": verdicts,
+        "choice": None if choice is None else {"tolerance_m": choice["tolerance_mm"] / 1000,
+                                               "patience": PATIENCE, "iterations": CAP},
+        "candidates": [{"reading_set": n, "tolerance_mm": t, "mean_steps": e["mean_steps"], "p95": e["p95"],
+                        "wall_s": e["wall_s"], "probe": e.get("probe")} for (n, t), e in data.items()]})
     print("\n".join(lines))
 
 

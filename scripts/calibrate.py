@@ -61,6 +61,8 @@ import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import run_common  # noqa: E402
 METHODS = ["FS", "AF"]
 SEEDS = list(range(3001, 3009))
 SMOKE_SEEDS = [9001, 9002]
@@ -151,13 +153,6 @@ def select_round(n):
 select_round(2)
 
 
-def binary():
-    for candidate in (os.environ.get("FORMBENCH_BIN"), os.path.join(ROOT, "build/apps/formbench/formbench")):
-        if candidate and os.access(candidate, os.X_OK):
-            return candidate
-    sys.exit("calibrate.py: no formbench binary (build first, or set FORMBENCH_BIN)")
-
-
 class Calibration:
     def __init__(self, args):
         self.args = args
@@ -186,7 +181,7 @@ class Calibration:
             path = os.path.join(folder, f"cal{k}.yaml")
             if not os.path.exists(path):
                 os.makedirs(folder, exist_ok=True)
-                cmd = [binary(), "env", "generate", "--seed", str(seed), "--name", f"cal{k}", "--out", path,
+                cmd = [run_common.binary(), "env", "generate", "--seed", str(seed), "--name", f"cal{k}", "--out", path,
                        "--description", f"Calibration environment {k} of the world calibration "
                        "(scripts/calibrate.py, docs/calibration.md): FS and AF only, never reported"]
                 for flag, value in sorted(flags.items()):
@@ -215,7 +210,7 @@ class Calibration:
             return self.evaluated[key]
         point = hashlib.sha1(key.encode()).hexdigest()[:12]
         folder = os.path.join(self.args.out, "runs", point)
-        cmd = [binary(), "run", os.path.join(ROOT, "configs/calibration.yaml"), "--quiet", "--out", folder,
+        cmd = [run_common.binary(), "run", os.path.join(ROOT, "configs/calibration.yaml"), "--quiet", "--out", folder,
                "--cache", os.path.join(self.args.out, "cache"), f"--set=trials={self.args.trials}"]
         if self.args.smoke:
             cmd.append("--set=steps=30")
@@ -432,7 +427,7 @@ def world_parts(world):
 
 def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row, args):
     columns = ["D", "D_mid"] + [f"{m} {k}" for m in METHODS for k in ("P", "O", "V", "F")]
-    version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
+    version = run_common.version()
     capped = " Every term is capped at 1 (round 2)." if CAP else ""
     title = ("# World calibration (scripts/calibrate.py) on the calibration environments" if ROUND == 1 else
              f"# World calibration, round {ROUND} (scripts/calibrate.py --round {ROUND}) on the calibration environments")
@@ -478,8 +473,7 @@ def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row,
                f"Generator flags: `{generator}`", "",
                "Overrides of configs/calibration.yaml where the choice is not today's world:", "", "```"]
     report += (experiment + methods or ["(none)"]) + ["```", ""]
-    with open(os.path.join(args.out, "calibration.md"), "w") as f:
-        f.write("\n".join(report))
+    run_common.write_markdown(args.out, "calibration.md", report)
     with open(os.path.join(args.out, "candidates.csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(cal.rows[0].keys()), lineterminator="\n")
         writer.writeheader()
@@ -490,9 +484,7 @@ def write_report(cal, stage0, stage1, s1_world, s1_best, stage2, best, best_row,
               "D": best_row["D"], "D_today": stage0[0]["D"], "trials": args.trials, "seeds": cal.seeds}
     if ROUND > 1:
         choice["round"] = ROUND
-    with open(os.path.join(args.out, "choice.json"), "w") as f:
-        json.dump(choice, f, indent=1)
-        f.write("\n")
+    run_common.write_json(args.out, "choice.json", choice)
     print(f"choice: {world_label(best)} (D {best_row['D']:.4f}; today's {stage0[0]['D']:.4f})")
 
 
@@ -502,7 +494,7 @@ def transfer(args):
     with open(os.path.join(args.out, "choice.json")) as f:
         choice = json.load(f)
     methods = "[" + ", ".join(os.path.join(ROOT, f"configs/methods/calibrated/{m}.yaml") for m in ("fs", "af")) + "]"
-    version = subprocess.run([binary(), "--version"], capture_output=True, text=True).stdout.strip()
+    version = run_common.version()
     report = ["# The calibrated world's FS and AF on fresh scenes (scripts/calibrate.py --transfer)", "",
               f"configs/study/calibrated-paper.yaml and calibrated-evaluation.yaml with FS and AF only, {args.trials} "
               f"trial(s); formbench {version}. Chooses nothing: the world was chosen on the calibration environments "
@@ -514,7 +506,7 @@ def transfer(args):
         with open(config) as f:
             files = [os.path.normpath(os.path.join(os.path.dirname(config), e)) for e in yaml.safe_load(f)["environments"]]
         folder = os.path.join(args.out, "transfer", name)
-        cmd = [binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
+        cmd = [run_common.binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
                f"--set=trials={args.trials}", f"--set=methods={methods}"]
         if args.jobs:
             cmd.append(f"--jobs={args.jobs}")
@@ -525,8 +517,7 @@ def transfer(args):
                           f"{means[m]['V']:.3f} | {means[m]['F']:.3f} | {ranges[m]['P'][0]:.3f}-{ranges[m]['P'][1]:.3f} | "
                           f"{ranges[m]['V'][0]:.3f}-{ranges[m]['V'][1]:.3f} | {means[m]['collisions']:.1f} |")
     report.append("")
-    with open(os.path.join(args.out, "transfer.md"), "w") as f:
-        f.write("\n".join(report))
+    run_common.write_markdown(args.out, "transfer.md", report)
     print("\n".join(report))
 
 
@@ -542,7 +533,7 @@ def write_world(args):
     sets += [(f"ceval{k:02d}", seed, f"Calibrated-world evaluation environment {k}: never used for the calibration")
              for k, seed in enumerate(EVALUATION_SEEDS, start=1)]
     for name, seed, description in sets:
-        subprocess.run([binary(), "env", "generate", "--seed", str(seed), "--name", name, "--description",
+        subprocess.run([run_common.binary(), "env", "generate", "--seed", str(seed), "--name", name, "--description",
                         description + " (docs/calibration.md)", "--out", os.path.join(folder, name + ".yaml")] + flags,
                        check=True, stdout=subprocess.DEVNULL)
     used = " ".join(flags) or "today's generator"

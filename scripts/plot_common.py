@@ -4,6 +4,7 @@ Besides the Python standard library: numpy, matplotlib and PyYAML (Debian's pyth
 python3-matplotlib and python3-yaml, installed by scripts/setup.sh).
 """
 
+import argparse
 import atexit
 import csv
 import json
@@ -418,8 +419,23 @@ def formbench_binary():
     return os.path.join(os.path.dirname(os.path.dirname(root)), "bin", "formbench")
 
 
-def add_replay_arguments(parser):
-    """--from DIR --run ID...: draw runs of an output folder instead of trace files."""
+def figure_parser(description):
+    """A figure script's command line: its description, the exit code of bad input, and (with
+    add_output_arguments) --out and --dpi."""
+    return argparse.ArgumentParser(description=description, epilog="Exit code 2 on missing or malformed input.")
+
+
+def add_output_arguments(parser):
+    """--out FILE (.png, .pdf or .svg) and --dpi."""
+    parser.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
+    parser.add_argument("--dpi", type=int, default=150, help="resolution of a .png (default 150)")
+
+
+def add_trace_arguments(parser):
+    """TRACE.csv..., or --from DIR --run ID...: the traces a figure draws, as files or as runs of
+    an output folder."""
+    parser.add_argument("traces", nargs="*", metavar="TRACE.csv",
+                        help="per-step trace(s) written by 'formbench trial --trace'")
     parser.add_argument("--from", dest="from_dir", metavar="DIR",
                         help="a formbench output folder: draw its runs --run, replayed with "
                              "'formbench trial --from DIR --run ID --trace' (instead of TRACE.csv)")

@@ -22,7 +22,6 @@ basis names of the run's method config:
       --out fig4.png
 """
 
-import argparse
 import os
 import sys
 
@@ -33,14 +32,10 @@ import numpy as np  # noqa: E402
 import plot_common as pc  # noqa: E402
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        description="Plot surrogate weights, surrogate and true costs over time from trial "
-                    "traces (the paper's Figure 4). Uses basis columns f0, f1, ... when present.",
-        epilog="Exit code 2 on missing or malformed input.")
-    p.add_argument("traces", nargs="*", metavar="TRACE.csv",
-                   help="per-step trace(s) written by 'formbench trial --trace'")
-    pc.add_replay_arguments(p)
-    p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
+    p = pc.figure_parser("Plot surrogate weights, surrogate and true costs over time from trial traces "
+                         "(the paper's Figure 4). Uses basis columns f0, f1, ... when present.")
+    pc.add_trace_arguments(p)
+    pc.add_output_arguments(p)
     p.add_argument("--labels", metavar="A,B,...",
                    help="comma-separated names, one per trace (default: the file names, or the "
                         "methods of --run); the "
@@ -56,7 +51,6 @@ def parse_args(argv):
                    help="what the true-cost row draws: per-step values, their running mean, or "
                         "both (default)")
     p.add_argument("--title", help="figure title")
-    p.add_argument("--dpi", type=int, default=150, help="resolution of a .png (default 150)")
     return p.parse_args(argv)
 
 

@@ -14,7 +14,6 @@ Example:
       --fix trials=4 --out sweep.png
 """
 
-import argparse
 import csv
 import math
 import os
@@ -28,12 +27,10 @@ MAX_FACET_ROWS = 12  # more rows than this is unreadable: fix some keys instead
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        description="Plot the totals of a sweep (sweep.csv of scripts/sweep.sh) against one key: "
-                    "a panel per total (ALL and each true cost), a line per method.",
-        epilog="Exit code 2 on missing or malformed input.")
+    p = pc.figure_parser("Plot the totals of a sweep (sweep.csv of scripts/sweep.sh) against one key: "
+                         "a panel per total (ALL and each true cost), a line per method.")
     p.add_argument("sweep", metavar="SWEEP.csv", help="sweep.csv written by scripts/sweep.sh")
-    p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
+    pc.add_output_arguments(p)
     p.add_argument("--x", metavar="KEY",
                    help="the key on the x axis (default: the file's only key)")
     p.add_argument("--fix", action="append", default=[], metavar="KEY=VALUE",
@@ -41,7 +38,6 @@ def parse_args(argv):
                         "but --x are facetted, one row of panels per combination")
     p.add_argument("--log-x", action="store_true", help="logarithmic x axis (numeric keys)")
     p.add_argument("--title", help="figure title (default: the file's folder name)")
-    p.add_argument("--dpi", type=int, default=150, help="resolution of a .png (default 150)")
     return p.parse_args(argv)
 
 

@@ -14,7 +14,6 @@ instead (the totals panel is left out: tables.csv has no total means).
 Example:  scripts/plot_tables.py results/paper/tables.csv --out tables.png
 """
 
-import argparse
 import math
 import os
 import sys
@@ -27,17 +26,14 @@ import plot_common as pc  # noqa: E402
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        description="Bar charts of relative cost per method and environment, one panel per true "
-                    "cost, plus the totals, from a tables.csv of 'formbench run'.",
-        epilog="Exit code 2 on missing or malformed input.")
+    p = pc.figure_parser("Bar charts of relative cost per method and environment, one panel per true "
+                         "cost, plus the totals, from a tables.csv of 'formbench run'.")
     p.add_argument("tables", metavar="TABLES.csv", help="tables.csv of a formbench output folder")
-    p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
+    pc.add_output_arguments(p)
     p.add_argument("--value", choices=["relative", "mean"], default="relative",
                    help="plot relative costs with the totals (default) or the raw means +- std")
     p.add_argument("--title", help="figure title (default: the file's folder name)")
     p.add_argument("--no-values", action="store_true", help="do not print the value above each bar")
-    p.add_argument("--dpi", type=int, default=150, help="resolution of a .png (default 150)")
     return p.parse_args(argv)
 
 

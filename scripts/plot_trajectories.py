@@ -22,7 +22,6 @@ the scene the manifest records:
       env1__FS__all__t0 --time 36 --out fig5.png
 """
 
-import argparse
 import math
 import os
 import sys
@@ -42,17 +41,13 @@ kSceneMismatchM = 0.05
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
-        description="Draw leader and agent paths and a formation snapshot over the scene "
-                    "(the paper's Figure 5). Several traces give one panel each.",
-        epilog="Exit code 2 on missing or malformed input.")
-    p.add_argument("traces", nargs="*", metavar="TRACE.csv",
-                   help="per-step trace(s) written by 'formbench trial --trace'")
-    pc.add_replay_arguments(p)
+    p = pc.figure_parser("Draw leader and agent paths and a formation snapshot over the scene "
+                         "(the paper's Figure 5). Several traces give one panel each.")
+    pc.add_trace_arguments(p)
+    pc.add_output_arguments(p)
     p.add_argument("--env", nargs="+", metavar="ENV.yaml",
                    help="the environment the traces ran in (environments/*.yaml): one for all "
                         "traces, or one per trace (with --from: the manifest's scene of each run)")
-    p.add_argument("--out", required=True, metavar="FILE.png", help="output image (.png, .pdf or .svg)")
     p.add_argument("--labels", metavar="A,B,...",
                    help="comma-separated panel titles, one per trace (default: the file names, "
                         "or the methods of --run)")
@@ -68,7 +63,6 @@ def parse_args(argv):
                    help="do not draw the threat-to-leader lines of sight at the snapshot")
     p.add_argument("--columns", type=int, metavar="N",
                    help="panels per row (default: 1 for one trace, else 2)")
-    p.add_argument("--dpi", type=int, default=150, help="resolution of a .png (default 150)")
     return p.parse_args(argv)
 
 

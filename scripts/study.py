@@ -25,7 +25,6 @@ import itertools
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 import time
@@ -35,7 +34,7 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
-import tune  # noqa: E402  (the binary lookup: one place)
+import run_common  # noqa: E402
 
 CLASS_ORDER = {"literal": 0, "text-consistent": 1, "privileged": 2}
 
@@ -92,7 +91,7 @@ def run_cell(cell, set_name, plan, plan_dir, digest, args, shard=None):
                               slug(cell["label"]))
     check_folder(folder, digest, args.force)
     trials = max(1, round(plan["trials"][set_name] * args.trials_scale))
-    cmd = [tune.binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
+    cmd = [run_common.binary(), "run", config, "--quiet", "--out", folder, "--cache", os.path.join(args.out, "cache"),
            f"--set=trials={trials}", f"--set=steps={plan['steps']}", f"--set=study_plan={digest}"]
     if cell["methods"]:
         methods = ", ".join(os.path.normpath(os.path.join(plan_dir, m)) for m in cell["methods"])
@@ -131,10 +130,11 @@ def check_folder(folder, digest, force):
                  "its verdicts belong to another plan; remove it or pass --force to make its runs again")
 
 
-def claims_of(folder, plan, plan_dir, digest):
-    check_folder(folder, digest, False)
+def claims_of(folder, plan, plan_dir):
+    """claims.json of a folder of this plan (the caller checked its digest: made_under, or
+    run_cell's check_folder and the run that wrote this digest into the manifest)."""
     claims_file = os.path.normpath(os.path.join(plan_dir, plan["claims"]))
-    done = subprocess.run([tune.binary(), "claims", folder, claims_file], capture_output=True, text=True)
+    done = subprocess.run([run_common.binary(), "claims", folder, claims_file], capture_output=True, text=True)
     if done.returncode not in (0, 1):
         sys.exit(f"study: formbench claims failed on {folder}:\n{done.stderr}")
     with open(os.path.join(folder, "claims.json")) as f:
@@ -201,7 +201,7 @@ def main():
             folder, log = run_cell(cell, set_name, plan, plan_dir, digest, args, args.shard or None)
         if args.shard or args.runs_only:
             return log + f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s (runs only)", None
-        claims = claims_of(folder, plan, plan_dir, digest)
+        claims = claims_of(folder, plan, plan_dir)
         result = {"folder": os.path.relpath(folder, args.out), "claims": claims, "wall_s": round(time.time() - t0, 1)}
         return log + f"{cell['world']:10s} {set_name:10s} {cell['label']:60s} {time.time() - t0:6.1f} s", result
 

@@ -3,8 +3,9 @@
 A claim of claims.json (docs/results.md) is shown as `verdict value [trial-level interval]
 {environment-level interval}`; a `?` marks a verdict its trial-level interval does not settle.
 """
-import json
 import os
+
+import run_common
 
 
 def number(x):
@@ -98,12 +99,10 @@ def write(results, plan, digest, elapsed, args):
             lines.append("")
     lines += [f"Wall time of the call that wrote this file: {elapsed:.0f} s with --jobs {args.jobs or 'all cores'} "
               "(runs in the shared run cache are read, not simulated; a cold study's cost is in docs/fidelity.md).", ""]
-    with open(os.path.join(args.out, "verdicts.md"), "w") as f:
-        f.write("\n".join(lines))
+    run_common.write_markdown(args.out, "verdicts.md", lines)
     slim = [{k: r[k] for k in ("world", "kind", "label", "cls", "levels")} |
             {"sets": {s: {"folder": v["folder"], "claims": v["claims"]["claims"]} for s, v in r["sets_results"].items()}}
             for r in results]
-    with open(os.path.join(args.out, "verdicts.json"), "w") as f:
-        json.dump({"schema": "formbench.study/2", "plan": os.path.relpath(args.plan, os.path.dirname(args.out)),
-                   "plan_digest": digest, "claims_digest": claims_sha, "cells": slim, "wall_s": round(elapsed, 1)}, f, indent=1)
-        f.write("\n")
+    run_common.write_json(args.out, "verdicts.json",
+                          {"schema": "formbench.study/2", "plan": os.path.relpath(args.plan, os.path.dirname(args.out)),
+                           "plan_digest": digest, "claims_digest": claims_sha, "cells": slim, "wall_s": round(elapsed, 1)})

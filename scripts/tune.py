@@ -40,6 +40,8 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import run_common  # noqa: E402
 PLANNERS = ["FP-AW", "FP"]
 
 # (coordinate, methods the keys apply to, methods whose ALL totals score it, candidates).
@@ -98,16 +100,9 @@ LITERAL_KEYS = {
 }
 
 
-def binary():
-    for candidate in (os.environ.get("FORMBENCH_BIN"), os.path.join(ROOT, "build/apps/formbench/formbench")):
-        if candidate and os.access(candidate, os.X_OK):
-            return candidate
-    sys.exit("tune.py: no formbench binary (build first, or set FORMBENCH_BIN)")
-
-
 def evaluate(folder, sets, args):
     """Run configs/tuning.yaml with `sets`; return ({(method, env, cost): mean}, mean collisions per run)."""
-    cmd = [binary(), "run", os.path.join(ROOT, "configs/tuning.yaml"), "--quiet", "--out", folder,
+    cmd = [run_common.binary(), "run", os.path.join(ROOT, "configs/tuning.yaml"), "--quiet", "--out", folder,
            "--cache", os.path.join(args.out, "cache"), f"--set=trials={args.trials}"]
     if args.jobs:
         cmd.append(f"--jobs={args.jobs}")
@@ -152,7 +147,7 @@ def main():
     literal_collisions = None
     reference = None  # (env, cost) -> mean over methods under the literal readings
     report = ["# Tuning protocol (scripts/tune.py) on environments/tuning/", "",
-              f"{args.trials} trials per environment; formbench {subprocess.run([binary(), '--version'], capture_output=True, text=True).stdout.strip()}.",
+              f"{args.trials} trials per environment; formbench {run_common.version()}.",
               "Score: the sum over the scored methods, environments and true costs of mean / (that cell's mean",
               "over the four methods under the literal readings); lower is better. Collisions: mean",
               "Robotarium collision count per run of FP-AW / FP. Admissible: both at most 10% of the literal's.", ""]
@@ -203,13 +198,10 @@ def main():
     chosen = overrides()
     report += ["## The choice", ""] + [f"- {name}: **{c[choice[i]][0]}**" for i, (name, _, _, c) in enumerate(COORDINATES)] + [""]
     report += ["## The chosen overrides (on top of configs/methods/literal/)", "", "```"] + chosen + ["```", ""]
-    with open(os.path.join(args.out, "tuning.md"), "w") as f:
-        f.write("\n".join(report))
-    with open(os.path.join(args.out, "choice.json"), "w") as f:
-        json.dump({"overrides": chosen, "trials": args.trials,
-                   "choice": {name: c[choice[i]][0] for i, (name, _, _, c) in enumerate(COORDINATES)}},
-                  f, indent=1)
-        f.write("\n")
+    run_common.write_markdown(args.out, "tuning.md", report)
+    run_common.write_json(args.out, "choice.json",
+                          {"overrides": chosen, "trials": args.trials,
+                           "choice": {name: c[choice[i]][0] for i, (name, _, _, c) in enumerate(COORDINATES)}})
     print("\n".join(chosen))
 
 
