@@ -35,23 +35,23 @@ int run_cli(int argc, char** argv) {
     std::cerr << "formbench: error: " << e.what() << " (see formbench --help)\n";
     return kExitBadInput;
   }
+  // Whose fault an error is decides the exit code (run_cli.hpp); the message is one line.
+  auto report = [](const char* what, const std::exception& e, int code) {
+    std::cerr << "formbench: " << what << e.what() << "\n";
+    return code;
+  };
   try {
     return action ? action() : kExitOk;
   } catch (const formbench::InputError& e) {
-    std::cerr << "formbench: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return report("error: ", e, kExitBadInput);
   } catch (const formbench::OutputError& e) {
-    std::cerr << "formbench: error: cannot write output: " << e.what() << "\n";
-    return kExitOutputError;
+    return report("error: cannot write output: ", e, kExitOutputError);
   } catch (const formbench::ReadError& e) {
-    std::cerr << "formbench: error: cannot read: " << e.what() << "\n";
-    return kExitOutputError;
+    return report("error: cannot read: ", e, kExitOutputError);
   } catch (const formbench::FolderBusyError& e) {
-    std::cerr << "formbench: error: " << e.what() << "\n";
-    return kExitFolderBusy;
+    return report("error: ", e, kExitFolderBusy);
   } catch (const std::exception& e) {
-    std::cerr << "formbench: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return report("internal error: ", e, kExitInternal);
   }
 }
 

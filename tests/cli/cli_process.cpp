@@ -10,7 +10,11 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <thread>
+
+#include "scratch_folder.hpp"
 
 namespace formbench::cli_test {
 namespace fs = std::filesystem;
@@ -115,12 +119,7 @@ CliResult run_cli(const std::vector<std::string>& args, const fs::path& cwd, con
   return p.wait();
 }
 
-fs::path scratch_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("formbench-cli-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch_dir(const std::string& name) { return scratch_folder("cli", name); }
 
 fs::path source_dir() { return FORMBENCH_SOURCE_DIR; }
 
@@ -155,6 +154,28 @@ int finished_records(const fs::path& output_folder) {
     const std::string name = e.path().filename().string();
     if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) ++n;
   }
+  return n;
+}
+
+int check_records_ok(const fs::path& output_folder) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(output_folder / "runs", ec)) {
+    if (e.path().extension() != ".json") continue;
+    INFO(e.path().string());
+    nlohmann::json rec;
+    CHECK_NOTHROW(rec = nlohmann::json::parse(slurp(e.path())));
+    CHECK(rec.value("status", "") == "ok");
+    ++n;
+  }
+  return n;
+}
+
+int temp_files_under(const fs::path& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) ++n;
   return n;
 }
 

@@ -67,6 +67,13 @@ std::map<std::string, std::string> json_files(const std::filesystem::path& dir);
 /// Number of finished run records (runs/*.json, temp files excluded) in an output folder.
 int finished_records(const std::filesystem::path& output_folder);
 
+/// Whole or absent: checks (Catch2) that every record of runs/ parses and is finished ok;
+/// returns how many there are.
+int check_records_ok(const std::filesystem::path& output_folder);
+
+/// Files a write left half-done (*.tmp.*) anywhere under `dir`.
+int temp_files_under(const std::filesystem::path& dir);
+
 /// `args` followed by "--set S" for each S of `sets`.
 std::vector<std::string> with_sets(std::vector<std::string> args, const std::vector<std::string>& sets);
 

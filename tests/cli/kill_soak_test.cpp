@@ -40,14 +40,6 @@ void check_whole(const fs::path& dir, std::vector<std::string>& problems) {
       problems.push_back((dir / name).string() + " is not whole and checked");
 }
 
-int temp_files_under(const fs::path& dir) {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) ++n;
-  return n;
-}
-
 }  // namespace
 
 TEST_CASE("SIGKILL at 50 random moments of a cached run, resumed each time, gives the uninterrupted results",

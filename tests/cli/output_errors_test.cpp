@@ -39,21 +39,6 @@ void check_output_error(const CliResult& r, const std::string& path_and_reason) 
   CHECK(r.err.find("internal error") == std::string::npos);
 }
 
-/// Every record in runs/ parses and is finished ok; returns how many there are.
-int valid_records(const fs::path& out) {
-  int n = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
-    if (e.path().extension() != ".json") continue;
-    INFO(e.path().string());
-    nlohmann::json rec;
-    REQUIRE_NOTHROW(rec = nlohmann::json::parse(slurp(e.path())));
-    CHECK(rec.value("status", "") == "ok");
-    ++n;
-  }
-  return n;
-}
-
 /// A mount made by the test, undone (lazily) however the test ends.
 class ScopedMount {
  public:
@@ -130,7 +115,7 @@ TEST_CASE("a full disk exits 4, keeps the finished records valid, and a rerun wi
   CHECK(full.exit_code == 4);
   CHECK(full.err.rfind("formbench: error: cannot write output: " + out.string() + "/", 0) == 0);
   CHECK(full.err.find(": No space left on device\n") != std::string::npos);
-  const int kept = valid_records(out);
+  const int kept = check_records_ok(out);
   CHECK(kept >= 1);
   CHECK(kept < kSmokeRuns);
   CHECK_FALSE(fs::exists(out / "tables.csv"));

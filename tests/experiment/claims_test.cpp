@@ -15,6 +15,7 @@
 #include "formbench/experiment/claims.hpp"
 #include "formbench/experiment/paper_comparison.hpp"
 #include "formbench/experiment/paper_tables.hpp"
+#include "test_records.hpp"
 
 using namespace formbench;
 namespace fs = std::filesystem;
@@ -24,14 +25,7 @@ namespace {
 /// A run of `method` in `env` observing `cost` ("all": scored on every true cost).
 RunRecord run(const std::string& env, const std::string& method, int trial,
                const std::map<std::string, double>& means, const std::string& cost = kAllTrueCosts) {
-  RunRecord r;
-  r.id = env + "__" + method + "__" + cost + "__t" + std::to_string(trial);
-  r.environment = env;
-  r.method = method;
-  r.true_cost = cost;
-  r.trial = trial;
-  r.means = means;
-  return r;
+  return test::run_record(env, method, cost, trial, means);
 }
 
 /// A floor far below every mean of the hand-made tables: the paper's rule, nowhere binding.
@@ -57,6 +51,19 @@ ClaimParameters scope(const Tables& t, const std::string& cost, std::vector<std:
   p.methods = std::move(methods);
   p.others = std::move(others);
   return p;
+}
+
+/// A claims file of one claim "lead": B's lead_margin over A and C on cost p, holding by `rule`.
+ClaimsFile lead_claim_file(const Tables& t, HoldsRule rule, int resamples) {
+  ClaimsFile f;
+  f.bootstrap.resamples = resamples;
+  Claim c;
+  c.id = "lead";
+  c.kind = find_claim_kind("lead_margin");
+  c.parameters = scope(t, "p", {"B"}, {"A", "C"});
+  c.rule = rule;
+  f.claims = {c};
+  return f;
 }
 
 /// Two environments, three methods; protection means chosen so the totals are easy by hand:
@@ -281,14 +288,7 @@ claims:
 TEST_CASE("claims: the environment vote checks the claim on each environment alone", "[claims]") {
   // e1: B's margin over A and C is 1 - 2/1 < 0 (A is lower); e2: 1 - 1/2 = 0.5.
   const Tables t = small_tables();
-  ClaimsFile f;
-  f.bootstrap.resamples = 10;
-  Claim c;
-  c.id = "lead";
-  c.kind = find_claim_kind("lead_margin");
-  c.parameters = scope(t, "p", {"B"}, {"A", "C"});
-  c.rule = {HoldsIf::kAbove, 0, 0, 0};
-  f.claims = {c};
+  ClaimsFile f = lead_claim_file(t, {HoldsIf::kAbove, 0, 0, 0}, 10);
   const ClaimResult r = check_claims(f, t, small_trials()).results[0];
   CHECK(r.holds);  // on the totals: 0.25
   REQUIRE(r.vote.values.size() == 2);
@@ -305,14 +305,7 @@ TEST_CASE("claims: the environment vote checks the claim on each environment alo
 
 TEST_CASE("claims: one trial per cell makes the trial-level interval the point", "[claims][bootstrap]") {
   const Tables t = small_tables();
-  ClaimsFile f;
-  f.bootstrap.resamples = 30;
-  Claim c;
-  c.id = "lead";
-  c.kind = find_claim_kind("lead_margin");
-  c.parameters = scope(t, "p", {"B"}, {"A", "C"});
-  c.rule = {HoldsIf::kAtLeast, 0.2, 0, 0};
-  f.claims = {c};
+  const ClaimsFile f = lead_claim_file(t, {HoldsIf::kAtLeast, 0.2, 0, 0}, 30);
   const ClaimResult r = check_claims(f, t, small_trials()).results[0];
   CHECK(r.trials.available);
   CHECK(r.trials.interval.low == r.value);

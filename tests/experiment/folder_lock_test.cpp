@@ -10,17 +10,13 @@
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/output_error.hpp"
+#include "scratch_folder.hpp"
 
 using namespace formbench;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path fresh_folder(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("formbench-lock-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_folder(const std::string& name) { return scratch_folder("lock", name); }
 }  // namespace
 
 TEST_CASE("a folder lock is exclusive, names its holder and is removed when released", "[experiment][lock]") {

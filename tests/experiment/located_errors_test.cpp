@@ -96,32 +96,6 @@ std::vector<Document> shipped_documents() {
   return docs;
 }
 
-/// The node at `path` ("a.b[2].c") below `root`, or an undefined node.
-YAML::Node node_at(const YAML::Node& root, const std::string& path) {
-  YAML::Node cur;
-  cur.reset(root);
-  std::size_t i = 0;
-  while (i < path.size()) {
-    const YAML::Node& at = cur;
-    if (path[i] == '.') {
-      ++i;
-    } else if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      const std::size_t index = std::stoul(path.substr(i + 1, close - i - 1));
-      if (!at.IsSequence() || index >= at.size()) return YAML::Node(YAML::NodeType::Undefined);
-      cur.reset(at[index]);
-      i = close + 1;
-    } else {
-      const std::size_t end = std::min(path.find_first_of(".[", i), path.size());
-      const std::string key = path.substr(i, end - i);
-      if (!at.IsMap() || !at[key].IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-      cur.reset(at[key]);
-      i = end;
-    }
-  }
-  return cur;
-}
-
 std::string slurp_text(const fs::path& file) {
   std::ifstream in(file);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -156,7 +130,7 @@ class Walk {
     const YAML::Node root = YAML::LoadFile(doc.file.string());
     for (const KeyLog::Key& key : shipped) {
       for (const std::string& word : key.choices) add(found, read(doc, {{key.path, word}}), {{key.path, word}});
-      if (!node_at(root, key.path).IsDefined() && !key.integer && !key.numbers && key.choices.empty())
+      if (!node_at_path(root, key.path).IsDefined() && !key.integer && !key.numbers && key.choices.empty())
         for (const char* given : {"{}", "1"}) add(found, read(doc, {{key.path, given}}), {{key.path, given}});
     }
     for (const Found& f : found) walk(doc, f.variant, f.key);
@@ -283,10 +257,10 @@ class Walk {
       if (named(*e, path, value, what)) {
         // The node of the field it names; of a missing key, the map that lacks it.
         std::string field = e->field();
-        YAML::Node at = node_at(written, field);
+        YAML::Node at = node_at_path(written, field);
         while (!at.IsDefined() && field.find_last_of(".[") != std::string::npos) {
           field.resize(field.find_last_of(".["));
-          at = node_at(written, field);
+          at = node_at_path(written, field);
         }
         const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
         if (e->where().file != file.string() || e->where().line != line)

@@ -15,6 +15,7 @@
 #include "formbench/experiment/replay.hpp"
 #include "formbench/experiment/trial_runner.hpp"
 #include "formbench/methods/method_registry.hpp"
+#include "scratch_folder.hpp"
 #include "source_dir.hpp"
 
 using namespace formbench;
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path records_scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("formbench-records-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path records_scratch(const std::string& name) { return scratch_folder("records", name); }
 
 Experiment records_experiment(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> sets = {"steps=40", "trials=1"};

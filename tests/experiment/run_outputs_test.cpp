@@ -6,6 +6,7 @@
 #include <sstream>
 #include <filesystem>
 
+#include "scratch_folder.hpp"
 #include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
@@ -18,11 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("formbench-out-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return scratch_folder("out", name, false); }
 
 Experiment small_experiment(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> sets = {"steps=60", "trials=2"};

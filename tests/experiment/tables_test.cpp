@@ -2,6 +2,7 @@
 
 #include "formbench/experiment/compare.hpp"
 #include "formbench/experiment/tables.hpp"
+#include "test_records.hpp"
 
 #include <cmath>
 
@@ -12,15 +13,7 @@ using namespace formbench;
 namespace {
 RunRecord outcome(const std::string& env, const std::string& method, const std::string& cost, int trial,
                    double p, double o, bool ok = true) {
-  RunRecord r;
-  r.id = env + "__" + method + "__" + cost + "__t" + std::to_string(trial);
-  r.environment = env;
-  r.method = method;
-  r.true_cost = cost;
-  r.trial = trial;
-  r.status = ok ? RunStatus::kOk : RunStatus::kFailed;
-  if (ok) r.means = {{"protection", p}, {"obstacle", o}};
-  return r;
+  return test::run_record(env, method, cost, trial, {{"protection", p}, {"obstacle", o}}, ok);
 }
 /// formbench.tables/1's zero rule: these tests were written for it.
 const RelativeRule kOld = RelativeRule::lowest_positive();

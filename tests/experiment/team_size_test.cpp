@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "scratch_folder.hpp"
 #include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path fresh_team_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("formbench-team-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_team_dir(const std::string& name) { return scratch_folder("team", name); }
 
 Scene team_scene(int agents, std::uint64_t seed) {
   return generate_scene(scaled_team_options(agents, seed, "team"));

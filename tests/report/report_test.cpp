@@ -17,6 +17,7 @@
 #include "formbench/report/report.hpp"
 #include "formbench/report/svg_plots.hpp"
 #include "formbench/report/trace_weights.hpp"
+#include "scratch_folder.hpp"
 #include "source_dir.hpp"
 
 using namespace formbench;
@@ -29,9 +30,7 @@ const fs::path kClaims = kSource / "configs/claims/paper.yaml";
 
 /// A fresh copy of results/paper (records, tables, figures; no traces, no page).
 fs::path paper_copy(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("formbench-report-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("report", name);
   for (const char* part : {"manifest.json", "tables.csv", "tables.json", "tables.md", "runs.csv", "runs", "timing", "figures"})
     fs::copy(kPaperFolder / part, dir / part, fs::copy_options::recursive);
   return dir;

@@ -343,10 +343,10 @@ const std::string* YamlReader::override_of(const std::string& full) const {
   return best;
 }
 
-YAML::Node YamlReader::find(const std::string& relative) const {
+YAML::Node node_at_path(const YAML::Node& root, const std::string& relative) {
   // Never reassign a YAML::Node: operator= writes through to the referenced node; reset() rebinds.
   YAML::Node cur;
-  cur.reset(node_);
+  cur.reset(root);
   std::size_t i = 0;
   while (i < relative.size()) {
     const YAML::Node& at = cur;  // const access: never inserts a key
@@ -516,9 +516,18 @@ std::string YamlReader::choice(const std::string& key, const std::vector<std::st
   fail(key, "unknown value '" + v + "' (known: " + join(choices) + ")");
 }
 
+std::optional<YAML::Node> YamlReader::list_at(const std::string& key, const char* what, bool has_fallback) {
+  YAML::Node n = get(key);
+  if (!n.IsDefined()) {
+    if (!has_fallback) fail(key, std::string("missing required list of ") + what);
+    return std::nullopt;
+  }
+  if (!n.IsSequence()) fail(key, std::string("expected a list of ") + what);
+  return n;
+}
+
 std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size,
                                         std::optional<std::vector<double>> fallback, const ValueRange& each) {
-  YAML::Node n = get(key);
   if (KeyLog* log = KeyLog::active()) {
     KeyLog::Key& logged = log->at(file_, path(key));
     logged.numbers = true;
@@ -526,11 +535,10 @@ std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size
     if (each.has_low() || each.has_high()) logged.ranges.push_back(each);
   }
   std::vector<double> v;
-  if (!n.IsDefined()) {
-    if (!fallback) fail(key, "missing required list of numbers");
+  if (const std::optional<YAML::Node> list = list_at(key, "numbers", fallback.has_value()); !list) {
     v = *fallback;
   } else {
-    if (!n.IsSequence()) fail(key, "expected a list of numbers");
+    const YAML::Node& n = *list;
     for (std::size_t i = 0; i < n.size(); ++i) {
       const YAML::Node e = n[i];
       double d = 0;
@@ -551,13 +559,11 @@ std::vector<double> YamlReader::numbers(const std::string& key, std::size_t size
 
 std::vector<std::string> YamlReader::strings(const std::string& key,
                                              std::optional<std::vector<std::string>> fallback) {
-  YAML::Node n = get(key);
   std::vector<std::string> v;
-  if (!n.IsDefined()) {
-    if (!fallback) fail(key, "missing required list of strings");
+  if (const std::optional<YAML::Node> list = list_at(key, "strings", fallback.has_value()); !list) {
     v = *fallback;
   } else {
-    if (!n.IsSequence()) fail(key, "expected a list of strings");
+    const YAML::Node& n = *list;
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsScalar())
         throw InputError(source_location(file_, n[i].Mark()),

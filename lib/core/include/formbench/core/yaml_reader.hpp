@@ -50,6 +50,9 @@ std::size_t invalid_utf8_offset(std::string_view text);
 std::string apply_yaml_override(YAML::Node root, const std::string& dotted_path,
                                 const std::string& value_text);
 
+/// The node at `path` ("a.b[2].c") below `root`, or an undefined node (never inserts a key).
+YAML::Node node_at_path(const YAML::Node& root, const std::string& path);
+
 class YamlReader {
  public:
   /// `file` names the source in errors; `prefix` is the dotted path of `node` in the document.
@@ -107,7 +110,10 @@ class YamlReader {
  private:
   YAML::Node get(const std::string& key);
   /// The node at `relative` ("a.b[2].c") below this one, or an undefined node.
-  YAML::Node find(const std::string& relative) const;
+  YAML::Node find(const std::string& relative) const { return node_at_path(node_, relative); }
+  /// The list at `key`; nullopt when it is absent and the caller has a fallback. Fails naming
+  /// `what` ("numbers") when it is required and absent, or not a list.
+  std::optional<YAML::Node> list_at(const std::string& key, const char* what, bool has_fallback);
   /// The override that set `full_path` or a map or list element holding it, or nullptr.
   const std::string* override_of(const std::string& full_path) const;
 
