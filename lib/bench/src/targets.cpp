@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "formbench/core/join.hpp"
 #include "formbench/methods/method_registry.hpp"
 
 namespace formbench {
@@ -84,15 +86,13 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
 
   BenchTarget alloc{"no_step_allocation", "no allocation in the per-step hot path of any method"};
   if (r.allocations && r.allocations->available) {
-    std::string allocating, by_design;
+    std::vector<std::string> allocating_cases, by_design_cases;
     for (const AllocationCase& c : r.allocations->cases) {
       const std::string calls = std::to_string(c.counts.measured_calls());
-      if (c.allocates_by_design) {
-        by_design += (by_design.empty() ? "" : ", ") + c.counts.label + ": " + calls;
-        continue;
-      }
-      if (c.counts.measured_calls() != 0) allocating += (allocating.empty() ? "" : ", ") + c.counts.label + " " + calls;
+      if (c.allocates_by_design) by_design_cases.push_back(c.counts.label + ": " + calls);
+      else if (c.counts.measured_calls() != 0) allocating_cases.push_back(c.counts.label + " " + calls);
     }
+    const std::string allocating = join(allocating_cases), by_design = join(by_design_cases);
     const std::string window = std::to_string(r.allocations->measured_steps) + " steps";
     alloc.measured = allocating.empty() ? "0 in " + window : allocating + " in " + window;
     alloc.met = allocating.empty();
