@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "formbench/core/join.hpp"
+#include "formbench/core/registry.hpp"
 #include "formbench/costs/basis_function.hpp"
 #include "formbench/costs/gaussian_sums.hpp"
 #include "formbench/costs/neighbour_selection.hpp"
@@ -483,32 +484,20 @@ void BasisSpec::validate() const {
 const std::vector<BasisDefinition>& basis_registry() { return basis_entries(); }
 
 bool register_basis_function(BasisDefinition definition) {
-  if (definition.name.empty()) throw std::invalid_argument("a basis function needs a name");
   if (!definition.make)
     throw std::invalid_argument("basis function '" + definition.name + "' has no make function");
-  if (find_basis_function(definition.name))
-    throw std::invalid_argument("basis function '" + definition.name + "' is registered twice");
-  basis_entries().push_back(std::move(definition));
+  add_entry(basis_entries(), &BasisDefinition::name, std::move(definition), "basis function");
   return true;
 }
 
 const BasisDefinition* find_basis_function(const std::string& name) {
-  for (const BasisDefinition& d : basis_entries())
-    if (d.name == name) return &d;
-  return nullptr;
+  return find_entry(basis_entries(), &BasisDefinition::name, name);
 }
 
-std::vector<std::string> basis_function_names() {
-  std::vector<std::string> names;
-  for (const BasisDefinition& d : basis_entries()) names.push_back(d.name);
-  return names;
-}
+std::vector<std::string> basis_function_names() { return entry_names(basis_entries(), &BasisDefinition::name); }
 
 std::vector<std::string> paper_basis_function_names() {
-  std::vector<std::string> names;
-  for (const BasisDefinition& d : basis_entries())
-    if (d.in_paper) names.push_back(d.name);
-  return names;
+  return entry_names(basis_entries(), &BasisDefinition::name, [](const BasisDefinition& d) { return d.in_paper; });
 }
 
 bool basis_takes_key(const std::string& name, const std::string& key) {

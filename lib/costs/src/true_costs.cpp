@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "formbench/core/join.hpp"
+#include "formbench/core/registry.hpp"
 #include "formbench/costs/line_of_sight.hpp"
 
 namespace formbench {
@@ -90,27 +91,19 @@ TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
 const std::vector<TrueCostDefinition>& true_cost_registry() { return registry(); }
 
 bool register_true_cost(TrueCostDefinition definition) {
-  if (definition.name.empty()) throw std::invalid_argument("a true cost needs a name");
   if (!definition.value)
     throw std::invalid_argument("true cost '" + definition.name + "' has no value function");
-  if (true_cost_index(definition.name) >= 0)
-    throw std::invalid_argument("true cost '" + definition.name + "' is registered twice");
-  registry().push_back(std::move(definition));
+  add_entry(registry(), &TrueCostDefinition::name, std::move(definition), "true cost");
   return true;
 }
 
 std::vector<std::string> true_cost_names() {
-  std::vector<std::string> names;
-  for (const TrueCostDefinition& d : registry())
-    if (d.tabulated) names.push_back(d.name);
-  return names;
+  return entry_names(registry(), &TrueCostDefinition::name, [](const TrueCostDefinition& d) { return d.tabulated; });
 }
 
 int true_cost_index(const std::string& name) {
-  const auto& all = registry();
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (all[i].name == name) return static_cast<int>(i);
-  return -1;
+  const TrueCostDefinition* d = find_entry(registry(), &TrueCostDefinition::name, name);
+  return d ? static_cast<int>(d - registry().data()) : -1;
 }
 
 const TrueCostDefinition& true_cost(const std::string& name) {

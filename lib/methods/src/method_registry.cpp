@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "builtin_method_kinds.hpp"
+#include "formbench/core/registry.hpp"
 
 namespace formbench {
 namespace {
@@ -16,26 +17,15 @@ std::vector<MethodKind>& registry() {
 const std::vector<MethodKind>& method_registry() { return registry(); }
 
 bool register_method_kind(MethodKind kind) {
-  if (kind.kind.empty()) throw std::invalid_argument("a method kind needs a name");
   if (!kind.parse || !kind.make || !kind.write)
     throw std::invalid_argument("method kind '" + kind.kind + "' needs parse, make and write functions");
-  if (find_method_kind(kind.kind))
-    throw std::invalid_argument("method kind '" + kind.kind + "' is registered twice");
-  registry().push_back(std::move(kind));
+  add_entry(registry(), &MethodKind::kind, std::move(kind), "method kind");
   return true;
 }
 
-const MethodKind* find_method_kind(const std::string& kind) {
-  for (const MethodKind& k : registry())
-    if (k.kind == kind) return &k;
-  return nullptr;
-}
+const MethodKind* find_method_kind(const std::string& kind) { return find_entry(registry(), &MethodKind::kind, kind); }
 
-std::vector<std::string> method_kind_names() {
-  std::vector<std::string> names;
-  for (const MethodKind& k : registry()) names.push_back(k.kind);
-  return names;
-}
+std::vector<std::string> method_kind_names() { return entry_names(registry(), &MethodKind::kind); }
 
 }  // namespace formbench
 
