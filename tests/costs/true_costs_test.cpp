@@ -9,6 +9,7 @@
 #include "formbench/core/fields.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/true_costs.hpp"
+#include "field_round_trip.hpp"
 
 using namespace formbench;
 
@@ -126,22 +127,17 @@ TEST_CASE("protection_normalisation sum_over_threats is T times mean_over_threat
 }
 
 TEST_CASE("protection_normalisation is read by its YAML names and written with its default", "[true_costs]") {
-  auto read = [](const std::string& text, TrueCostConfig& out) {
-    YamlReader reader(YAML::Load(text), "parameters.yaml");
-    FieldReader::read_into(reader, out);
-    return FieldWriter::to_json_fields(out);
-  };
   TrueCostConfig config;
   // Absent: the default applies, and the resolved config (what an experiment's digest is made of)
   // says which it was.
-  const nlohmann::json absent = read("tau_p: -0.5", config);
+  const nlohmann::json absent = read_and_write_fields("tau_p: -0.5", "parameters.yaml", config);
   CHECK(absent["protection_normalisation"] == "mean_over_threats");
   CHECK(absent["obstacle_radius_m"] == 0.5);
   CHECK(config.protection_normalisation == ProtectionNormalisation::kMeanOverThreats);
-  CHECK(read("protection_normalisation: sum_over_threats", config)["protection_normalisation"] ==
-        "sum_over_threats");
+  CHECK(read_and_write_fields("protection_normalisation: sum_over_threats", "parameters.yaml",
+                              config)["protection_normalisation"] == "sum_over_threats");
   CHECK(config.protection_normalisation == ProtectionNormalisation::kSumOverThreats);
-  CHECK_THROWS_WITH(read("protection_normalisation: sum", config),
+  CHECK_THROWS_WITH(read_and_write_fields("protection_normalisation: sum", "parameters.yaml", config),
                     Catch::Contains("protection_normalisation") && Catch::Contains("sum_over_threats"));
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "formbench/sim/waypoint_leader.hpp"
+#include "field_round_trip.hpp"
 
 namespace formbench {
 
@@ -84,20 +85,17 @@ TEST_CASE("waypoint leader lag policy: drive ignores the agents, wait stands sti
 }
 
 TEST_CASE("waypoint leader lag keys are read when given and written with their defaults", "[sim][leader]") {
-  auto read = [](const std::string& text, WaypointLeaderConfig& out) {
-    YamlReader reader(YAML::Load(text), "leader.yaml");
-    FieldReader::read_into(reader, out);
-    return FieldWriter::to_json_fields(out);
-  };
   WaypointLeaderConfig config;
-  const nlohmann::json absent = read("speed_limit_m_s: 0.2", config);
+  const nlohmann::json absent = read_and_write_fields("speed_limit_m_s: 0.2", "leader.yaml", config);
   CHECK(absent["lag_policy"] == "drive");
   CHECK(absent["lag_distance_m"] == 1.0);
-  read("{lag_policy: wait, lag_distance_m: 0.8}", config);
+  read_and_write_fields("{lag_policy: wait, lag_distance_m: 0.8}", "leader.yaml", config);
   CHECK(config.lag_policy == LeaderLagPolicy::kWait);
   CHECK(config.lag_distance_m == 0.8);
-  CHECK_THROWS_WITH(read("lag_policy: stop", config), Catch::Contains("lag_policy") && Catch::Contains("drive, wait"));
-  CHECK_THROWS_WITH(read("lag_distance_m: -1", config), Catch::Contains("lag_distance_m"));
+  CHECK_THROWS_WITH(read_and_write_fields("lag_policy: stop", "leader.yaml", config),
+                    Catch::Contains("lag_policy") && Catch::Contains("drive, wait"));
+  CHECK_THROWS_WITH(read_and_write_fields("lag_distance_m: -1", "leader.yaml", config),
+                    Catch::Contains("lag_distance_m"));
 }
 
 }  // namespace formbench
