@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""Choose Adam's stopping rule on the tuning environments (docs/notes/adam_stopping.md).
+"""Choose Adam's stopping rule or its start on the tuning environments (docs/notes/adam_stopping.md,
+docs/notes/adam_warm_start.md).
 
-The rule, fixed in that note before this script ran: for each candidate tolerance and each cell
-(reading set, planner, environment, quantity) z = (mean_c - mean_r) / sqrt(se_c^2 + se_r^2) against
-the fixed 100-step reference; admissible when mean |z| <= 1.0 and max |z| <= 4; the admissible
-candidate with the fewest Adam steps per plan wins, else the reference stays.
+The rule, fixed in those notes before this script ran: for each candidate and each cell (reading
+set, planner, environment, quantity) z = (mean_c - mean_r) / sqrt(se_c^2 + se_r^2) against the
+fixed 100-step reference; admissible when mean |z| <= 1.0 and max |z| <= 4; the admissible
+candidate with the fewest Adam steps per plan wins, else the protocol's fallback stays.
 
-  scripts/adam_stopping.py [--out DIR] [--trials N] [--jobs N]
-writes adam_stopping.md and adam_stopping.json into DIR (default results/tuning/adam_stopping);
-the runs go to DIR/runs (not committed).
+  scripts/adam_stopping.py [--protocol stopping|warm_start] [--out DIR] [--trials N] [--jobs N]
+writes <protocol>.md and <protocol>.json into DIR (default results/tuning/adam_stopping or
+results/tuning/adam_warm_start); the runs go to DIR/runs (not committed).
 """
 import argparse
 import csv
@@ -47,12 +48,42 @@ def experiment(out, reading_dir):
     return path
 
 
-def candidate_sets(tolerance_mm):
-    if tolerance_mm is None:
-        return [f"methods.{m}.planner.adam.tolerance_m=0" for m in PLANNERS]
-    return [s for m in PLANNERS for s in (f"methods.{m}.planner.adam.tolerance_m={tolerance_mm / 1000}",
-                                          f"methods.{m}.planner.adam.patience={PATIENCE}",
-                                          f"methods.{m}.planner.adam.iterations={CAP}")]
+class Candidate:
+    """A setting of planner.adam for both planners: a label, a file-name key and its --set values."""
+
+    def __init__(self, key, label, adam):
+        self.key, self.label, self.adam = key, label, adam
+
+    def sets(self):
+        return [f"methods.{m}.planner.adam.{k}={v}" for m in PLANNERS for k, v in self.adam.items()]
+
+
+REFERENCE = Candidate("ref", "fixed 100 steps (reference)",
+                      {"tolerance_m": 0, "iterations": CAP, "warm_start": "previous_plan", "moments": "reset"})
+
+
+def stopping_candidates():
+    return [Candidate(str(t), f"tolerance {t} mm, patience {PATIENCE}",
+                      {"tolerance_m": t / 1000, "patience": PATIENCE, "iterations": CAP}) for t in TOLERANCES_MM]
+
+
+def warm_start_candidates():
+    out = []
+    for start in ("previous_plan", "previous_plan_shifted"):
+        for moments in ("reset", "carried"):
+            out.append(Candidate(f"{start}-{moments}", f"{start}, moments {moments}",
+                                 {"tolerance_m": 0.0005, "patience": PATIENCE, "iterations": CAP,
+                                  "warm_start": start, "moments": moments}))
+    return out
+
+
+PROTOCOLS = {
+    "stopping": {"note": "docs/notes/adam_stopping.md", "candidates": stopping_candidates,
+                 "title": "Adam's stopping rule", "fallback": "none admissible: the fixed 100 steps stay"},
+    "warm_start": {"note": "docs/notes/adam_warm_start.md", "candidates": warm_start_candidates,
+                   "title": "Where Adam starts",
+                   "fallback": "none admissible: today's start (previous_plan, moments reset) stays"},
+}
 
 
 def run(config, folder, sets, args, extra=()):
@@ -124,75 +155,77 @@ def probe(config, folder, sets, args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=os.path.join(ROOT, "results/tuning/adam_stopping"))
+    parser.add_argument("--protocol", choices=sorted(PROTOCOLS), default="stopping")
+    parser.add_argument("--out", help="default: results/tuning/adam_<protocol> (adam_stopping, adam_warm_start)")
     parser.add_argument("--trials", type=int, default=10)
     parser.add_argument("--jobs", type=int, default=0)
     parser.add_argument("--no-probe", action="store_true", help="skip the reported-only probe runs")
     args = parser.parse_args()
+    protocol = PROTOCOLS[args.protocol]
+    stem = f"adam_{args.protocol}"
+    args.out = args.out or os.path.join(ROOT, "results/tuning", stem)
     os.makedirs(args.out, exist_ok=True)
-    candidates = [None] + TOLERANCES_MM
-    label = lambda t: "fixed 100 steps (reference)" if t is None else f"tolerance {t} mm, patience {PATIENCE}"
+    candidates = protocol["candidates"]()
     data = {}
     for name, reading_dir in READING_SETS.items():
         config = experiment(args.out, reading_dir)
-        for t in candidates:
-            folder = os.path.join(args.out, "runs", f"{reading_dir.replace('/', '-')}-{'ref' if t is None else t}")
-            wall = run(config, folder, candidate_sets(t), args)
+        for c in [REFERENCE] + candidates:
+            folder = os.path.join(args.out, "runs", f"{reading_dir.replace('/', '-')}-{c.key}")
+            wall = run(config, folder, c.sets(), args)
             cells, mean_steps, p95 = per_trial(folder)
             entry = {"cells": cells, "mean_steps": mean_steps, "p95": p95, "wall_s": wall}
             if not args.no_probe:
-                entry["probe"] = probe(config, folder + "-probe", candidate_sets(t), args)
-            data[(name, t)] = entry
-            print(f"{name:20s} {label(t):32s} Adam steps/plan {mean_steps:6.1f} (p95 max {p95:3d}) wall {wall:6.1f} s",
+                entry["probe"] = probe(config, folder + "-probe", c.sets(), args)
+            data[(name, c.key)] = entry
+            print(f"{name:20s} {c.label:40s} Adam steps/plan {mean_steps:6.1f} (p95 max {p95:3d}) wall {wall:6.1f} s",
                   flush=True)
     verdicts = []
-    for t in candidates[1:]:
+    for c in candidates:
         zs = {}
         for name in READING_SETS:
-            ref, cand = data[(name, None)]["cells"], data[(name, t)]["cells"]
+            ref, cand = data[(name, REFERENCE.key)]["cells"], data[(name, c.key)]["cells"]
             for key in ref:
                 zs[(name,) + key] = z_score(cand[key], ref[key])
         mean_abs = statistics.fmean(abs(z) for z in zs.values())
         worst_key = max(zs, key=lambda k: abs(zs[k]))
-        steps = statistics.fmean(data[(n, t)]["mean_steps"] for n in READING_SETS)
+        steps = statistics.fmean(data[(n, c.key)]["mean_steps"] for n in READING_SETS)
         ok = mean_abs <= MEAN_Z_MAX and abs(zs[worst_key]) <= CELL_Z_MAX
-        verdicts.append({"tolerance_mm": t, "mean_abs_z": mean_abs, "max_abs_z": abs(zs[worst_key]),
-                         "worst_cell": list(worst_key), "mean_steps": steps, "admissible": ok,
-                         "cells": len(zs)})
+        verdicts.append({"candidate": c.label, "adam": c.adam, "mean_abs_z": mean_abs, "max_abs_z": abs(zs[worst_key]),
+                         "worst_cell": list(worst_key), "mean_steps": steps, "admissible": ok, "cells": len(zs)})
     admissible = [v for v in verdicts if v["admissible"]]
     choice = min(admissible, key=lambda v: v["mean_steps"]) if admissible else None
+    labels = {c.key: c.label for c in [REFERENCE] + candidates}
 
-    lines = ["# Adam's stopping rule on the tuning environments (scripts/adam_stopping.py)", "",
+    lines = [f"# {protocol['title']} on the tuning environments (scripts/adam_stopping.py --protocol {args.protocol})", "",
              f"formbench {run_common.version()}; "
-             f"{args.trials} trials, 3000 steps, environments/tuning/, FP-AW and FP; the rule: docs/notes/adam_stopping.md.", "",
+             f"{args.trials} trials, 3000 steps, environments/tuning/, FP-AW and FP; the rule: {protocol['note']}.", "",
              "| reading set | candidate | Adam steps per plan (mean) | p95 (largest over runs) | wall [s] |",
              "|---|---|---:|---:|---:|"]
-    for (name, t), e in data.items():
-        lines.append(f"| {name} | {label(t)} | {e['mean_steps']:.1f} | {e['p95']} | {e['wall_s']:.1f} |")
+    for (name, key), e in data.items():
+        lines.append(f"| {name} | {labels[key]} | {e['mean_steps']:.1f} | {e['p95']} | {e['wall_s']:.1f} |")
     lines += ["", "| candidate | mean abs z | max abs z (cell) | Adam steps per plan | admissible |", "|---|---:|---|---:|---|"]
     for v in verdicts:
         mark = " **chosen**" if choice is v else ""
-        lines.append(f"| tolerance {v['tolerance_mm']} mm{mark} | {v['mean_abs_z']:.2f} | {v['max_abs_z']:.2f} "
+        lines.append(f"| {v['candidate']}{mark} | {v['mean_abs_z']:.2f} | {v['max_abs_z']:.2f} "
                      f"({', '.join(v['worst_cell'])}) | {v['mean_steps']:.1f} | {'yes' if v['admissible'] else 'no'} |")
-    lines += ["", "Chosen: " + (f"**tolerance_m = {choice['tolerance_mm'] / 1000}, patience {PATIENCE}, cap {CAP}**"
-                                 if choice else "**none admissible: the fixed 100 steps stay**"), ""]
+    chosen = ", ".join(f"{k} = {val}" for k, val in choice["adam"].items()) if choice else ""
+    lines += ["", "Chosen: " + (f"**{chosen}**" if choice else f"**{protocol['fallback']}**"), ""]
     if not args.no_probe:
         lines += ["## Reported only: the probe (distance to the 100-step plan from the same start)", "",
                   "| reading set | candidate | planner | plans | distance mean / p95 / max [mm] | surrogate gap mean / max |",
                   "|---|---|---|---:|---|---|"]
-        for (name, t), e in data.items():
+        for (name, key), e in data.items():
             for planner, p in e["probe"].items():
-                lines.append(f"| {name} | {label(t)} | {planner} | {p['plans']} | {p['distance_mean_mm']:.3f} / "
+                lines.append(f"| {name} | {labels[key]} | {planner} | {p['plans']} | {p['distance_mean_mm']:.3f} / "
                              f"{p['distance_p95_mm']:.3f} / {p['distance_max_mm']:.3f} | {p['surrogate_gap_mean']:.3g} / "
                              f"{p['surrogate_gap_max']:.3g} |")
         lines.append("")
-    run_common.write_markdown(args.out, "adam_stopping.md", lines)
-    run_common.write_json(args.out, "adam_stopping.json", {
-        "rule": "docs/notes/adam_stopping.md", "trials": args.trials, "verdicts": verdicts,
-        "choice": None if choice is None else {"tolerance_m": choice["tolerance_mm"] / 1000,
-                                               "patience": PATIENCE, "iterations": CAP},
-        "candidates": [{"reading_set": n, "tolerance_mm": t, "mean_steps": e["mean_steps"], "p95": e["p95"],
-                        "wall_s": e["wall_s"], "probe": e.get("probe")} for (n, t), e in data.items()]})
+    run_common.write_markdown(args.out, f"{stem}.md", lines)
+    run_common.write_json(args.out, f"{stem}.json", {
+        "rule": protocol["note"], "trials": args.trials, "verdicts": verdicts,
+        "choice": None if choice is None else choice["adam"],
+        "candidates": [{"reading_set": n, "candidate": labels[key], "mean_steps": e["mean_steps"], "p95": e["p95"],
+                        "wall_s": e["wall_s"], "probe": e.get("probe")} for (n, key), e in data.items()]})
     print("\n".join(lines))
 
 

@@ -145,7 +145,7 @@ TEST_CASE("a tolerance stops Adam once patience steps in a row are small", "[pla
   weights << 1.0;
   FormationPlannerConfig fixed;
   fixed.adam.iterations = 400;
-  fixed.adam.warm_start_from_previous_plan = false;
+  fixed.adam.warm_start = WarmStart::kCurrentPositions;
   FormationPlanner reference(fixed, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
   const FormationPlan& full = reference.plan(agents, context, weights);
   CHECK(full.iterations == 400);
@@ -186,34 +186,45 @@ TEST_CASE("a tolerance stops Adam once patience steps in a row are small", "[pla
   CHECK(bitwise_equal(again.positions, full.positions));
 }
 
-TEST_CASE("the plan carries A at the plan, and set_previous_plan gives another planner the same start",
+TEST_CASE("the plan carries A at the plan, and start_like gives another planner the same start",
           "[planner]") {
   const std::vector<Vec2> threats{Vec2(1.0, 0.5), Vec2(-0.8, 0.6)};
   const std::vector<Vec2> obstacles{Vec2(0.4, 0.1)};
   Eigen::VectorXd weights(5);
   weights << 0.1, 0.4, 0.2, 0.15, 0.15;
+  // Every warm start and both kinds of moments: what start_like copies is all that matters.
+  const auto [start, moments] =
+      GENERATE(std::pair{WarmStart::kPreviousPlan, AdamMoments::kReset},
+               std::pair{WarmStart::kPreviousPlanShifted, AdamMoments::kReset},
+               std::pair{WarmStart::kPreviousPlan, AdamMoments::kCarried},
+               std::pair{WarmStart::kPreviousPlanShifted, AdamMoments::kCarried});
   FormationPlannerConfig config;
   config.adam.iterations = 30;
+  config.adam.warm_start = start;
+  config.adam.moments = moments;
   FormationPlanner first(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   FormationPlanner second(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   const Vec2 payload(-0.2, 0.1);
   const CostContext context{payload, &threats, &obstacles};
   const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
   first.plan(agents, context, weights);  // gives `first` a previous plan
-  second.set_previous_plan(first.previous_plan());
-  const Eigen::Matrix2Xd moved = box_around(payload + Vec2(0.01, 0.0), 0.25);
-  const FormationPlan& a = first.plan(moved, context, weights);
-  const FormationPlan& b = second.plan(moved, context, weights);
+  second.start_like(first);
+  const Vec2 moved_payload = payload + Vec2(0.01, 0.0);
+  const CostContext moved_context{moved_payload, &threats, &obstacles};
+  const Eigen::Matrix2Xd moved = box_around(moved_payload, 0.25);
+  const FormationPlan& a = first.plan(moved, moved_context, weights);
+  const FormationPlan& b = second.plan(moved, moved_context, weights);
   CHECK(bitwise_equal(a.positions, b.positions));
   // The gradients the plan carries are those of the basis set at the returned positions.
   BasisSet basis(paper_basis_specs());
-  basis.prepare(moved, context);
+  basis.prepare(moved, moved_context);
   Eigen::VectorXd values(5);
   Eigen::MatrixXd gradients(8, 5);
-  basis.values_and_gradients(a.positions, context, values, gradients);
+  basis.values_and_gradients(a.positions, moved_context, values, gradients);
   CHECK(bitwise_equal(gradients, a.basis_gradients));
   CHECK(bitwise_equal(values, a.basis_values));
-  CHECK_THROWS_AS(second.set_previous_plan(Eigen::Matrix2Xd::Zero(2, 3)), std::invalid_argument);
+  FormationPlanner three(config, BasisSet(paper_basis_specs()), Arena{}, 3);
+  CHECK_THROWS_AS(three.start_like(first), std::invalid_argument);
 }
 
 TEST_CASE("the planner with the proximity basis moves agents to the payload", "[planner]") {
@@ -283,7 +294,7 @@ TEST_CASE("the plan reports f and the surrogate at the plan, never worse than th
           "[planner]") {
   Rng rng(derive_seed(13, {"planner", "report"}));
   FormationPlannerConfig config;
-  config.adam.warm_start_from_previous_plan = false;
+  config.adam.warm_start = WarmStart::kCurrentPositions;
   const BasisSet reference(paper_basis_specs());
   FormationPlanner planner(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   std::vector<Vec2> threats(3), obstacles(3);
@@ -337,12 +348,12 @@ TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[p
   weights << 1.0;
   FormationPlannerConfig config;
   config.adam.iterations = 20;  // 0.1 m per call: far from converged after one call
-  config.adam.warm_start_from_previous_plan = false;
+  config.adam.warm_start = WarmStart::kCurrentPositions;
   FormationPlanner cold(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
   const Eigen::Matrix2Xd cold_first = cold.plan(agents, context, weights).positions;
   const Eigen::Matrix2Xd cold_second = cold.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(cold_first, cold_second));
-  config.adam.warm_start_from_previous_plan = true;
+  config.adam.warm_start = WarmStart::kPreviousPlan;
   FormationPlanner warm(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
   const Eigen::Matrix2Xd warm_first = warm.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(warm_first, cold_first));
@@ -353,6 +364,58 @@ TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[p
   warm.reset();
   CHECK_FALSE(warm.has_previous_plan());
   CHECK(bitwise_equal(warm.plan(agents, context, weights).positions, cold_first));
+}
+
+TEST_CASE("the shifted warm start moves the previous plan with the payload", "[planner]") {
+  // A step far below anything the surrogate can change: the plan is its start point (the
+  // iterate at k = 0 or within 1e-12 m of it), so the start itself can be read off.
+  const std::vector<Vec2> threats{Vec2(1.0, 0.5)};
+  const std::vector<Vec2> obstacles{Vec2(-0.4, 0.1)};
+  Eigen::VectorXd weights(5);
+  weights << 0.1, 0.4, 0.2, 0.15, 0.15;
+  FormationPlannerConfig config;
+  config.adam.learning_rate = 1e-12;
+  config.adam.iterations = 1;
+  const Vec2 payload(-0.2, 0.1), moved_payload(-0.17, 0.14);
+  const Eigen::Matrix2Xd agents = box_around(payload, 0.25);
+  const Eigen::Matrix2Xd elsewhere = box_around(Vec2(0.3, -0.2), 0.25);  // not the start of either
+  for (const WarmStart start : {WarmStart::kPreviousPlan, WarmStart::kPreviousPlanShifted}) {
+    config.adam.warm_start = start;
+    FormationPlanner planner(config, BasisSet(paper_basis_specs()), Arena{}, 4);
+    const Eigen::Matrix2Xd first =
+        planner.plan(agents, CostContext{payload, &threats, &obstacles}, weights).positions;
+    const Eigen::Matrix2Xd second =
+        planner.plan(elsewhere, CostContext{moved_payload, &threats, &obstacles}, weights).positions;
+    const Vec2 expected_shift = start == WarmStart::kPreviousPlan ? Vec2::Zero() : Vec2(moved_payload - payload);
+    INFO(to_string(start));
+    for (Eigen::Index j = 0; j < 4; ++j) CHECK((second.col(j) - first.col(j) - expected_shift).norm() < 1e-11);
+  }
+}
+
+TEST_CASE("carried moments make two planning calls of k steps one call of 2k steps", "[planner]") {
+  // Far from the payload, proximity's surrogate falls with every Adam step, so each call returns
+  // its last iterate and the second call continues exactly where the first one stopped.
+  const Vec2 payload(0.5, 0.2);
+  const CostContext context{payload, nullptr, nullptr};
+  const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
+  Eigen::VectorXd weights(1);
+  weights << 1.0;
+  FormationPlannerConfig config;
+  config.adam.iterations = 7;
+  config.adam.moments = AdamMoments::kCarried;
+  FormationPlanner twice(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  twice.plan(agents, context, weights);
+  const Eigen::Matrix2Xd two_calls = twice.plan(agents, context, weights).positions;
+  config.adam.iterations = 14;
+  config.adam.moments = AdamMoments::kReset;
+  FormationPlanner once(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  const Eigen::Matrix2Xd one_call = once.plan(agents, context, weights).positions;
+  CHECK(bitwise_equal(two_calls, one_call));
+  // Reset moments restart Adam: its second call's first step is again lr per coordinate.
+  config.adam.iterations = 7;
+  FormationPlanner restarted(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  restarted.plan(agents, context, weights);
+  CHECK_FALSE(bitwise_equal(restarted.plan(agents, context, weights).positions, one_call));
 }
 
 TEST_CASE("same inputs give bit-identical plans", "[planner]") {
@@ -395,7 +458,7 @@ TEST_CASE("with the default settings, warm starts track a moving leader's optimu
   FormationPlannerConfig refine_config;
   refine_config.adam.learning_rate = 0.0005;
   refine_config.adam.iterations = 3000;
-  refine_config.adam.warm_start_from_previous_plan = false;
+  refine_config.adam.warm_start = WarmStart::kCurrentPositions;
   FormationPlanner refine(refine_config, BasisSet(paper_basis_specs()), scene.arena,
                           scene.num_agents());
   double worst_gap = 0.0;

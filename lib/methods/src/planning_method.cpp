@@ -235,10 +235,7 @@ void PlanningMethod::step(const MethodStepInput& in, Eigen::Matrix2Xd& si) {
     const Eigen::VectorXd& w = adaptive_ ? adaptive_->weights() : static_weights_;
     const double surrogate_now = w.dot(basis_now_);
     if (probe_) {  // the reference plan from the same start, before planner_ moves on
-      if (planner_.has_previous_plan())
-        probe_->set_previous_plan(planner_.previous_plan());
-      else
-        probe_->reset();
+      probe_->start_like(planner_);
       probe_->plan(agents_, ctx, w);
     }
     const FormationPlan& plan = planner_.plan(agents_, ctx, w);  // line 9

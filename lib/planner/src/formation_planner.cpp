@@ -40,13 +40,15 @@ FormationPlanner::FormationPlanner(const FormationPlannerConfig& config, BasisSe
   adam_.reset(n);
 }
 
-void FormationPlanner::set_previous_plan(const Eigen::Ref<const Eigen::Matrix2Xd>& previous) {
-  if (previous.cols() != num_agents_) {
+void FormationPlanner::start_like(const FormationPlanner& other) {
+  if (other.num_agents_ != num_agents_) {
     throw std::invalid_argument("formation planner built for " + std::to_string(num_agents_) +
-                                " agents was given a previous plan of " + std::to_string(previous.cols()));
+                                " agents cannot start like one of " + std::to_string(other.num_agents_));
   }
-  previous_plan_ = previous;
-  has_previous_plan_ = true;
+  previous_plan_ = other.previous_plan_;
+  previous_payload_ = other.previous_payload_;
+  has_previous_plan_ = other.has_previous_plan_;
+  adam_.copy_state(other.adam_);
 }
 
 void FormationPlanner::project_into_arena(Eigen::Ref<Eigen::VectorXd> x) const {
@@ -78,14 +80,20 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
 
   prepare(agents, context);
   const Eigen::Index n = x_.size();
-  const bool warm = config_.adam.warm_start_from_previous_plan && has_previous_plan_;
-  if (warm) {
+  const WarmStart start = config_.adam.warm_start;
+  if (start != WarmStart::kCurrentPositions && has_previous_plan_) {
     x_ = Eigen::Map<const Eigen::VectorXd>(previous_plan_.data(), n);
+    if (start == WarmStart::kPreviousPlanShifted) {
+      // The formation travels with the payload: start where the old plan would be now.
+      const Vec2 moved = context.payload - previous_payload_;
+      for (Eigen::Index j = 0; j < num_agents_; ++j) x_.segment<2>(2 * j) += moved;
+    }
   } else {
     for (Eigen::Index j = 0; j < agents.cols(); ++j) x_.segment<2>(2 * j) = agents.col(j);
   }
   project_into_arena(x_);
-  adam_.reset(n);
+  // Carried moments continue from the previous call (its first call starts them at zero).
+  if (config_.adam.moments == AdamMoments::kReset || !has_previous_plan_) adam_.reset(n);
 
   const Eigen::Map<const Eigen::Matrix2Xd> x_positions(x_.data(), 2, num_agents_);
   double best = std::numeric_limits<double>::infinity();
@@ -117,6 +125,7 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
     project_into_arena(x_);
   }
   previous_plan_ = plan_.positions;
+  previous_payload_ = context.payload;
   has_previous_plan_ = true;
   return plan_;
 }

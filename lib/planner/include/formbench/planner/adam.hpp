@@ -7,9 +7,34 @@
 // with m_0 = v_0 = 0. The step is invariant to the gradient's scale, and each coordinate moves
 // by at most about lr per iteration, so lr is a length [m] when x holds positions.
 #include <Eigen/Dense>
+#include "formbench/core/enum_names.hpp"
 #include "formbench/core/fields.hpp"
 
 namespace formbench {
+
+/// Where a planning call starts. The paper names Adam but no start point; the options and how
+/// the default was chosen: docs/notes/adam_warm_start.md.
+enum class WarmStart {
+  kPreviousPlan,         ///< the previous call's plan
+  kCurrentPositions,     ///< the agents' current positions (a cold start every call)
+  kPreviousPlanShifted,  ///< the previous plan moved by the payload's displacement since it was made
+};
+inline std::span<const EnumChoice<WarmStart>> enum_choices(WarmStart) {
+  static constexpr EnumChoice<WarmStart> kChoices[] = {
+      {WarmStart::kPreviousPlan, "previous_plan"},
+      {WarmStart::kCurrentPositions, "current_positions"},
+      {WarmStart::kPreviousPlanShifted, "previous_plan_shifted"}};
+  return kChoices;
+}
+
+/// Adam's state at the start of a planning call: zero moments (each call a fresh Adam, as in
+/// Kingma & Ba), or the moments and step count the previous call ended with.
+enum class AdamMoments { kReset, kCarried };
+inline std::span<const EnumChoice<AdamMoments>> enum_choices(AdamMoments) {
+  static constexpr EnumChoice<AdamMoments> kChoices[] = {{AdamMoments::kReset, "reset"},
+                                                         {AdamMoments::kCarried, "carried"}};
+  return kChoices;
+}
 
 struct AdamConfig {
   /// Step size [m per iteration]: 5 mm, below the 6.6 mm a robot drives in one 0.033 s step at
@@ -30,9 +55,10 @@ struct AdamConfig {
   /// Adam's step shrinks only once the gradient's sign oscillates, and may grow again after one
   /// small step where the first moment crosses zero, so one small step alone is not enough.
   int patience = 3;
-  /// Start each planning call from the previous plan (true) or from the agents' current
-  /// positions (false). Warm starts carry the optimisation across simulation steps.
-  bool warm_start_from_previous_plan = true;
+  /// Where each planning call starts; a warm start carries the optimisation across steps.
+  WarmStart warm_start = WarmStart::kPreviousPlan;
+  /// Whether each planning call starts Adam afresh or from the previous call's moments.
+  AdamMoments moments = AdamMoments::kReset;
   /// Throws FieldError naming the bad key.
   void validate() const { check_fields(*this); }
   template <class Archive>
@@ -44,7 +70,8 @@ struct AdamConfig {
     a.field("iterations", iterations, ValueRange::at_least(1));
     a.field("tolerance_m", tolerance_m, kNonNegative.because("0: a fixed count"));
     a.field("patience", patience, ValueRange::at_least(1));
-    a.field("warm_start", warm_start_from_previous_plan, "previous_plan", "current_positions");
+    a.field("warm_start", warm_start);
+    a.field("moments", moments);
   }
 };
 
@@ -60,6 +87,14 @@ class Adam {
   /// Returns the step's largest coordinate move |x_t - x_{t-1}|_inf (before any projection).
   double step(Eigen::Ref<Eigen::VectorXd> x, const Eigen::Ref<const Eigen::VectorXd>& gradient);
 
+  /// Take over `other`'s moments and step count (same dimension afterwards).
+  void copy_state(const Adam& other) {
+    first_moment_ = other.first_moment_;
+    second_moment_ = other.second_moment_;
+    beta1_power_ = other.beta1_power_;
+    beta2_power_ = other.beta2_power_;
+    steps_ = other.steps_;
+  }
   int steps() const { return steps_; }
   const AdamConfig& config() const { return config_; }
 

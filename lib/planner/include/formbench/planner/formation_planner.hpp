@@ -66,9 +66,9 @@ class FormationPlanner {
 
   /// Forget the previous plan: the next call starts from the agents' positions.
   void reset() { has_previous_plan_ = false; }
-  /// Make `previous` the plan the next warm-started call starts from (2 x M), as if this planner
-  /// had returned it: a second planner can then plan from the same start (the convergence probe).
-  void set_previous_plan(const Eigen::Ref<const Eigen::Matrix2Xd>& previous);
+  /// Make the next call start as `other`'s next call would: its previous plan, the payload it
+  /// was made at and Adam's moments (the convergence probe plans from the same start).
+  void start_like(const FormationPlanner& other);
   const Eigen::Matrix2Xd& previous_plan() const { return previous_plan_; }
   /// The result of the last plan() call (meaningful once one was made).
   const FormationPlan& last_plan() const { return plan_; }
@@ -91,6 +91,7 @@ class FormationPlanner {
   Eigen::VectorXd values_;
   Eigen::MatrixXd basis_gradients_;
   Eigen::Matrix2Xd previous_plan_;
+  Vec2 previous_payload_ = Vec2::Zero();  ///< context.payload when previous_plan_ was made
   bool has_previous_plan_ = false;
   FormationPlan plan_;
 };
