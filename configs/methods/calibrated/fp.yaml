@@ -12,8 +12,9 @@ planner:
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 50}            # tuned (literal: 10)
     - {name: payload_avoidance, zeta_per_m2: 50}          # tuned (literal: 10)
-  # tuned: stop once 3 steps in a row move < 0.5 mm (docs/notes/adam_stopping.md; fixed count: tolerance_m: 0)
-  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
+  # tuned: a fixed 100 steps, since no stopping tolerance passes the rule under these readings
+  # (docs/notes/adam_stopping.md); the start and moments by docs/notes/adam_warm_start.md
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0, warm_start: previous_plan, moments: reset}
   arena_margin_m: 0.1
 static_weights: {weights: uniform_simplex}
 controller: {gain_per_s: 0.5, speed_limit_m_s: 0.2, agent_agent_edges: true}

@@ -12,8 +12,9 @@ planner:
     - {name: obstacle, zeta_per_m2: 10}
     - {name: agent_avoidance, zeta_per_m2: 10}
     - {name: payload_avoidance, zeta_per_m2: 10}
-  # a numerical choice shared with configs/methods/, not a reading of the text (docs/notes/adam_stopping.md)
-  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0.0005, patience: 3, warm_start: previous_plan}
+  # a numerical choice shared with configs/methods/, not a reading of the text (docs/notes/adam_stopping.md,
+  # docs/notes/adam_warm_start.md)
+  adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0, warm_start: previous_plan, moments: reset}
   arena_margin_m: 0.1
 adaptive_weights:
   fit: simplex    # the printed problem, eq. (adaptive_weights)
