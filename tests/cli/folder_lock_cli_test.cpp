@@ -39,6 +39,16 @@ bool wait_until_writing(CliProcess& p, const fs::path& out, int records) {
   return false;
 }
 
+/// A slow run into `root`/out (output captured under `root`/captures), started and waited for
+/// until it holds the lock and has finished `records` records.
+struct WritingRun {
+  fs::path out;
+  CliProcess process;
+  WritingRun(const fs::path& root, int records) : out(root / "out"), process(slow_run(out), root / "captures") {
+    REQUIRE(wait_until_writing(process, out, records));
+  }
+};
+
 nlohmann::json read_lock(const fs::path& out) { return nlohmann::json::parse(slurp(out / "formbench.lock")); }
 
 std::string host_name() {
@@ -52,9 +62,9 @@ std::string host_name() {
 TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder, --wait queues",
           "[cli][lock]") {
   const fs::path root = scratch_dir("lock-busy");
-  const fs::path out = root / "out";
-  CliProcess first(slow_run(out), root / "captures");
-  REQUIRE(wait_until_writing(first, out, 1));
+  WritingRun writing(root, 1);
+  CliProcess& first = writing.process;
+  const fs::path& out = writing.out;
   const nlohmann::json lock = read_lock(out);
   CHECK(lock.at("host") == host_name());
   CHECK(lock.at("command") == "formbench run");
@@ -107,15 +117,15 @@ TEST_CASE("a second run or tables on a folder in use exits 5 naming the holder, 
 
 TEST_CASE("merge into a folder in use exits 5", "[cli][lock]") {
   const fs::path root = scratch_dir("lock-merge");
-  const fs::path shard = root / "shard", out = root / "out";
+  const fs::path shard = root / "shard";
   const CliResult small = run_cli({"run", (source_dir() / "configs/smoke.yaml").string(), "-q", "--set", "steps=20",
                                    "--out", shard.string()});
   INFO(describe(small));
   REQUIRE(small.exit_code == 0);
-  CliProcess writer(slow_run(out), root / "captures");
-  REQUIRE(wait_until_writing(writer, out, 1));
+  WritingRun writer(root, 1);
+  const fs::path& out = writer.out;
   const CliResult merge = run_cli({"merge", shard.string(), "--out", out.string()});
-  REQUIRE(writer.running());
+  REQUIRE(writer.process.running());
   INFO(describe(merge));
   CHECK(merge.exit_code == 5);
   CHECK(merge.err.find("the folder is in use by another formbench") != std::string::npos);
@@ -124,10 +134,9 @@ TEST_CASE("merge into a folder in use exits 5", "[cli][lock]") {
 
 TEST_CASE("the lock of a run killed with SIGKILL is taken over by the next run, which resumes",
           "[cli][lock]") {
-  const fs::path root = scratch_dir("lock-stale");
-  const fs::path out = root / "out";
-  CliProcess first(slow_run(out), root / "captures");
-  REQUIRE(wait_until_writing(first, out, 3));
+  WritingRun writing(scratch_dir("lock-stale"), 3);
+  CliProcess& first = writing.process;
+  const fs::path& out = writing.out;
   const nlohmann::json lock = read_lock(out);
   first.send(SIGKILL);
   const CliResult killed = first.wait();

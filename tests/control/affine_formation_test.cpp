@@ -18,6 +18,7 @@
 #include "formbench/control/stress_check.hpp"
 #include "formbench/control/stress_matrix.hpp"
 #include "formbench/core/random.hpp"
+#include "config_validation.hpp"
 
 namespace formbench {
 namespace {
@@ -244,21 +245,18 @@ TEST_CASE("AF rejects invalid designs with the failing check named", "[control][
   opposite.informed_leaders = {1, 3};  // FL and RR: collinear with L
   CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::complete(5), opposite),
                     Catch::Contains("'leaders_span' failed"));
-  AffineFormationConfig config;
-  config.informed_leaders = {0, 1};
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("informed_leaders"));
-  config = {};
-  config.informed_leaders = {1, 7};
-  CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::complete(5), config), Catch::Contains("outside"));
-  config = {};
-  config.follower_gain_per_s = 0.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("follower_gain_per_s"));
-  config = {};
-  config.leader_gain_per_s = -1.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("leader_gain_per_s"));
-  config = {};
-  config.speed_limit_m_s = 0.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("speed_limit_m_s"));
+  using Leaders = std::vector<int>;
+  CHECK_THAT(validation_message(defaults_with(&AffineFormationConfig::informed_leaders, Leaders{0, 1})),
+             Catch::Contains("informed_leaders"));
+  CHECK_THROWS_WITH(AffineFormationController(r, UndirectedGraph::complete(5),
+                                              defaults_with(&AffineFormationConfig::informed_leaders, Leaders{1, 7})),
+                    Catch::Contains("outside"));
+  CHECK_THAT(validation_message(defaults_with(&AffineFormationConfig::follower_gain_per_s, 0.0)),
+             Catch::Contains("follower_gain_per_s"));
+  CHECK_THAT(validation_message(defaults_with(&AffineFormationConfig::leader_gain_per_s, -1.0)),
+             Catch::Contains("leader_gain_per_s"));
+  CHECK_THAT(validation_message(defaults_with(&AffineFormationConfig::speed_limit_m_s, 0.0)),
+             Catch::Contains("speed_limit_m_s"));
   CHECK_THROWS_AS(AffineFormationController(r, UndirectedGraph::complete(4), AffineFormationConfig{}),
                   std::invalid_argument);
   CHECK(enum_names<AffineLeaderFrame>() == std::vector<std::string>{"world_fixed", "leader_heading"});

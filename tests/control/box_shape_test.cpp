@@ -7,6 +7,7 @@
 
 #include "formbench/control/box_shape.hpp"
 #include "formbench/core/random.hpp"
+#include "config_validation.hpp"
 
 namespace formbench {
 
@@ -89,15 +90,10 @@ TEST_CASE("box defaults clear the 0.17 m barrier radius", "[control][box]") {
 }
 
 TEST_CASE("box config validation and orientation names", "[control][box]") {
-  BoxShapeConfig config;
-  config.half_width_m = 0.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("half_width_m"));
-  config = {};
-  config.half_length_m = -0.1;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("half_length_m"));
-  config = {};
-  config.heading_time_constant_s = -1.0;
-  CHECK_THROWS_WITH(config.validate(), Catch::Contains("heading_time_constant_s"));
+  CHECK_THAT(validation_message(defaults_with(&BoxShapeConfig::half_width_m, 0.0)), Catch::Contains("half_width_m"));
+  CHECK_THAT(validation_message(defaults_with(&BoxShapeConfig::half_length_m, -0.1)), Catch::Contains("half_length_m"));
+  const BoxShapeConfig config = defaults_with(&BoxShapeConfig::heading_time_constant_s, -1.0);
+  CHECK_THAT(validation_message(config), Catch::Contains("heading_time_constant_s"));
   CHECK_THROWS_AS(BoxShape(config), std::invalid_argument);
   CHECK(enum_names<BoxOrientation>() == std::vector<std::string>{"world_fixed", "leader_heading"});
   BoxShape box{BoxShapeConfig{}};

@@ -20,28 +20,6 @@ namespace {
 
 constexpr double kForbidden = std::numeric_limits<double>::infinity();
 
-// Lowest sum_r cost(r, c(r)) over every injective map of rows to columns.
-double brute_force_assignment(const Eigen::MatrixXd& cost) {
-  const int n = static_cast<int>(cost.rows());
-  const int m = static_cast<int>(cost.cols());
-  std::vector<char> used(static_cast<size_t>(m), 0);
-  double best = std::numeric_limits<double>::infinity();
-  std::function<void(int, double)> visit = [&](int row, double sum) {
-    if (row == n) {
-      best = std::min(best, sum);
-      return;
-    }
-    for (int c = 0; c < m; ++c) {
-      if (used[static_cast<size_t>(c)]) continue;
-      used[static_cast<size_t>(c)] = 1;
-      visit(row + 1, sum + cost(row, c));
-      used[static_cast<size_t>(c)] = 0;
-    }
-  };
-  visit(0, 0.0);
-  return best;
-}
-
 // Lowest total of owner maps entity -> agent with at most `capacity` entities per agent, over
 // allowed (finite) pairs; +inf when there is none.
 double brute_force_capacitated(const Eigen::MatrixXd& cost, int capacity) {
@@ -64,6 +42,10 @@ double brute_force_capacitated(const Eigen::MatrixXd& cost, int capacity) {
   visit(0, 0.0);
   return best;
 }
+
+// Lowest sum_r cost(r, c(r)) over every injective map of rows to columns: the rows as entities
+// owned by the columns, one each.
+double brute_force_assignment(const Eigen::MatrixXd& cost) { return brute_force_capacitated(cost.transpose(), 1); }
 
 NeighbourSpec spec_of(NeighbourKind kind, double hysteresis, int k = 1) {
   NeighbourSpec spec;

@@ -9,6 +9,7 @@
 #include "formbench/core/fields.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/costs/true_costs.hpp"
+#include "config_validation.hpp"
 #include "field_round_trip.hpp"
 
 using namespace formbench;
@@ -262,19 +263,14 @@ TEST_CASE("true cost registry by name", "[true_costs]") {
 }
 
 TEST_CASE("true cost config validation names the YAML key, not the member", "[true_costs]") {
-  TrueCostConfig config;
-  CHECK_NOTHROW(config.validate());
-  config.obstacle_distance_floor_m = 0.0;
-  CHECK_THROWS_WITH(config.validate(), "obstacle_distance_floor_m must be > 0 (1/d needs a floor), got 0");
-  config = TrueCostConfig{};
-  config.protection_threshold_tau_p = -1.5;
-  CHECK_THROWS_WITH(config.validate(), "tau_p must lie in [-1, 1] (a cosine), got -1.5");
-  config = TrueCostConfig{};
-  config.obstacle_threshold_tau_o_m = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), "tau_o_m must be a finite number >= 0, got nan");
-  config = TrueCostConfig{};
-  config.los_epsilon_m = -1.0;
-  CHECK_THROWS_WITH(config.validate(), "los_epsilon_m must be >= 0, got -1");
+  CHECK(validation_message(TrueCostConfig{}) == "");
+  CHECK(validation_message(defaults_with(&TrueCostConfig::obstacle_distance_floor_m, 0.0)) ==
+        "obstacle_distance_floor_m must be > 0 (1/d needs a floor), got 0");
+  CHECK(validation_message(defaults_with(&TrueCostConfig::protection_threshold_tau_p, -1.5)) ==
+        "tau_p must lie in [-1, 1] (a cosine), got -1.5");
+  CHECK(validation_message(defaults_with(&TrueCostConfig::obstacle_threshold_tau_o_m, std::nan(""))) ==
+        "tau_o_m must be a finite number >= 0, got nan");
+  CHECK(validation_message(defaults_with(&TrueCostConfig::los_epsilon_m, -1.0)) == "los_epsilon_m must be >= 0, got -1");
 }
 
 TEST_CASE("evaluating the true costs does not allocate", "[true_costs]") {

@@ -2,6 +2,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "source_dir.hpp"
 #include "formbench/core/atomic_file.hpp"
@@ -119,26 +122,25 @@ TEST_CASE("a method's list element set by index or by name changes the resolved 
 TEST_CASE("bad experiment input names file, line and field", "[experiment][bad-input]") {
   CHECK_THAT(error_of(write("u.yaml", experiment_text("colour: red\n"))),
              Catch::Contains("u.yaml:9:1: field 'colour': unknown key"));
-  CHECK_THAT(error_of(write("n.yaml", experiment_text()), {"trials=-1"}),
+  const fs::path valid = write("set.yaml", experiment_text());
+  CHECK_THAT(error_of(valid, {"trials=-1"}),
              Catch::Contains("--set trials: field 'trials': ") && Catch::Contains("must lie in"));
-  CHECK_THAT(error_of(write("m.yaml", experiment_text()), {"methods.NOPE.x=1"}),
-             Catch::Contains("no method named 'NOPE'"));
-  CHECK_THAT(error_of(write("k.yaml", experiment_text()), {"methods.FP.planner.adam.typo=1"}),
-             Catch::Contains("--set planner.adam.typo: field 'planner.adam.typo': unknown key"));
-  CHECK_THAT(error_of(write("c.yaml", experiment_text()), {"true_costs=[protection, speed]"}),
-             Catch::Contains("unknown true cost 'speed'"));
-  CHECK_THAT(error_of(write("e.yaml", experiment_text()), {"environments=[nowhere.yaml]"}),
-             Catch::Contains("nowhere.yaml: file does not exist"));
-  CHECK_THAT(error_of(write("s.yaml", experiment_text()), {"steps"}),
-             Catch::Contains("expected key.path=value"));
-  CHECK_THAT(error_of(write("i.yaml", experiment_text()), {"methods.FP-AW.planner.basis[7].zeta_per_m2=1"}),
-             Catch::Contains("index 7 is out of range: 'planner.basis' has 5 element(s) (indices 0 to 4)"));
-  CHECK_THAT(error_of(write("b.yaml", experiment_text()), {"methods.FP.planner.basis[obstacle].zeta_per_m2=-1"}),
-             Catch::Contains("--set planner.basis[2].zeta_per_m2: field 'planner.basis[2]"));
-  CHECK_THAT(error_of(write("l.yaml", experiment_text()), {"environments[5]=x.yaml"}),
-             Catch::Contains("'environments' has 2 element(s)"));
-  CHECK_THAT(error_of(write("r.yaml", experiment_text()), {"environments[1]=nowhere.yaml"}),
-             Catch::Contains("--set environments[1]: field 'environments[1]': "));
+  // A bad --set on a valid file, and a part of the message it must give.
+  const std::vector<std::pair<std::string, std::string>> bad_sets = {
+      {"methods.NOPE.x=1", "no method named 'NOPE'"},
+      {"methods.FP.planner.adam.typo=1", "--set planner.adam.typo: field 'planner.adam.typo': unknown key"},
+      {"true_costs=[protection, speed]", "unknown true cost 'speed'"},
+      {"environments=[nowhere.yaml]", "nowhere.yaml: file does not exist"},
+      {"steps", "expected key.path=value"},
+      {"methods.FP-AW.planner.basis[7].zeta_per_m2=1",
+       "index 7 is out of range: 'planner.basis' has 5 element(s) (indices 0 to 4)"},
+      {"methods.FP.planner.basis[obstacle].zeta_per_m2=-1", "--set planner.basis[2].zeta_per_m2: field 'planner.basis[2]"},
+      {"environments[5]=x.yaml", "'environments' has 2 element(s)"},
+      {"environments[1]=nowhere.yaml", "--set environments[1]: field 'environments[1]': "}};
+  for (const auto& [set, expected] : bad_sets) {
+    INFO("--set " << set);
+    CHECK_THAT(error_of(valid, {set}), Catch::Contains(expected));
+  }
 }
 
 TEST_CASE("bad method configs are rejected at load", "[experiment][bad-input]") {

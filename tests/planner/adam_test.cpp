@@ -14,6 +14,7 @@
 #include "formbench/costs/true_costs.hpp"
 #include "formbench/planner/formation_planner.hpp"
 #include "formbench/scene/scene_generator.hpp"
+#include "config_validation.hpp"
 #include "paper_basis.hpp"
 
 using namespace formbench;
@@ -30,6 +31,12 @@ Eigen::Matrix2Xd box_around(const Vec2& centre, double half) {
 bool bitwise_equal(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
+}
+
+/// A planner of four agents on the proximity basis alone (its one weight: 1), whose optimum puts
+/// every agent on the payload.
+FormationPlanner proximity_planner(const FormationPlannerConfig& config, const Arena& arena = Arena{}) {
+  return FormationPlanner(config, BasisSet({basis_spec_named("proximity")}), arena, 4);
 }
 
 }  // namespace
@@ -89,31 +96,19 @@ TEST_CASE("Adam converges to the minimiser of random convex quadratics", "[adam]
 }
 
 TEST_CASE("Adam config validation names the YAML key and the range", "[adam]") {
-  AdamConfig config;
-  CHECK_NOTHROW(config.validate());
-  config.learning_rate = 0.0;
-  CHECK_THROWS_WITH(config.validate(), "learning_rate must be > 0, got 0");
-  config = AdamConfig{};
-  config.beta1 = 1.0;
-  CHECK_THROWS_WITH(config.validate(), "beta1 must lie in [0, 1), got 1");
-  config = AdamConfig{};
-  config.beta2 = -0.1;
-  CHECK_THROWS_WITH(config.validate(), "beta2 must lie in [0, 1), got -0.1");
-  config = AdamConfig{};
-  config.epsilon = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), "epsilon must be a finite number > 0, got nan");
-  config = AdamConfig{};
-  config.tolerance_m = -1e-4;
-  CHECK_THROWS_WITH(config.validate(), "tolerance_m must be >= 0 (0: a fixed count), got -1e-04");
-  config = AdamConfig{};
-  config.tolerance_m = std::nan("");
-  CHECK_THROWS_WITH(config.validate(), Catch::StartsWith("tolerance_m must be a finite number"));
-  config = AdamConfig{};
-  config.patience = 0;
-  CHECK_THROWS_WITH(config.validate(), "patience must be >= 1, got 0");
-  config = AdamConfig{};
-  config.iterations = 0;
-  CHECK_THROWS_WITH(config.validate(), "iterations must be >= 1, got 0");
+  CHECK(validation_message(AdamConfig{}) == "");
+  CHECK(validation_message(defaults_with(&AdamConfig::learning_rate, 0.0)) == "learning_rate must be > 0, got 0");
+  CHECK(validation_message(defaults_with(&AdamConfig::beta1, 1.0)) == "beta1 must lie in [0, 1), got 1");
+  CHECK(validation_message(defaults_with(&AdamConfig::beta2, -0.1)) == "beta2 must lie in [0, 1), got -0.1");
+  CHECK(validation_message(defaults_with(&AdamConfig::epsilon, std::nan(""))) ==
+        "epsilon must be a finite number > 0, got nan");
+  CHECK(validation_message(defaults_with(&AdamConfig::tolerance_m, -1e-4)) ==
+        "tolerance_m must be >= 0 (0: a fixed count), got -1e-04");
+  CHECK_THAT(validation_message(defaults_with(&AdamConfig::tolerance_m, std::nan(""))),
+             Catch::StartsWith("tolerance_m must be a finite number"));
+  CHECK(validation_message(defaults_with(&AdamConfig::patience, 0)) == "patience must be >= 1, got 0");
+  const AdamConfig config = defaults_with(&AdamConfig::iterations, 0);
+  CHECK(validation_message(config) == "iterations must be >= 1, got 0");
   CHECK_THROWS_AS(Adam(config), FieldError);
   // Held by the planner's config, the key is the planner section's: adam.iterations.
   FormationPlannerConfig planner;
@@ -141,19 +136,18 @@ TEST_CASE("a tolerance stops Adam once patience steps in a row are small", "[pla
   const Vec2 payload(0.2, 0.1);
   const CostContext context{payload, nullptr, nullptr};
   const Eigen::Matrix2Xd agents = box_around(payload, 0.2);
-  Eigen::VectorXd weights(1);
-  weights << 1.0;
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
   FormationPlannerConfig fixed;
   fixed.adam.iterations = 400;
   fixed.adam.warm_start = WarmStart::kCurrentPositions;
-  FormationPlanner reference(fixed, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner reference = proximity_planner(fixed);
   const FormationPlan& full = reference.plan(agents, context, weights);
   CHECK(full.iterations == 400);
 
   FormationPlannerConfig early = fixed;
   early.adam.tolerance_m = 2e-4;
   early.adam.patience = 3;
-  FormationPlanner stopping(early, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner stopping = proximity_planner(early);
   const FormationPlan& stopped = stopping.plan(agents, context, weights);
   INFO("stopped after " << stopped.iterations << " steps");
   CHECK(stopped.iterations >= 3);
@@ -180,7 +174,7 @@ TEST_CASE("a tolerance stops Adam once patience steps in a row are small", "[pla
   // A tolerance of 0 is the fixed count, bit for bit.
   FormationPlannerConfig zero = fixed;
   zero.adam.tolerance_m = 0.0;
-  FormationPlanner same(zero, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner same = proximity_planner(zero);
   const FormationPlan& again = same.plan(agents, context, weights);
   CHECK(again.iterations == 400);
   CHECK(bitwise_equal(again.positions, full.positions));
@@ -231,11 +225,9 @@ TEST_CASE("the planner with the proximity basis moves agents to the payload", "[
   const Vec2 payload(0.2, 0.1);
   const CostContext context{payload, nullptr, nullptr};
   const Eigen::Matrix2Xd agents = box_around(Vec2(-0.6, -0.3), 0.3);
-  Eigen::VectorXd weights(1);
-  weights << 1.0;
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
   SECTION("default settings: every agent gets closer") {
-    FormationPlanner planner(FormationPlannerConfig{}, BasisSet({basis_spec_named("proximity")}),
-                             Arena{}, 4);
+    FormationPlanner planner = proximity_planner(FormationPlannerConfig{});
     const FormationPlan& plan = planner.plan(agents, context, weights);
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       CHECK((plan.positions.col(j) - payload).norm() < (agents.col(j) - payload).norm() - 0.1);
@@ -244,7 +236,7 @@ TEST_CASE("the planner with the proximity basis moves agents to the payload", "[
   SECTION("enough iterations: every agent reaches the payload") {
     FormationPlannerConfig config;
     config.adam.iterations = 1000;
-    FormationPlanner planner(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+    FormationPlanner planner = proximity_planner(config);
     const FormationPlan& plan = planner.plan(agents, context, weights);
     for (Eigen::Index j = 0; j < agents.cols(); ++j) {
       INFO("agent " << j << " ends " << (plan.positions.col(j) - payload).norm() << " m away");
@@ -261,9 +253,8 @@ TEST_CASE("planned positions stay inside the arena minus the margin", "[planner]
   SECTION("a payload outside the arena pulls the agents into the nearest corner") {
     const CostContext context{Vec2(3.0, 2.5), nullptr, nullptr};
     config.adam.iterations = 300;  // the far agent needs 0.65 m
-    FormationPlanner planner(config, BasisSet({basis_spec_named("proximity")}), arena, 4);
-    Eigen::VectorXd weights(1);
-    weights << 1.0;
+    FormationPlanner planner = proximity_planner(config, arena);
+    const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
     const FormationPlan& plan = planner.plan(box_around(Vec2(1.0, 0.5), 0.2), context, weights);
     for (Eigen::Index j = 0; j < 4; ++j) {
       CHECK(plan.positions(0, j) == arena.x_max - 0.15);
@@ -344,17 +335,16 @@ TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[p
   const Vec2 payload(0.5, 0.2);
   const CostContext context{payload, nullptr, nullptr};
   const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
-  Eigen::VectorXd weights(1);
-  weights << 1.0;
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
   FormationPlannerConfig config;
   config.adam.iterations = 20;  // 0.1 m per call: far from converged after one call
   config.adam.warm_start = WarmStart::kCurrentPositions;
-  FormationPlanner cold(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner cold = proximity_planner(config);
   const Eigen::Matrix2Xd cold_first = cold.plan(agents, context, weights).positions;
   const Eigen::Matrix2Xd cold_second = cold.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(cold_first, cold_second));
   config.adam.warm_start = WarmStart::kPreviousPlan;
-  FormationPlanner warm(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner warm = proximity_planner(config);
   const Eigen::Matrix2Xd warm_first = warm.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(warm_first, cold_first));
   const Eigen::Matrix2Xd warm_second = warm.plan(agents, context, weights).positions;
@@ -398,22 +388,21 @@ TEST_CASE("carried moments make two planning calls of k steps one call of 2k ste
   const Vec2 payload(0.5, 0.2);
   const CostContext context{payload, nullptr, nullptr};
   const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
-  Eigen::VectorXd weights(1);
-  weights << 1.0;
+  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
   FormationPlannerConfig config;
   config.adam.iterations = 7;
   config.adam.moments = AdamMoments::kCarried;
-  FormationPlanner twice(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner twice = proximity_planner(config);
   twice.plan(agents, context, weights);
   const Eigen::Matrix2Xd two_calls = twice.plan(agents, context, weights).positions;
   config.adam.iterations = 14;
   config.adam.moments = AdamMoments::kReset;
-  FormationPlanner once(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner once = proximity_planner(config);
   const Eigen::Matrix2Xd one_call = once.plan(agents, context, weights).positions;
   CHECK(bitwise_equal(two_calls, one_call));
   // Reset moments restart Adam: its second call's first step is again lr per coordinate.
   config.adam.iterations = 7;
-  FormationPlanner restarted(config, BasisSet({basis_spec_named("proximity")}), Arena{}, 4);
+  FormationPlanner restarted = proximity_planner(config);
   restarted.plan(agents, context, weights);
   CHECK_FALSE(bitwise_equal(restarted.plan(agents, context, weights).positions, one_call));
 }

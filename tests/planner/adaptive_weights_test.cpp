@@ -3,6 +3,7 @@
 // nothing drawn) for both validation points, and that lines 1-7 then run with the new a.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "formbench/planner/adaptive_weights.hpp"
 
@@ -32,6 +33,20 @@ struct Case {
   bool redraw;             // expected outcome of line 12
 };
 
+// Each branch of line 12, for both validation points.
+const std::vector<Case> kValidationCases = {
+    {1.5, 1.0, true},    // c* rose, c fell: redraw
+    {1.0, 2.0, true},    // both equal: >= and <= hold
+    {0.5, 1.0, false},   // c* fell
+    {1.5, 2.5, false}};  // c rose
+
+/// AdaptiveWeights of `config` after its first observe: c*_t = 1 at x = 0.
+AdaptiveWeights observed_once(const AdaptiveWeightsConfig& config) {
+  AdaptiveWeights aw(Eigen::Vector2d(0.5, 0.5), config);
+  aw.observe(1.0, kBasis, at(0.0));  // c*_t = 1
+  return aw;
+}
+
 /// After line 12: one redraw of forgetting and tau_x (the next two draws of `expected`, the rng's
 /// state before validating), or the configured values kept.
 void check_outcome(const AdaptiveWeights& aw, const AdaptiveWeightsConfig& config, bool redraw,
@@ -58,15 +73,11 @@ TEST_CASE("validation point names", "[adaptive][validation]") {
 }
 
 TEST_CASE("validation at the plan: lines 12-17 decided in validate()", "[adaptive][validation]") {
-  const Case c = GENERATE(Case{1.5, 1.0, true},    // c* rose, c fell: redraw
-                          Case{1.0, 2.0, true},    // both equal: >= and <= hold
-                          Case{0.5, 1.0, false},   // c* fell
-                          Case{1.5, 2.5, false});  // c rose
+  const Case c = GENERATE(from_range(kValidationCases));
   CAPTURE(c.true_cost_next, c.surrogate_next);
   const AdaptiveWeightsConfig config = config_with(ValidationPoint::kPlan);
-  AdaptiveWeights aw(Eigen::Vector2d(0.5, 0.5), config);
+  AdaptiveWeights aw = observed_once(config);
   REQUIRE(aw.validates_at_plan());
-  aw.observe(1.0, kBasis, at(0.0));  // c*_t = 1
   Rng rng(17);
   Rng expected = rng;
   aw.validate(2.0, c.true_cost_next, c.surrogate_next, rng);
@@ -84,13 +95,11 @@ TEST_CASE("validation at the plan: lines 12-17 decided in validate()", "[adaptiv
 
 TEST_CASE("validation at the next state: lines 12-17 completed by the next observe()",
           "[adaptive][validation]") {
-  const Case c = GENERATE(Case{1.5, 1.0, true}, Case{1.0, 2.0, true}, Case{0.5, 1.0, false},
-                          Case{1.5, 2.5, false});
+  const Case c = GENERATE(from_range(kValidationCases));
   CAPTURE(c.true_cost_next, c.surrogate_next);
   const AdaptiveWeightsConfig config = config_with(ValidationPoint::kNextState);
-  AdaptiveWeights aw(Eigen::Vector2d(0.5, 0.5), config);
+  AdaptiveWeights aw = observed_once(config);
   REQUIRE_FALSE(aw.validates_at_plan());
-  aw.observe(1.0, kBasis, at(0.0));  // c*_t = 1
   Rng rng(17);
   Rng expected = rng;
   // The true cost at the plan is not read: give one that would decide the other way.

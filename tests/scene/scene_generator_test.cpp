@@ -22,6 +22,14 @@ double path_distance(const Scene& s, const Vec2& p) {
     d = std::min(d, distance_to_segment(p, s.waypoints[i], s.waypoints[(i + 1) % s.waypoints.size()]));
   return d;
 }
+/// Generator options of `seed` whose threats stand between 0.05 and 0.3 m of the route.
+SceneGeneratorOptions threats_near_route(std::uint64_t seed) {
+  SceneGeneratorOptions o;
+  o.seed = seed;
+  o.path_clearance_m = 0.05;
+  o.threat_path_max_m = 0.3;
+  return o;
+}
 }  // namespace
 
 TEST_CASE("the generator is deterministic and valid", "[scene][generator]") {
@@ -63,11 +71,8 @@ TEST_CASE("impossible generator options are rejected", "[scene][generator]") {
 TEST_CASE("the generator keeps threats and obstacles within their largest distance of the route",
           "[scene][generator]") {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    SceneGeneratorOptions o;
-    o.seed = seed;
+    SceneGeneratorOptions o = threats_near_route(seed);
     o.threats = 6;
-    o.path_clearance_m = 0.05;
-    o.threat_path_max_m = 0.3;
     o.obstacle_path_max_m = 0.5;
     const Scene s = generate_scene(o);
     REQUIRE(s.threats.size() == 6);
@@ -82,10 +87,7 @@ TEST_CASE("the generator keeps threats and obstacles within their largest distan
   }
   // The obstacles' own clearance: they keep it, the threats keep --clearance.
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    SceneGeneratorOptions o;
-    o.seed = seed;
-    o.path_clearance_m = 0.05;
-    o.threat_path_max_m = 0.3;
+    SceneGeneratorOptions o = threats_near_route(seed);
     o.obstacle_path_clearance_m = 0.6;
     const Scene s = generate_scene(o);
     for (const Vec2& p : s.obstacles) CHECK(path_distance(s, p) >= 0.6 - 1e-12);

@@ -8,9 +8,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <set>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -43,20 +45,31 @@ Eigen::MatrixXd columns(const json& rows, int expected_width) {
   return m;
 }
 
+/// Each (member, key) of `config` against the file's `params`: the file holds v1's parameters and
+/// formbench's defaults must be exactly these. The file's value is then used, so that a mismatch
+/// is reported once and the cases still compare against v1.
+template <class Config>
+void check_defaults_are_v1(Config& config, const json& params,
+                           std::initializer_list<std::pair<double Config::*, const char*>> fields) {
+  for (const auto& [member, key] : fields) {
+    INFO(key);
+    const json& value = params.at(key);
+    const double v1 = value.get<double>();
+    CHECK(config.*member == v1);
+    config.*member = v1;
+  }
+}
+
 double wrapped_difference(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi)); }
 
 double check_barrier_certificate(const json& doc) {
   const json& p = doc.at("params");
   BarrierCertificateConfig cfg;
-  // The file holds v1's parameters; formbench's defaults must be exactly these.
-  CHECK(cfg.barrier_gain == p.at("barrier_gain").get<double>());
-  CHECK(cfg.safety_radius_m == p.at("safety_radius").get<double>());
-  CHECK(cfg.magnitude_limit_m_s == p.at("magnitude_limit").get<double>());
-  CHECK(cfg.boundary_gain_factor == p.at("boundary_gain_factor").get<double>());
-  cfg.barrier_gain = p.at("barrier_gain").get<double>();
-  cfg.safety_radius_m = p.at("safety_radius").get<double>();
-  cfg.magnitude_limit_m_s = p.at("magnitude_limit").get<double>();
-  cfg.boundary_gain_factor = p.at("boundary_gain_factor").get<double>();
+  check_defaults_are_v1(cfg, p,
+                        {{&BarrierCertificateConfig::barrier_gain, "barrier_gain"},
+                         {&BarrierCertificateConfig::safety_radius_m, "safety_radius"},
+                         {&BarrierCertificateConfig::magnitude_limit_m_s, "magnitude_limit"},
+                         {&BarrierCertificateConfig::boundary_gain_factor, "boundary_gain_factor"}});
   const json& b = p.at("boundary");
   Arena arena{b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()};
   CHECK(arena.x_min == Arena{}.x_min);
@@ -96,10 +109,11 @@ double check_si_to_uni_mapping(const json& doc) {
 double check_unicycle_step(const json& doc) {
   const json& p = doc.at("params");
   RobotariumConstants constants;
-  CHECK(constants.dt_s == p.at("dt").get<double>());
-  CHECK(constants.wheel_radius_m == p.at("wheel_radius").get<double>());
-  CHECK(constants.base_length_m == p.at("base_length").get<double>());
-  CHECK(constants.max_wheel_speed_rad_s == p.at("max_wheel_speed").get<double>());
+  check_defaults_are_v1(constants, p,
+                        {{&RobotariumConstants::dt_s, "dt"},
+                         {&RobotariumConstants::wheel_radius_m, "wheel_radius"},
+                         {&RobotariumConstants::base_length_m, "base_length"},
+                         {&RobotariumConstants::max_wheel_speed_rad_s, "max_wheel_speed"}});
   double max_diff = 0.0;
   for (const json& c : doc.at("cases")) {
     Eigen::Matrix3Xd poses = columns(c.at("poses"), 3);
