@@ -79,6 +79,19 @@ class PlannedNeighbours {
     }
     return selection_->pairs();
   }
+  // Sum over the chosen (agent, entity) pairs of term(x_agent, entity, &g); when with_gradient,
+  // g (zero before the term adds to or sets it) goes into the agent's column of grad, zeroed first.
+  template <bool with_gradient, class Term>
+  double sum_over_pairs(const AgentsRef& x, std::span<const Vec2> entities, GradientRef* grad, Term term) const {
+    if constexpr (with_gradient) grad->setZero();
+    double sum = 0.0;
+    for (const NeighbourPair& pair : pairs(x.cols(), static_cast<Eigen::Index>(entities.size()))) {
+      Vec2 g = Vec2::Zero();
+      sum += term(x.col(pair.agent), entities[static_cast<size_t>(pair.entity)], &g);
+      if constexpr (with_gradient) grad->col(pair.agent) += g;
+    }
+    return sum;
+  }
 
  private:
   std::string basis_;  ///< for the messages (not name(), a virtual call building a string per use)
@@ -98,20 +111,6 @@ void fill_distances(const AgentsRef& x, Entity entity, Eigen::Index entities,
                     Eigen::MatrixXd& cost) {
   for (Eigen::Index j = 0; j < entities; ++j)
     for (Eigen::Index i = 0; i < x.cols(); ++i) cost(i, j) = (entity(j) - x.col(i)).norm();
-}
-
-// Sum over the chosen (agent, entity) pairs of term(pair, &g); when with_gradient, g (zero
-// before the term adds to or sets it) goes into the agent's column of grad, zeroed first.
-template <bool with_gradient, class Term>
-double sum_over_pairs(std::span<const NeighbourPair> pairs, GradientRef* grad, Term term) {
-  if constexpr (with_gradient) grad->setZero();
-  double sum = 0.0;
-  for (const NeighbourPair& pair : pairs) {
-    Vec2 g = Vec2::Zero();
-    sum += term(pair, &g);
-    if constexpr (with_gradient) grad->col(pair.agent) += g;
-  }
-  return sum;
 }
 
 /// value() and value_and_gradient() of a basis whose Derived::evaluate<with_gradient>(x, context,
@@ -198,7 +197,11 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
 
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
-    if (planned_.active()) return evaluate_planned<with_gradient>(x, context, grad);
+    if (planned_.active())
+      return planned_.sum_over_pairs<with_gradient>(
+          x, context.threat_positions(), grad, [&](const Vec2& agent, const Vec2& threat, Vec2* g) {
+            return term<with_gradient>(agent, threat, context.payload, g);
+          });
     double sum = 0.0;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       const Vec2 agent = x.col(i);
@@ -234,18 +237,6 @@ class ProtectionBasis final : public EvaluatedBasis<ProtectionBasis> {
       if constexpr (with_gradient) grad->col(i) = g_i;
     }
     return sum;
-  }
-
-  template <bool with_gradient>
-  double evaluate_planned(const AgentsRef& x, const CostContext& context,
-                          GradientRef* grad) const {
-    const auto threats = context.threat_positions();
-    return sum_over_pairs<with_gradient>(
-        planned_.pairs(x.cols(), static_cast<Eigen::Index>(threats.size())), grad,
-        [&](const NeighbourPair& pair, Vec2* g) {
-          return term<with_gradient>(x.col(pair.agent), threats[static_cast<size_t>(pair.entity)],
-                                     context.payload, g);
-        });
   }
 
   BasisSpec spec_;
@@ -323,7 +314,11 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
  private:
   template <bool with_gradient>
   double evaluate(const AgentsRef& x, const CostContext& context, GradientRef* grad) const {
-    if (planned_.active()) return evaluate_planned<with_gradient>(x, context, grad);
+    if (planned_.active())
+      return planned_.sum_over_pairs<with_gradient>(
+          x, context.obstacle_positions(), grad, [&](const Vec2& agent, const Vec2& obstacle, Vec2* d_x) {
+            return weighted_gaussian<with_gradient>(agent, obstacle, spec_.zeta_per_m2, kEveryone, d_x);
+          });
     if (sums_in_lanes(spec_.neighbours, x.cols()))
       return sums_.agent_entities(x, context.obstacle_positions(), spec_.zeta_per_m2, grad);
     double sum = 0.0;
@@ -339,19 +334,6 @@ class ObstacleBasis final : public EvaluatedBasis<ObstacleBasis> {
       if constexpr (with_gradient) grad->col(i) = g_i;
     }
     return sum;
-  }
-
-  template <bool with_gradient>
-  double evaluate_planned(const AgentsRef& x, const CostContext& context,
-                          GradientRef* grad) const {
-    const auto obstacles = context.obstacle_positions();
-    return sum_over_pairs<with_gradient>(
-        planned_.pairs(x.cols(), static_cast<Eigen::Index>(obstacles.size())), grad,
-        [&](const NeighbourPair& pair, Vec2* d_x) {
-          return weighted_gaussian<with_gradient>(x.col(pair.agent),
-                                                  obstacles[static_cast<size_t>(pair.entity)],
-                                                  spec_.zeta_per_m2, kEveryone, d_x);
-        });
   }
 
   BasisSpec spec_;
