@@ -3,7 +3,7 @@
 formbench_library(core
   SOURCES src/input_error.cpp src/output_error.cpp src/read_error.cpp src/yaml_reader.cpp src/random.cpp
           src/value_range.cpp src/field_error.cpp
-          src/atomic_file.cpp src/sha256.cpp src/checksum.cpp src/schema_version.cpp
+          src/atomic_file.cpp src/sha256.cpp src/checksum.cpp src/schema_version.cpp src/printf_text.cpp
   DEPENDS Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 
 # The counting allocator (formbench/core/allocation_counter.hpp). Its objects replace the C

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 
@@ -37,9 +38,7 @@ nlohmann::json to_json(const SampleSummary& s) {
 }
 
 std::string format_fixed(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
+  return printf_text("%.*f", decimals, value);
 }
 
 }  // namespace formbench

@@ -1,25 +1,19 @@
 #include "formbench/bench/targets.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "formbench/core/join.hpp"
+#include "formbench/core/printf_text.hpp"
 #include "formbench/methods/method_registry.hpp"
 
 namespace formbench {
 namespace {
 
-std::string format(const char* pattern, double value) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, pattern, value);
-  return buf;
-}
-
 /// "110,000": a whole number with thousands separators, as the targets are written.
 std::string grouped(double value) {
-  std::string digits = format("%.0f", value), out;
+  std::string digits = printf_text("%.0f", value), out;
   for (std::size_t i = 0; i < digits.size(); ++i) {
     if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
     out += digits[i];
@@ -41,9 +35,9 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
       if (r.methods && r.methods->step_kernel && r.methods->cases[r.methods->step_kernel->case_index].label == listed.label) {
         const StepKernelTiming& k = *r.methods->step_kernel;
         const MethodTiming& whole = r.methods->cases[k.case_index];
-        t.measured = format("%.0f steps/s", k.steps_per_s.median);
+        t.measured = printf_text("%.0f steps/s", k.steps_per_s.median);
         t.met = k.steps_per_s.median >= k.target_steps_per_s;
-        t.note = "whole " + whole.label + format(" trials (run_trial): %.0f steps/s", whole.steps_per_s.median);
+        t.note = "whole " + whole.label + printf_text(" trials (run_trial): %.0f steps/s", whole.steps_per_s.median);
       }
       out.push_back(t);
     }
@@ -52,9 +46,9 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
   if (r.certificate) {
     for (const CertificateCase& c : r.certificate->cases) {
       if (c.robots != kTargetCertificateRobots) continue;
-      cert.measured = format("%.0f us (warm start)", c.warm_us.median);
+      cert.measured = printf_text("%.0f us (warm start)", c.warm_us.median);
       cert.met = c.warm_us.median < kTargetCertificateN50Us;
-      cert.note = format("cold start: %.0f us", c.cold_us.median);
+      cert.note = printf_text("cold start: %.0f us", c.cold_us.median);
     }
   }
   out.push_back(cert);
@@ -62,9 +56,9 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
   BenchTarget fit{"exact_vs_ipopt", "exact weights solver >= 100x faster than Ipopt"};
   if (r.planner) {
     const double ratio = r.planner->ipopt_over_exact.median;
-    fit.measured = format("%.0fx", ratio);
+    fit.measured = printf_text("%.0fx", ratio);
     fit.met = ratio >= kTargetExactOverIpopt;
-    fit.note = format("largest weight difference between the solvers: %.2g", r.planner->max_weight_difference);
+    fit.note = printf_text("largest weight difference between the solvers: %.2g", r.planner->max_weight_difference);
   }
   out.push_back(fit);
 
@@ -73,12 +67,12 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
   if (r.experiment) {
     const ExperimentSection& e = *r.experiment;
     const double speedup = e.speedup.median;
-    jobs.measured = format("%.2fx", speedup) + (e.identical_outputs ? ", identical" : ", outputs DIFFER");
+    jobs.measured = printf_text("%.2fx", speedup) + (e.identical_outputs ? ", identical" : ", outputs DIFFER");
     jobs.met = speedup >= kTargetJobs2Speedup && e.identical_outputs;
-    jobs.note = e.config + "; --jobs 2 got " + format("%.2f cores", e.cores_used_jobs2.median) +
-                ", load average at start " + format("%.2f", r.machine.load_average_1min);
+    jobs.note = e.config + "; --jobs 2 got " + printf_text("%.2f cores", e.cores_used_jobs2.median) +
+                ", load average at start " + printf_text("%.2f", r.machine.load_average_1min);
     const double peak = std::max(e.peak_rss_mb_jobs1, e.peak_rss_mb_jobs2);
-    memory.measured = format("%.1f MB", peak);
+    memory.measured = printf_text("%.1f MB", peak);
     memory.met = peak < kTargetPeakMemoryMb;
     memory.note = e.config + (e.peak_rss_is_phase_peak ? "" : "; lifetime peak of the bench process");
   }
@@ -108,14 +102,14 @@ std::vector<BenchTarget> evaluate_targets(const BenchResults& r) {
     for (const MethodScalingCase& listed : kind.bench.scaling) {
       if (listed.large_team_target_steps_per_s <= 0) continue;
       BenchTarget t{bench_case_id(listed.label) + "_n50", listed.label + " step at N = 50 agents >= " +
-                                                     format("%.0f", listed.large_team_target_steps_per_s) +
+                                                     printf_text("%.0f", listed.large_team_target_steps_per_s) +
                                                      " steps/s on one core"};
       if (r.scaling)
         for (const ScalingSize& size : r.scaling->sizes)
           if (size.agents == kTargetLargeTeamAgents)
             for (const ScalingCase& c : size.cases)
               if (c.label == listed.label) {
-                t.measured = format("%.0f steps/s", c.steps_per_s.median);
+                t.measured = printf_text("%.0f steps/s", c.steps_per_s.median);
                 t.met = c.steps_per_s.median >= listed.large_team_target_steps_per_s;
                 t.note = "largest share: " + c.shares.largest().first;
               }

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <system_error>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/join.hpp"
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -123,11 +123,9 @@ class YamlTreeCheck {
   void check_text(const YAML::Node& scalar, const std::string& field) const {
     const std::string& text = scalar.Scalar();
     if (const std::size_t at = invalid_utf8_offset(text); at != std::string_view::npos) {
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[at]));
       throw InputError(source_location(file_, scalar.Mark()), field,
-                       std::string("text is not valid UTF-8 (byte ") + byte + " at offset " +
-                           std::to_string(at) + ")");
+                       "text is not valid UTF-8 (byte " + printf_text("0x%02X", static_cast<unsigned char>(text[at])) +
+                           " at offset " + std::to_string(at) + ")");
     }
   }
 

@@ -11,6 +11,7 @@
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/checksum.hpp"
 #include "formbench/core/output_error.hpp"
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 namespace fs = std::filesystem;
@@ -19,10 +20,8 @@ std::string run_record_text(const RunRecord& record) { return with_checksum(to_j
 
 namespace {
 std::string format_duration(double s) {
-  char buf[32];
   const long t = static_cast<long>(s + 0.5);
-  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-  return buf;
+  return printf_text("%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
 }
 }  // namespace
 

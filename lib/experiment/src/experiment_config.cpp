@@ -1,7 +1,6 @@
 #include "formbench/experiment/experiment_config.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include "formbench/core/field_error.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/join.hpp"
+#include "formbench/core/printf_text.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/core/yaml_reader.hpp"
 #include "formbench/costs/true_costs.hpp"
@@ -33,9 +33,7 @@ std::string json_digest(const nlohmann::json& value) {
     h ^= c;
     h *= 0x100000001b3ULL;
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return printf_text("%016llx", static_cast<unsigned long long>(h));
 }
 
 namespace {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
 #include "formbench/core/join.hpp"
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 namespace {
@@ -23,9 +23,7 @@ std::string decimals(double v, int digits = 2) {
 
 std::string significant(const std::optional<double>& v) {
   if (!v) return "n/a";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", *v);
-  return buf;
+  return printf_text("%.3g", *v);
 }
 
 /// The methods whose value is the least (exact ties share it); none when no value.

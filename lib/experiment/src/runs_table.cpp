@@ -1,20 +1,17 @@
 #include "formbench/experiment/runs_table.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "formbench/core/printf_text.hpp"
+
 namespace formbench {
 namespace {
 /// Full precision: runs.csv is the raw data, so a mean read back equals the record's bit for bit.
-std::string exact_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string exact_number(double v) { return printf_text("%.17g", v); }
 }  // namespace
 
 std::string csv_field(const std::string& text) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -10,13 +9,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "formbench/core/printf_text.hpp"
+
 namespace formbench {
 
-std::string format_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string format_number(double v) { return printf_text("%.9g", v); }
 
 namespace {
 std::size_t position(const std::vector<std::string>& names, const std::string& n) {

@@ -1,11 +1,11 @@
 #include "planning_method.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "builtin_method_kinds.hpp"
 #include "formbench/core/fields.hpp"
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 namespace {
@@ -68,10 +68,7 @@ struct PlanningSummary final : MethodSummary {
   }
   std::string brief() const override {
     std::string text = std::to_string(plans) + " plans";
-    char iterations[64];
-    std::snprintf(iterations, sizeof iterations, " (Adam steps per plan: mean %.1f, p95 %d)", adam_iterations_mean,
-                  adam_iterations_p95);
-    text += iterations;
+    text += printf_text(" (Adam steps per plan: mean %.1f, p95 %d)", adam_iterations_mean, adam_iterations_p95);
     if (!observed_true_cost.empty())
       text += ", weights adopted " + std::to_string(adaptive.adopted) + " times observing " + observed_true_cost;
     return text;

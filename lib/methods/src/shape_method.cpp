@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "builtin_method_kinds.hpp"
 #include "formbench/core/fields.hpp"
+#include "formbench/core/printf_text.hpp"
 #include "formbench/scene/formation_layout.hpp"
 
 namespace formbench {
@@ -59,9 +59,7 @@ struct ShapeSummary final : MethodSummary {
     return j;
   }
   std::string brief() const override {
-    char text[64];
-    std::snprintf(text, sizeof text, "mean slot error %.3f m", mean_slot_error_m);
-    return text;
+    return printf_text("mean slot error %.3f m", mean_slot_error_m);
   }
 };
 
@@ -141,12 +139,10 @@ Eigen::Matrix2Xd team_offsets(const ShapeParameters& params, const Scene& scene)
   const double separation = min_layout_separation_m(offsets);
   const CertificateSettings& c = params.certificate;
   if (params.shape.kind != ShapeKind::kBox && c.enabled && separation < c.certificate.safety_radius_m) {
-    char reason[256];
-    std::snprintf(reason, sizeof reason,
-                  "the %s of %d agents puts slots %.3g m apart, closer than the barrier certificate's "
-                  "safety radius %.3g m (use a larger ring_radius_m, or the grid)",
-                  to_string(params.shape.kind), m, separation, c.certificate.safety_radius_m);
-    throw std::invalid_argument(reason);
+    throw std::invalid_argument(
+        printf_text("the %s of %d agents puts slots %.3g m apart, closer than the barrier certificate's "
+                    "safety radius %.3g m (use a larger ring_radius_m, or the grid)",
+                    to_string(params.shape.kind), m, separation, c.certificate.safety_radius_m));
   }
   return offsets;
 }

@@ -1,9 +1,9 @@
 #include "formbench/methods/trial_result.hpp"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "formbench/core/join.hpp"
+#include "formbench/core/printf_text.hpp"
 
 namespace formbench {
 
@@ -16,9 +16,7 @@ double TrialResult::mean(const std::string& name) const {
 std::string TrialResult::brief() const {
   if (!ok()) return std::string("failed: ") + reason;
   std::string text = "ok:" + join(means, ",", [](const std::pair<std::string, double>& mean) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " %s %.4g", mean.first.c_str(), mean.second);
-    return std::string(buf);
+    return printf_text(" %s %.4g", mean.first.c_str(), mean.second);
   });
   text += "; collisions " + std::to_string(safety.collision) + ", boundary " + std::to_string(safety.boundary);
   if (method_summary) text += "; " + method_summary->brief();

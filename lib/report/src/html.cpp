@@ -1,9 +1,9 @@
 #include "formbench/report/html.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/printf_text.hpp"
 #include "formbench/experiment/tables.hpp"
 
 namespace formbench {
@@ -26,10 +26,8 @@ std::string escape_html(std::string_view text) {
 
 std::string fixed_text(std::optional<double> v, int digits) {
   if (!v || !std::isfinite(*v)) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, *v);
   // "-0.00" reads as a sign that is not there.
-  std::string s = buf;
+  std::string s = printf_text("%.*f", digits, *v);
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   return s;
 }

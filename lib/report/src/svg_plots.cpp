@@ -2,26 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "formbench/core/printf_text.hpp"
 #include "formbench/report/html.hpp"
 
 namespace formbench {
 namespace {
 
-std::string coordinate(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
+std::string coordinate(double v) { return printf_text("%.1f", v); }
 
 std::string tick_text(double v) {
   if (std::fabs(v) < 1e-12) return "0";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
+  return printf_text("%.3g", v);
 }
 
 /// [lo, hi] of `values` widened so that a single value or equal values still get an axis.

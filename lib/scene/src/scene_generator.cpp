@@ -1,11 +1,11 @@
 #include "formbench/scene/scene_generator.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <tuple>
 #include <utility>
 #include <stdexcept>
 
+#include "formbench/core/printf_text.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/scene/formation_layout.hpp"
 #include "formbench/scene/scene_io.hpp"
@@ -56,13 +56,11 @@ Scene generate_scene(const SceneGeneratorOptions& o) {
   const double r0 = box ? std::hypot(o.box_half_length_m, o.box_half_width_m) : layout_extent_m(layout);
   const double box_margin = std::max(m, r0 + 0.1);
   if (2.0 * box_margin >= a.width() || 2.0 * box_margin >= a.height()) {
-    char reason[320];
-    std::snprintf(reason, sizeof reason,
-                  "generator: cannot place %d agents: on a %.3g m grid they reach %.3g m from the "
-                  "leader, which must then start %.3g m from every wall, but the arena is only "
-                  "%.3g m x %.3g m (use fewer agents or a smaller --grid-spacing)",
-                  o.agents, o.grid_spacing_m, r0, box_margin, a.width(), a.height());
-    throw std::invalid_argument(reason);
+    throw std::invalid_argument(
+        printf_text("generator: cannot place %d agents: on a %.3g m grid they reach %.3g m from the "
+                    "leader, which must then start %.3g m from every wall, but the arena is only "
+                    "%.3g m x %.3g m (use fewer agents or a smaller --grid-spacing)",
+                    o.agents, o.grid_spacing_m, r0, box_margin, a.width(), a.height()));
   }
   const Vec2 leader = draw_inside(box_margin);
   s.leader = Pose(leader.x(), leader.y(), 0.0);
@@ -100,16 +98,14 @@ Scene generate_scene(const SceneGeneratorOptions& o) {
     int tries = 0;
     while (static_cast<int>(out.size()) < count) {
       if (++tries > kMaxDraws) {
-        char reason[480];
-        char band[64] = "";
-        if (std::isfinite(path_max)) std::snprintf(band, sizeof band, " (and at most %.3g m)", path_max);
-        std::snprintf(reason, sizeof reason,
-                      "generator: cannot place the %s: found room for %zu of %d in %d draws (each "
-                      "needs %.3g m to the leader's path%s, %.3g m to every other threat and "
-                      "obstacle and %.3g m to the leader's start); use fewer threats or obstacles "
-                      "or a smaller --clearance",
-                      what, out.size(), count, kMaxDraws, clearance, band, o.entity_spacing_m, r0 + clearance);
-        throw std::invalid_argument(reason);
+        const std::string band = std::isfinite(path_max) ? printf_text(" (and at most %.3g m)", path_max) : "";
+        throw std::invalid_argument(
+            printf_text("generator: cannot place the %s: found room for %zu of %d in %d draws (each "
+                        "needs %.3g m to the leader's path%s, %.3g m to every other threat and "
+                        "obstacle and %.3g m to the leader's start); use fewer threats or obstacles "
+                        "or a smaller --clearance",
+                        what, out.size(), count, kMaxDraws, clearance, band.c_str(), o.entity_spacing_m,
+                        r0 + clearance));
       }
       const Vec2 p = draw_inside(0.1);
       const double from_path = path_distance(p);
@@ -145,10 +141,8 @@ Scene generate_scene(const SceneGeneratorOptions& o) {
                   std::to_string(o.waypoints) + " waypoints";
   if (std::isfinite(o.threat_path_max_m) || std::isfinite(o.obstacle_path_max_m) ||
       o.obstacle_clearance_m() != o.path_clearance_m) {
-    char band[160];
-    std::snprintf(band, sizeof band, "; threats %.3g-%.3g m, obstacles %.3g-%.3g m from the route",
-                  o.path_clearance_m, o.threat_path_max_m, o.obstacle_clearance_m(), o.obstacle_path_max_m);
-    s.description += band;
+    s.description += printf_text("; threats %.3g-%.3g m, obstacles %.3g-%.3g m from the route", o.path_clearance_m,
+                                 o.threat_path_max_m, o.obstacle_clearance_m(), o.obstacle_path_max_m);
   }
   validate_scene(s);
   return s;
