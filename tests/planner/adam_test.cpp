@@ -33,6 +33,17 @@ bool bitwise_equal(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
 }
 
+/// Four agents about 1 m from the payload, with proximity alone: far enough that each Adam step
+/// of a short planning call still lowers the surrogate.
+struct FarFromPayload {
+  Vec2 payload{0.5, 0.2};
+  CostContext context{payload, nullptr, nullptr};
+  Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
+  Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
+  /// The positions of `planner`'s next plan for these agents.
+  Eigen::Matrix2Xd plan(FormationPlanner& planner) const { return planner.plan(agents, context, weights).positions; }
+};
+
 /// A planner of four agents on the proximity basis alone (its one weight: 1), whose optimum puts
 /// every agent on the payload.
 FormationPlanner proximity_planner(const FormationPlannerConfig& config, const Arena& arena = Arena{}) {
@@ -332,28 +343,25 @@ TEST_CASE("the planner puts an agent between a threat and the payload", "[planne
 }
 
 TEST_CASE("warm starts continue from the previous plan, cold starts repeat", "[planner]") {
-  const Vec2 payload(0.5, 0.2);
-  const CostContext context{payload, nullptr, nullptr};
-  const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
-  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
+  const FarFromPayload problem;
   FormationPlannerConfig config;
   config.adam.iterations = 20;  // 0.1 m per call: far from converged after one call
   config.adam.warm_start = WarmStart::kCurrentPositions;
   FormationPlanner cold = proximity_planner(config);
-  const Eigen::Matrix2Xd cold_first = cold.plan(agents, context, weights).positions;
-  const Eigen::Matrix2Xd cold_second = cold.plan(agents, context, weights).positions;
+  const Eigen::Matrix2Xd cold_first = problem.plan(cold);
+  const Eigen::Matrix2Xd cold_second = problem.plan(cold);
   CHECK(bitwise_equal(cold_first, cold_second));
   config.adam.warm_start = WarmStart::kPreviousPlan;
   FormationPlanner warm = proximity_planner(config);
-  const Eigen::Matrix2Xd warm_first = warm.plan(agents, context, weights).positions;
+  const Eigen::Matrix2Xd warm_first = problem.plan(warm);
   CHECK(bitwise_equal(warm_first, cold_first));
-  const Eigen::Matrix2Xd warm_second = warm.plan(agents, context, weights).positions;
+  const Eigen::Matrix2Xd warm_second = problem.plan(warm);
   for (Eigen::Index j = 0; j < 4; ++j) {
-    CHECK((warm_second.col(j) - payload).norm() < (cold_second.col(j) - payload).norm() - 0.05);
+    CHECK((warm_second.col(j) - problem.payload).norm() < (cold_second.col(j) - problem.payload).norm() - 0.05);
   }
   warm.reset();
   CHECK_FALSE(warm.has_previous_plan());
-  CHECK(bitwise_equal(warm.plan(agents, context, weights).positions, cold_first));
+  CHECK(bitwise_equal(problem.plan(warm), cold_first));
 }
 
 TEST_CASE("the shifted warm start moves the previous plan with the payload", "[planner]") {
@@ -385,26 +393,23 @@ TEST_CASE("the shifted warm start moves the previous plan with the payload", "[p
 TEST_CASE("carried moments make two planning calls of k steps one call of 2k steps", "[planner]") {
   // Far from the payload, proximity's surrogate falls with every Adam step, so each call returns
   // its last iterate and the second call continues exactly where the first one stopped.
-  const Vec2 payload(0.5, 0.2);
-  const CostContext context{payload, nullptr, nullptr};
-  const Eigen::Matrix2Xd agents = box_around(Vec2(-0.5, -0.2), 0.25);
-  const Eigen::VectorXd weights = Eigen::VectorXd::Ones(1);
+  const FarFromPayload problem;
   FormationPlannerConfig config;
   config.adam.iterations = 7;
   config.adam.moments = AdamMoments::kCarried;
   FormationPlanner twice = proximity_planner(config);
-  twice.plan(agents, context, weights);
-  const Eigen::Matrix2Xd two_calls = twice.plan(agents, context, weights).positions;
+  problem.plan(twice);
+  const Eigen::Matrix2Xd two_calls = problem.plan(twice);
   config.adam.iterations = 14;
   config.adam.moments = AdamMoments::kReset;
   FormationPlanner once = proximity_planner(config);
-  const Eigen::Matrix2Xd one_call = once.plan(agents, context, weights).positions;
+  const Eigen::Matrix2Xd one_call = problem.plan(once);
   CHECK(bitwise_equal(two_calls, one_call));
   // Reset moments restart Adam: its second call's first step is again lr per coordinate.
   config.adam.iterations = 7;
   FormationPlanner restarted = proximity_planner(config);
-  restarted.plan(agents, context, weights);
-  CHECK_FALSE(bitwise_equal(restarted.plan(agents, context, weights).positions, one_call));
+  problem.plan(restarted);
+  CHECK_FALSE(bitwise_equal(problem.plan(restarted), one_call));
 }
 
 TEST_CASE("same inputs give bit-identical plans", "[planner]") {

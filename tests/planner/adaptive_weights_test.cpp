@@ -40,11 +40,21 @@ const std::vector<Case> kValidationCases = {
     {0.5, 1.0, false},   // c* fell
     {1.5, 2.5, false}};  // c rose
 
-/// AdaptiveWeights of `config` after its first observe: c*_t = 1 at x = 0.
-AdaptiveWeights observed_once(const AdaptiveWeightsConfig& config) {
+/// Where each case of line 12 starts: the weights validating at `point` after their first
+/// observe (c*_t = 1 at x = 0), the rng validate() draws from, and a copy of it (what a redraw
+/// must draw).
+struct ValidationStart {
+  AdaptiveWeightsConfig config;
+  AdaptiveWeights aw;
+  Rng rng;
+  Rng expected;
+};
+ValidationStart validation_start(ValidationPoint point) {
+  const AdaptiveWeightsConfig config = config_with(point);
   AdaptiveWeights aw(Eigen::Vector2d(0.5, 0.5), config);
   aw.observe(1.0, kBasis, at(0.0));  // c*_t = 1
-  return aw;
+  const Rng rng(17);
+  return {config, aw, rng, rng};
 }
 
 /// After line 12: one redraw of forgetting and tau_x (the next two draws of `expected`, the rng's
@@ -75,11 +85,8 @@ TEST_CASE("validation point names", "[adaptive][validation]") {
 TEST_CASE("validation at the plan: lines 12-17 decided in validate()", "[adaptive][validation]") {
   const Case c = GENERATE(from_range(kValidationCases));
   CAPTURE(c.true_cost_next, c.surrogate_next);
-  const AdaptiveWeightsConfig config = config_with(ValidationPoint::kPlan);
-  AdaptiveWeights aw = observed_once(config);
+  auto [config, aw, rng, expected] = validation_start(ValidationPoint::kPlan);
   REQUIRE(aw.validates_at_plan());
-  Rng rng(17);
-  Rng expected = rng;
   aw.validate(2.0, c.true_cost_next, c.surrogate_next, rng);
   CHECK_FALSE(aw.validation_pending());
   CHECK(aw.active() == c.redraw);
@@ -97,11 +104,8 @@ TEST_CASE("validation at the next state: lines 12-17 completed by the next obser
           "[adaptive][validation]") {
   const Case c = GENERATE(from_range(kValidationCases));
   CAPTURE(c.true_cost_next, c.surrogate_next);
-  const AdaptiveWeightsConfig config = config_with(ValidationPoint::kNextState);
-  AdaptiveWeights aw = observed_once(config);
+  auto [config, aw, rng, expected] = validation_start(ValidationPoint::kNextState);
   REQUIRE_FALSE(aw.validates_at_plan());
-  Rng rng(17);
-  Rng expected = rng;
   // The true cost at the plan is not read: give one that would decide the other way.
   const double at_plan = c.true_cost_next >= 1.0 ? -100.0 : 100.0;
   aw.validate(2.0, at_plan, c.surrogate_next, rng);
