@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "formbench/core/fields.hpp"
+
 namespace formbench {
 
 const std::vector<std::string>& known_bench_sections() {
@@ -40,22 +42,7 @@ BenchPlan make_bench_plan(const BenchOptions& o) {
   return p;
 }
 
-nlohmann::json to_json(const BenchPlan& p) {
-  return {{"repeats", p.repeats},
-          {"trial_steps", p.trial_steps},
-          {"allocation_warmup_steps", p.allocation_warmup_steps},
-          {"allocation_measured_steps", p.allocation_measured_steps},
-          {"certificate_robots", p.certificate_robots},
-          {"certificate_calls", p.certificate_calls},
-          {"plan_calls", p.plan_calls},
-          {"fit_samples", p.fit_samples},
-          {"exact_fit_calls", p.exact_fit_calls},
-          {"ipopt_fit_calls", p.ipopt_fit_calls},
-          {"scaling_agents", p.scaling_agents},
-          {"scaling_steps", p.scaling_steps},
-          {"experiment_config", p.experiment_config.string()},
-          {"sections", p.sections}};
-}
+nlohmann::json to_json(const BenchPlan& p) { return FieldWriter::to_json_fields(p); }
 
 bool BenchPlan::wants(const std::string& section) const {
   return std::find(sections.begin(), sections.end(), section) != sections.end();

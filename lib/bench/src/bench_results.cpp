@@ -2,18 +2,15 @@
 
 #include <cctype>
 
+#include "formbench/core/fields.hpp"
+
 namespace formbench {
 namespace {
 
 nlohmann::json to_json(const MethodsSection& s) {
   nlohmann::json out = {{"scene", s.scene}, {"robots", s.robots}, {"steps", s.steps},
                         {"seed", s.seed},   {"cases", nlohmann::json::array()}};
-  for (const MethodTiming& c : s.cases)
-    out["cases"].push_back({{"label", c.label},
-                            {"kind", c.kind},
-                            {"observed_true_cost", c.observed_true_cost},
-                            {"steps_per_s", to_json(c.steps_per_s)},
-                            {"us_per_step", c.us_per_step}});
+  for (const MethodTiming& c : s.cases) out["cases"].push_back(FieldWriter::to_json_fields(c));
   if (s.step_kernel) {
     // Keyed by the case: "fs_step_kernel" for FS.
     out[bench_case_id(s.cases[s.step_kernel->case_index].label) + "_step_kernel"] = {{"steps_per_s", to_json(s.step_kernel->steps_per_s)},
@@ -32,43 +29,9 @@ nlohmann::json to_json(const AllocationsSection& s) {
   return out;
 }
 
-nlohmann::json to_json(const CertificateSection& s) {
-  nlohmann::json out = {{"calls", s.calls},
-                        {"obstacles", s.obstacles},
-                        {"scene_of_obstacles", s.scene_of_obstacles},
-                        {"cases", nlohmann::json::array()}};
-  for (const CertificateCase& c : s.cases)
-    out["cases"].push_back({{"robots", c.robots},
-                            {"rows", c.rows},
-                            {"warm_us", to_json(c.warm_us)},
-                            {"cold_us", to_json(c.cold_us)},
-                            {"warm_mean_iterations", c.warm_mean_iterations},
-                            {"cold_mean_iterations", c.cold_mean_iterations},
-                            {"mean_active_rows", c.mean_active_rows},
-                            {"not_optimal_calls", c.not_optimal_calls}});
-  return out;
-}
+nlohmann::json to_json(const CertificateSection& s) { return FieldWriter::to_json_fields(s); }
 
-nlohmann::json to_json(const PlannerSection& s) {
-  return {{"adam_iterations", s.adam_iterations},
-          {"basis_functions", s.basis_functions},
-          {"plan_calls", s.plan_calls},
-          {"plan_us", to_json(s.plan_us)},
-          {"fit_mode", s.fit_mode},
-          {"fit_samples", s.fit_samples},
-          {"exact_fit_calls", s.exact_fit_calls},
-          {"ipopt_fit_calls", s.ipopt_fit_calls},
-          {"scaling_agents", s.scaling_agents},
-          {"scaling_steps", s.scaling_steps},
-          {"exact_fit_us", to_json(s.exact_fit_us)},
-          {"ipopt_fit_us", to_json(s.ipopt_fit_us)},
-          {"ipopt_over_exact", to_json(s.ipopt_over_exact)},
-          {"max_weight_difference", s.max_weight_difference},
-          {"exact_objective", s.exact_objective},
-          {"ipopt_objective", s.ipopt_objective},
-          {"exact_active_sets_examined", s.exact_active_sets_examined},
-          {"ipopt_iterations", s.ipopt_iterations}};
-}
+nlohmann::json to_json(const PlannerSection& s) { return FieldWriter::to_json_fields(s); }
 
 nlohmann::json to_json(const ScalingSection& s) {
   nlohmann::json out = {{"steps", s.steps},
@@ -103,23 +66,7 @@ nlohmann::json to_json(const ScalingSection& s) {
   return out;
 }
 
-nlohmann::json to_json(const ExperimentSection& e) {
-  nlohmann::json out = {{"config", e.config},
-                        {"runs", e.runs},
-                        {"failed_runs", e.failed_runs},
-                        {"complete", e.complete},
-                        {"jobs1_s", to_json(e.jobs1_s)},
-                        {"jobs2_s", to_json(e.jobs2_s)},
-                        {"speedup", to_json(e.speedup)},
-                        {"cores_used_jobs1", to_json(e.cores_used_jobs1)},
-                        {"cores_used_jobs2", to_json(e.cores_used_jobs2)},
-                        {"identical_outputs", e.identical_outputs},
-                        {"peak_rss_mb_jobs1", e.peak_rss_mb_jobs1},
-                        {"peak_rss_mb_jobs2", e.peak_rss_mb_jobs2},
-                        {"peak_rss_is_phase_peak", e.peak_rss_is_phase_peak}};
-  if (!e.identical_outputs) out["first_difference"] = e.first_difference;
-  return out;
-}
+nlohmann::json to_json(const ExperimentSection& e) { return FieldWriter::to_json_fields(e); }
 
 nlohmann::json to_json(const BenchTarget& t) {
   return {{"id", t.id},

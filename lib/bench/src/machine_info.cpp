@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "formbench/core/allocation_counter.hpp"
+#include "formbench/core/fields.hpp"
 #include "formbench/experiment/output_folder.hpp"
 
 #ifndef FORMBENCH_BENCH_BUILD_TYPE
@@ -59,18 +60,6 @@ MachineInfo machine_info() {
   return m;
 }
 
-nlohmann::json to_json(const MachineInfo& m) {
-  return {{"cpu_model", m.cpu_model},
-          {"logical_cores", m.logical_cores},
-          {"compiler", m.compiler},
-          {"build_type", m.build_type},
-          {"cxx_flags", m.cxx_flags},
-          {"kernel", m.kernel},
-          {"host", m.host},
-          {"load_average_1min", m.load_average_1min},
-          {"allocation_counter", m.allocation_counter},
-          {"formbench_version", m.formbench_version},
-          {"git_commit", m.git_commit}};
-}
+nlohmann::json to_json(const MachineInfo& m) { return FieldWriter::to_json_fields(m); }
 
 }  // namespace formbench

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "formbench/core/fields.hpp"
 #include "formbench/core/printf_text.hpp"
 
 namespace formbench {
@@ -33,9 +34,7 @@ SampleSummary summarize(std::vector<double> samples) {
   return s;
 }
 
-nlohmann::json to_json(const SampleSummary& s) {
-  return {{"median", s.median}, {"q1", s.q1}, {"q3", s.q3}, {"min", s.min}, {"max", s.max}, {"samples", s.samples}};
-}
+nlohmann::json to_json(const SampleSummary& s) { return FieldWriter::to_json_fields(s); }
 
 std::string format_fixed(double value, int decimals) {
   return printf_text("%.*f", decimals, value);

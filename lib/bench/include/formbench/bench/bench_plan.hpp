@@ -39,6 +39,24 @@ struct BenchPlan {
   std::filesystem::path experiment_config = "configs/paper.yaml";  ///< relative to the root
   std::vector<std::string> sections;
   bool wants(const std::string& section) const;
+  /// The JSON fields (written by FieldWriter, formbench/core/fields.hpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("repeats", repeats);
+    a.field("trial_steps", trial_steps);
+    a.field("allocation_warmup_steps", allocation_warmup_steps);
+    a.field("allocation_measured_steps", allocation_measured_steps);
+    a.field("certificate_robots", certificate_robots);
+    a.field("certificate_calls", certificate_calls);
+    a.field("plan_calls", plan_calls);
+    a.field("fit_samples", fit_samples);
+    a.field("exact_fit_calls", exact_fit_calls);
+    a.field("ipopt_fit_calls", ipopt_fit_calls);
+    a.field("scaling_agents", scaling_agents);
+    a.field("scaling_steps", scaling_steps);
+    a.field("experiment_config", experiment_config);
+    a.field("sections", sections);
+  }
 };
 BenchPlan make_bench_plan(const BenchOptions& options);
 nlohmann::json to_json(const BenchPlan& plan);

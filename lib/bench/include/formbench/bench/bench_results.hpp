@@ -1,7 +1,8 @@
 #pragma once
 // The figures of `formbench bench` (benchmark_suite.hpp), one typed struct per section, written
-// to JSON only by to_json (the file of --json; its layout is docs/performance.md's) and to text
-// only by format_bench_report (benchmark_report.hpp). A section that did not run is absent.
+// to JSON only by to_json (the file of --json; its layout is docs/performance.md's), through each
+// record's field list (FieldWriter, formbench/core/fields.hpp) where it has one, and to text only
+// by format_bench_report (benchmark_report.hpp). A section that did not run is absent.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -26,6 +27,14 @@ struct MethodTiming {
   std::string observed_true_cost;  ///< "" for kinds that observe none
   SampleSummary steps_per_s;
   double us_per_step = 0.0;        ///< 1e6 / median steps/s
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("label", label);
+    a.field("kind", kind);
+    a.field("observed_true_cost", observed_true_cost);
+    a.field("steps_per_s", steps_per_s);
+    a.field("us_per_step", us_per_step);
+  }
 };
 
 /// ClosedLoopTrial::step alone of the case held to a step target.
@@ -66,6 +75,17 @@ struct CertificateCase {
   double cold_mean_iterations = 0.0;
   double mean_active_rows = 0.0;
   long not_optimal_calls = 0;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("robots", robots);
+    a.field("rows", rows);
+    a.field("warm_us", warm_us);
+    a.field("cold_us", cold_us);
+    a.field("warm_mean_iterations", warm_mean_iterations);
+    a.field("cold_mean_iterations", cold_mean_iterations);
+    a.field("mean_active_rows", mean_active_rows);
+    a.field("not_optimal_calls", not_optimal_calls);
+  }
 };
 
 struct CertificateSection {
@@ -73,6 +93,13 @@ struct CertificateSection {
   std::size_t obstacles = 0;
   std::string scene_of_obstacles;
   std::vector<CertificateCase> cases;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("calls", calls);
+    a.field("obstacles", obstacles);
+    a.field("scene_of_obstacles", scene_of_obstacles);
+    a.field("cases", cases);
+  }
 };
 
 struct PlannerSection {
@@ -93,6 +120,28 @@ struct PlannerSection {
   double ipopt_objective = 0.0;
   int exact_active_sets_examined = 0;
   int ipopt_iterations = 0;
+  /// Every member but the label.
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("adam_iterations", adam_iterations);
+    a.field("basis_functions", basis_functions);
+    a.field("plan_calls", plan_calls);
+    a.field("plan_us", plan_us);
+    a.field("fit_mode", fit_mode);
+    a.field("fit_samples", fit_samples);
+    a.field("exact_fit_calls", exact_fit_calls);
+    a.field("ipopt_fit_calls", ipopt_fit_calls);
+    a.field("scaling_agents", scaling_agents);
+    a.field("scaling_steps", scaling_steps);
+    a.field("exact_fit_us", exact_fit_us);
+    a.field("ipopt_fit_us", ipopt_fit_us);
+    a.field("ipopt_over_exact", ipopt_over_exact);
+    a.field("max_weight_difference", max_weight_difference);
+    a.field("exact_objective", exact_objective);
+    a.field("ipopt_objective", ipopt_objective);
+    a.field("exact_active_sets_examined", exact_active_sets_examined);
+    a.field("ipopt_iterations", ipopt_iterations);
+  }
 };
 
 struct ExperimentSection {
@@ -106,6 +155,23 @@ struct ExperimentSection {
   double peak_rss_mb_jobs1 = 0.0;
   double peak_rss_mb_jobs2 = 0.0;
   bool peak_rss_is_phase_peak = true;
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("config", config);
+    a.field("runs", runs);
+    a.field("failed_runs", failed_runs);
+    a.field("complete", complete);
+    a.field("jobs1_s", jobs1_s);
+    a.field("jobs2_s", jobs2_s);
+    a.field("speedup", speedup);
+    a.field("cores_used_jobs1", cores_used_jobs1);
+    a.field("cores_used_jobs2", cores_used_jobs2);
+    a.field("identical_outputs", identical_outputs);
+    if (!identical_outputs) a.field("first_difference", first_difference);
+    a.field("peak_rss_mb_jobs1", peak_rss_mb_jobs1);
+    a.field("peak_rss_mb_jobs2", peak_rss_mb_jobs2);
+    a.field("peak_rss_is_phase_peak", peak_rss_is_phase_peak);
+  }
 };
 
 /// One performance target (targets.hpp).

@@ -20,6 +20,21 @@ struct MachineInfo {
   bool allocation_counter = false;  ///< the counting allocator is linked (allocation_counter.hpp)
   std::string formbench_version;
   std::string git_commit;
+  /// The JSON fields (written by FieldWriter, formbench/core/fields.hpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("cpu_model", cpu_model);
+    a.field("logical_cores", logical_cores);
+    a.field("compiler", compiler);
+    a.field("build_type", build_type);
+    a.field("cxx_flags", cxx_flags);
+    a.field("kernel", kernel);
+    a.field("host", host);
+    a.field("load_average_1min", load_average_1min);
+    a.field("allocation_counter", allocation_counter);
+    a.field("formbench_version", formbench_version);
+    a.field("git_commit", git_commit);
+  }
 };
 
 MachineInfo machine_info();

@@ -18,6 +18,16 @@ struct SampleSummary {
   double min = 0.0;
   double max = 0.0;
   int count() const { return static_cast<int>(samples.size()); }
+  /// The JSON fields (written by FieldWriter, formbench/core/fields.hpp).
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("median", median);
+    a.field("q1", q1);
+    a.field("q3", q3);
+    a.field("min", min);
+    a.field("max", max);
+    a.field("samples", samples);
+  }
 };
 
 /// Throws std::invalid_argument when `samples` is empty or holds a non-finite value.
