@@ -148,10 +148,10 @@ def main():
     parser.add_argument("--jobs", type=int, default=0, help="threads of each formbench run (default: all cores)")
     parser.add_argument("--folders", type=int, default=2,
                         help="result folders made or checked at once (default 2; results do not depend on it)")
-    parser.add_argument("--cells", default="", help="comma-separated substrings of cell labels (default: all)")
-    parser.add_argument("--worlds", default="", help="comma-separated worlds (default: all)")
-    parser.add_argument("--kinds", default="",
-                        help="comma-separated cell kinds: factorial, default, oracle, literal, one-at-a-time (default: all)")
+    # The filters of the cells to make: each a comma-separated list, empty for all.
+    for flag, items in [("--cells", "substrings of cell labels"), ("--worlds", "worlds"),
+                        ("--kinds", "cell kinds: factorial, default, oracle, literal, one-at-a-time")]:
+        parser.add_argument(flag, default="", help=f"comma-separated {items} (default: all)")
     parser.add_argument("--shard", default="", help="K/N: run shard K of N of every cell into the cache only")
     parser.add_argument("--trials-scale", type=float, default=1.0,
                         help="scale the plan's trials (a quick look; such folders are not the plan's)")
