@@ -322,6 +322,10 @@ TEST_CASE("basis registry and spec validation", "[basis]") {
   expected.push_back("protection_softmin");
   REQUIRE(basis_function_names() == expected);
   REQUIRE(paper_basis_function_names() == paper);
+  BasisDefinition unmade;
+  unmade.name = "nothing";
+  CHECK_THROWS_WITH(register_basis_function(unmade), "basis function 'nothing' has no make function");
+  CHECK(basis_function_names() == expected);
   try {
     make_basis_function(spec_named("proximty", NeighbourKind::all));
     FAIL("an unknown name must throw");

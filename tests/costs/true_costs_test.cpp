@@ -260,6 +260,8 @@ TEST_CASE("true cost registry by name", "[true_costs]") {
   CHECK_THROWS_AS(register_true_cost({"obstacle", "1", "twice", {}, true, true_cost("obstacle").value}),
                   std::invalid_argument);
   CHECK_THROWS_AS(register_true_cost({"nothing", "1", "no value", {}, true, nullptr}), std::invalid_argument);
+  CHECK_THROWS_WITH(register_true_cost({"nothing", "1", "no value", {}, true, nullptr}),
+                    "true cost 'nothing' has no value function");
 }
 
 TEST_CASE("true cost config validation names the YAML key, not the member", "[true_costs]") {

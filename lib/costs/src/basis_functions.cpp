@@ -466,9 +466,8 @@ void BasisSpec::validate() const {
 const std::vector<BasisDefinition>& basis_registry() { return basis_entries(); }
 
 bool register_basis_function(BasisDefinition definition) {
-  if (!definition.make)
-    throw std::invalid_argument("basis function '" + definition.name + "' has no make function");
-  add_entry(basis_entries(), &BasisDefinition::name, std::move(definition), "basis function");
+  add_entry(basis_entries(), &BasisDefinition::name, std::move(definition), "basis function", &BasisDefinition::make,
+            "make");
   return true;
 }
 

@@ -91,9 +91,8 @@ TrueCostTerms true_cost_terms(const Eigen::Ref<const Eigen::Matrix2Xd>& agents,
 const std::vector<TrueCostDefinition>& true_cost_registry() { return registry(); }
 
 bool register_true_cost(TrueCostDefinition definition) {
-  if (!definition.value)
-    throw std::invalid_argument("true cost '" + definition.name + "' has no value function");
-  add_entry(registry(), &TrueCostDefinition::name, std::move(definition), "true cost");
+  add_entry(registry(), &TrueCostDefinition::name, std::move(definition), "true cost", &TrueCostDefinition::value,
+            "value");
   return true;
 }
 

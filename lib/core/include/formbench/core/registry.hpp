@@ -1,8 +1,8 @@
 #pragma once
 // What every registry of formbench does with its entries (true costs, method kinds, basis
 // functions): add one under a name not taken yet, find one by name, list the names, all in
-// registration order. Each registry keeps its entries in its own vector and checks its own
-// entry's functions; these templates are the part they share.
+// registration order. Each registry keeps its entries in its own vector and says which of its
+// entry's functions must be set; these templates are the part they share.
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,6 +26,17 @@ void add_entry(std::vector<Entry>& entries, std::string Entry::*name, Entry entr
   if (find_entry(entries, name, entry.*name))
     throw std::invalid_argument(std::string(what) + " '" + entry.*name + "' is registered twice");
   entries.push_back(std::move(entry));
+}
+
+/// add_entry() of an entry whose function member `function` must be set: std::invalid_argument
+/// "<what> '<name>' has no <function_name> function" when it is not.
+template <class Entry, class Function>
+void add_entry(std::vector<Entry>& entries, std::string Entry::*name, Entry entry, std::string_view what,
+               Function Entry::*function, std::string_view function_name) {
+  if (!(entry.*function))
+    throw std::invalid_argument(std::string(what) + " '" + entry.*name + "' has no " + std::string(function_name) +
+                                " function");
+  add_entry(entries, name, std::move(entry), what);
 }
 
 /// The names of the entries for which `keep(entry)` holds, in registration order.
