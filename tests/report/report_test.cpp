@@ -196,10 +196,10 @@ TEST_CASE("report: results/paper's page, the paper's own claim values and the or
 
 TEST_CASE("report: a baseline marks exactly the cells compare finds moved", "[report]") {
   const fs::path base = paper_copy("baseline");
-  // One cell moved by 13% in the baseline's tables.csv; its TOTAL row left alone.
+  // One cell moved by 11% in the baseline's tables.csv; its TOTAL row left alone.
   const std::string csv = read_file(base / "tables.csv");
-  write_file_atomically(base / "tables.csv", replace_once(csv, "protection,env1,FP-AW,0.112784747,0.0152259648,2.65685125",
-                                                          "protection,env1,FP-AW,0.112784747,0.0152259648,3"));
+  write_file_atomically(base / "tables.csv", replace_once(csv, "protection,env1,FP-AW,0.115101105,0.00884979188,2.71141732",
+                                                          "protection,env1,FP-AW,0.115101105,0.00884979188,3"));
   const ReportInput in = read_report_input({kPaperFolder, kClaims, base, 0.05});
   REQUIRE(in.baseline);
   std::vector<std::string> moved;
