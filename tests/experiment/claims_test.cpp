@@ -582,6 +582,19 @@ TEST_CASE("claims: a claims file's errors name the file, line and field", "[clai
       "t.yaml", head + "    kind: ratio\n    parameters: {true_cost: p, method: A, reference: B}\n" + tail +
                     "  - id: x\n    text: t\n    kind: ratio\n    parameters: {true_cost: p, method: A, reference: B}\n" + tail, t);
   CHECK(twice.find("given twice") != std::string::npos);
+  CHECK(twice.find("t.yaml:9:") != std::string::npos);  // the second claim's id
+  CHECK(twice.find("field 'claims[1].id'") != std::string::npos);
+  // A list given empty is not a list left out (which means every environment, or every other method).
+  const std::string no_env = error_of(
+      "n.yaml", head + "    kind: ratio\n    parameters: {true_cost: p, method: A, reference: B, environments: []}\n" + tail, t);
+  CHECK(no_env.find("n.yaml:5") != std::string::npos);
+  CHECK(no_env.find("field 'claims[0].parameters.environments': needs at least one environment") != std::string::npos);
+  const std::string no_others = error_of(
+      "o.yaml", head + "    kind: lead_margin\n    parameters: {true_cost: p, method: A, others: []}\n" + tail, t);
+  CHECK(no_others.find("field 'claims[0].parameters.others': needs at least one method") != std::string::npos);
+  const std::string level = error_of("l.yaml", "bootstrap: {level: 1}\n" + head + "    kind: ratio\n    parameters: {true_cost: p, method: A, reference: B}\n" + tail, t);
+  CHECK(level.find("l.yaml:1") != std::string::npos);
+  CHECK(level.find("field 'bootstrap.level': must lie in (0, 1), got 1") != std::string::npos);
   const std::string params = "    kind: ratio\n    parameters: {true_cost: p, method: A, reference: B}\n";
   const std::string bad_holds = error_of("h.yaml", head + params + "    threshold: 1\n    holds_if: roughly\n    required: true\n", t);
   CHECK(bad_holds.find("h.yaml:7") != std::string::npos);

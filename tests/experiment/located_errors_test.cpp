@@ -350,14 +350,17 @@ TEST_CASE("every key of every shipped config, broken, is named at its line or it
         "method affine.follower_gain_per_s", "method barrier_certificate.safety_radius_m",
         "method fault_injection.throw_at_step", "experiment true_cost_parameters.tau_p", "experiment leader.gain",
         "experiment initial_perturbation.position_m", "experiment trials", "scene arena.x_min",
-        "scene agents[0].pose", "claims bootstrap.level", "claims claims[0].parameters", "paper tables methods"})
+        "scene agents[0].pose", "claims bootstrap.level", "claims claims[0].parameters",
+        "claims claims[0].parameters.baselines", "claims claims[2].parameters.others",
+        "claims claims[5].parameters.reference", "claims claims[0].aspect", "paper tables methods"})
     CHECK(walk.walked().count(key) == 1);
   // Ranges reached: declared in field lists, given by hand to a reader, read only when given,
   // read only for one word of another key.
   for (const char* key : {"method planner.adam.beta1", "method adaptive_weights.forgetting_range",
                           "method planner.basis[1].neighbours.k", "method shape.ring_radius_m",
                           "experiment leader.lag_distance_m", "experiment true_cost_parameters.obstacle_radius_m",
-                          "experiment seed", "claims bootstrap.level"})
+                          "experiment seed", "claims bootstrap.level", "claims bootstrap.seed",
+                          "claims bootstrap.resamples"})
     CHECK(walk.ranged().count(key) == 1);
 }
 

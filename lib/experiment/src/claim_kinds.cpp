@@ -17,74 +17,110 @@ bool contains(const std::vector<std::string>& names, const std::string& n) {
   return std::find(names.begin(), names.end(), n) != names.end();
 }
 
-/// A method name of the folder at `key`; `index` >= 0 for an element of a list.
-void check_method(const YamlReader& r, const std::string& key, const std::string& name, const Tables& t) {
+/// A method name of the folder at `key`.
+void check_method(const std::string& key, const std::string& name, const Tables& t) {
   if (!contains(t.methods, name))
-    r.fail(key, "'" + name + "' is not a method of the result folder (methods: " + join(t.methods) + ")");
+    throw FieldError(key, "'" + name + "' is not a method of the result folder (methods: " + join(t.methods) + ")");
 }
 
-std::vector<std::string> method_list(YamlReader& r, const std::string& key, const Tables& t) {
-  std::vector<std::string> names = r.strings(key);
-  if (names.empty()) r.fail(key, "needs at least one method");
-  for (const std::string& n : names) check_method(r, key, n, t);
-  return names;
+void check_methods(const std::string& key, const std::vector<std::string>& names, const Tables& t) {
+  for (const std::string& n : names) check_method(key, n, t);
 }
 
-/// The fields every kind has: true_cost and environments.
-ClaimParameters read_scope(YamlReader& r, const Tables& t) {
+void check_not_empty(const std::string& key, const std::vector<std::string>& names, const char* what) {
+  if (names.empty()) throw FieldError(key, std::string("needs at least one ") + what);
+}
+
+}  // namespace
+
+void ClaimParameterFields::validate() const {
+  if (environments) check_not_empty("environments", *environments, "environment");
+  switch (form) {
+    case ClaimForm::kMethodsAgainstBaselines:
+      check_not_empty("methods", methods, "method");
+      check_not_empty("baselines", baselines, "method");
+      for (const std::string& m : methods)
+        if (contains(baselines, m)) throw FieldError("baselines", "'" + m + "' is also one of the methods");
+      break;
+    case ClaimForm::kMethodAgainstOthers:
+      if (others) {
+        check_not_empty("others", *others, "method");
+        if (contains(*others, method)) throw FieldError("others", "must not name the claim's method '" + method + "'");
+      }
+      break;
+    case ClaimForm::kMethodAgainstReference:
+      if (reference == method) throw FieldError("reference", "must differ from method");
+      break;
+  }
+}
+
+void ClaimKindRef::read_field(YamlReader& reader, const std::string& key) {
+  kind_ = find_claim_kind(
+      reader.choice(key, claim_kind_names(), kind_ ? std::optional<std::string>(kind_->name()) : std::nullopt));
+}
+
+ClaimParameters resolve_claim_parameters(const ClaimParameterFields& f, const Tables& t) {
   ClaimParameters p;
-  p.true_cost = CostSelector::from_word(r.string("true_cost"));
+  p.true_cost = CostSelector::from_word(f.true_cost);
   if (!p.true_cost.is_every() && !contains(t.true_costs, p.true_cost.name()))
-    r.fail("true_cost", "'" + p.true_cost.name() + "' is not a true cost of the result folder (true costs: " +
-                            join(t.true_costs) + "; " + kEveryTrueCostWord + " = every one)");
-  if (r.has("environments")) {
-    p.environments = r.strings("environments");
-    if (p.environments.empty()) r.fail("environments", "needs at least one environment");
-    for (const std::string& e : p.environments)
-      if (!contains(t.environments, e))
-        r.fail("environments", "'" + e + "' is not an environment of the result folder (environments: " +
-                                   join(t.environments) + ")");
-  } else {
-    p.environments = t.environments;
+    throw FieldError("true_cost", "'" + p.true_cost.name() + "' is not a true cost of the result folder (true costs: " +
+                                      join(t.true_costs) + "; " + kEveryTrueCostWord + " = every one)");
+  p.environments = f.environments.value_or(t.environments);
+  for (const std::string& e : p.environments)
+    if (!contains(t.environments, e))
+      throw FieldError("environments", "'" + e + "' is not an environment of the result folder (environments: " +
+                                           join(t.environments) + ")");
+  switch (f.form) {
+    case ClaimForm::kMethodsAgainstBaselines:
+      check_methods("methods", f.methods, t);
+      check_methods("baselines", f.baselines, t);
+      p.methods = f.methods;
+      p.others = f.baselines;
+      break;
+    case ClaimForm::kMethodAgainstOthers:
+      check_method("method", f.method, t);
+      p.methods = {f.method};
+      if (f.others) {
+        check_methods("others", *f.others, t);
+        p.others = *f.others;
+      } else {
+        for (const std::string& m : t.methods)
+          if (m != f.method) p.others.push_back(m);
+        if (p.others.empty()) throw FieldError("method", "the result folder has no other method to compare with");
+      }
+      break;
+    case ClaimForm::kMethodAgainstReference:
+      check_method("method", f.method, t);
+      check_method("reference", f.reference, t);
+      p.methods = {f.method};
+      p.others = {f.reference};
+      break;
   }
   return p;
 }
 
-/// `others` when given, else every method of the folder but `method`.
-std::vector<std::string> read_others(YamlReader& r, const std::string& method, const Tables& t) {
-  std::vector<std::string> others;
-  if (r.has("others")) {
-    others = method_list(r, "others", t);
-    if (contains(others, method)) r.fail("others", "must not name the claim's method '" + method + "'");
+ClaimParameterFields claim_parameter_fields(const ClaimParameters& p, ClaimForm form) {
+  ClaimParameterFields f;
+  f.form = form;
+  f.true_cost = p.true_cost.word();
+  f.environments = p.environments;
+  if (form == ClaimForm::kMethodsAgainstBaselines) {
+    f.methods = p.methods;
+    f.baselines = p.others;
   } else {
-    for (const std::string& m : t.methods)
-      if (m != method) others.push_back(m);
-    if (others.empty()) r.fail("method", "the result folder has no other method to compare with");
+    f.method = p.methods.at(0);
+    if (form == ClaimForm::kMethodAgainstOthers) f.others = p.others;
+    else f.reference = p.others.at(0);
   }
-  return others;
+  return f;
 }
 
-nlohmann::json scope_json(const ClaimParameters& p) {
-  return {{"true_cost", p.true_cost.word()}, {"environments", p.environments}};
-}
+namespace {
 
 /// mean_reduction and least_reduction: methods P against baselines S, pair by pair.
 class Reduction : public ClaimKind {
  public:
-  ClaimParameters read(YamlReader& r, const Tables& t) const override {
-    ClaimParameters p = read_scope(r, t);
-    p.methods = method_list(r, "methods", t);
-    p.others = method_list(r, "baselines", t);
-    for (const std::string& m : p.methods)
-      if (contains(p.others, m)) r.fail("baselines", "'" + m + "' is also one of the methods");
-    return p;
-  }
-  nlohmann::json to_json(const ClaimParameters& p) const override {
-    nlohmann::json j = scope_json(p);
-    j["methods"] = p.methods;
-    j["baselines"] = p.others;
-    return j;
-  }
+  ClaimForm form() const override { return ClaimForm::kMethodsAgainstBaselines; }
 
  protected:
   /// 1 - T(p) / T(s) for every pair, methods outer.
@@ -120,20 +156,7 @@ class LeastReduction final : public Reduction {
 /// lead_margin and worst_ratio: one method against the others.
 class OneAgainstOthers : public ClaimKind {
  public:
-  ClaimParameters read(YamlReader& r, const Tables& t) const override {
-    ClaimParameters p = read_scope(r, t);
-    p.methods = {r.string("method")};
-    check_method(r, "method", p.methods[0], t);
-    p.others = read_others(r, p.methods[0], t);
-    return p;
-  }
-  nlohmann::json to_json(const ClaimParameters& p) const override {
-    nlohmann::json j = scope_json(p);
-    j["method"] = p.methods[0];
-    j["others"] = p.others;
-    return j;
-  }
-
+  ClaimForm form() const override { return ClaimForm::kMethodAgainstOthers; }
 };
 
 class LeadMargin final : public OneAgainstOthers {
@@ -160,23 +183,9 @@ class WorstRatio final : public OneAgainstOthers {
 class Ratio final : public ClaimKind {
  public:
   const char* name() const override { return "ratio"; }
-  ClaimParameters read(YamlReader& r, const Tables& t) const override {
-    ClaimParameters p = read_scope(r, t);
-    p.methods = {r.string("method")};
-    check_method(r, "method", p.methods[0], t);
-    p.others = {r.string("reference")};
-    check_method(r, "reference", p.others[0], t);
-    if (p.others[0] == p.methods[0]) r.fail("reference", "must differ from method");
-    return p;
-  }
+  ClaimForm form() const override { return ClaimForm::kMethodAgainstReference; }
   double value(const Tables& t, const ClaimParameters& p) const override {
     return relative_total(t, p.methods[0], p) / relative_total(t, p.others[0], p);
-  }
-  nlohmann::json to_json(const ClaimParameters& p) const override {
-    nlohmann::json j = scope_json(p);
-    j["method"] = p.methods[0];
-    j["reference"] = p.others[0];
-    return j;
   }
 };
 

@@ -51,45 +51,6 @@ constexpr const char* kSecondOpinion =
     "environment vote: the claim's value on each of its environments alone; it agrees when the claim holds in "
     "at least half of them";
 
-/// holds_if as a map, {at_least: t} ... {within: [low, high]}, or the first version's scalar
-/// `holds_if: at_least` with a sibling `threshold`.
-HoldsRule read_holds_rule(YamlReader& c) {
-  HoldsRule rule;
-  if (c.has_map("holds_if")) {
-    if (c.has("threshold"))
-      c.fail("threshold", "holds_if {...} states its own bound: remove threshold");
-    YamlReader h = c.child("holds_if");
-    const std::vector<std::string> names = enum_names<HoldsIf>();
-    int given = 0;
-    for (const std::string& n : names) given += h.has(n) ? 1 : 0;
-    if (given != 1) h.fail("", "needs exactly one of " + join(names));
-    for (const std::string& n : names) {
-      if (!h.has(n)) continue;
-      rule.kind = *enum_from_string<HoldsIf>(n);
-      if (rule.kind == HoldsIf::kWithin) {
-        const std::vector<double> band = h.numbers(n, 2);
-        rule.low = band[0];
-        rule.high = band[1];
-        if (!(rule.low < rule.high)) h.fail(n, "the band [low, high] needs low < high");
-      } else {
-        rule.threshold = h.number(n);
-      }
-    }
-    h.finish();
-    return rule;
-  }
-  std::vector<std::string> one_sided = enum_names<HoldsIf>();
-  one_sided.erase(std::remove(one_sided.begin(), one_sided.end(), "within"), one_sided.end());
-  if (c.has("holds_if") && !c.has_map("holds_if")) {
-    YamlReader peek = c;  // a copy: the error below must not mark the key as read twice
-    if (peek.string("holds_if") == "within")
-      c.fail("holds_if", "a band is written holds_if: {within: [low, high]}");
-  }
-  rule.kind = *enum_from_string<HoldsIf>(c.choice("holds_if", one_sided));
-  rule.threshold = c.number("threshold");
-  return rule;
-}
-
 nlohmann::json interval_json(const ClaimInterval& i) {
   if (!i.available)
     return {{"available", false}, {"low", nullptr}, {"high", nullptr}, {"undefined_resamples", 0}, {"confident", false}};
@@ -167,6 +128,58 @@ bool HoldsRule::settled(double lo, double hi, bool verdict) const {
   return verdict ? holds(lo) && holds(hi) : (hi < low || lo > high);
 }
 
+void HoldsRule::read_field(YamlReader& c, const std::string& key) {
+  if (c.has_map(key)) {
+    if (c.has("threshold"))
+      c.fail("threshold", key + " {...} states its own bound: remove threshold");
+    YamlReader h = c.child(key);
+    const std::vector<std::string> names = enum_names<HoldsIf>();
+    int given = 0;
+    for (const std::string& n : names) given += h.has(n) ? 1 : 0;
+    if (given != 1) h.fail("", "needs exactly one of " + join(names));
+    for (const std::string& n : names) {
+      if (!h.has(n)) continue;
+      kind = *enum_from_string<HoldsIf>(n);
+      if (kind == HoldsIf::kWithin) {
+        const std::vector<double> band = h.numbers(n, 2);
+        low = band[0];
+        high = band[1];
+        if (!(low < high)) h.fail(n, "the band [low, high] needs low < high");
+      } else {
+        threshold = h.number(n);
+      }
+    }
+    h.finish();
+    return;
+  }
+  std::vector<std::string> one_sided = enum_names<HoldsIf>();
+  one_sided.erase(std::remove(one_sided.begin(), one_sided.end(), to_string(HoldsIf::kWithin)), one_sided.end());
+  if (c.has(key)) {
+    YamlReader peek = c;  // a copy: the error below must not mark the key as read twice
+    if (peek.string(key) == to_string(HoldsIf::kWithin))
+      c.fail(key, "a band is written " + key + ": {within: [low, high]}");
+  }
+  kind = *enum_from_string<HoldsIf>(c.choice(key, one_sided));
+  threshold = c.number("threshold");
+}
+
+nlohmann::json HoldsRule::write_field() const {
+  if (kind == HoldsIf::kWithin) return {{to_string(kind), {low, high}}};
+  return {{to_string(kind), threshold}};
+}
+
+void Claim::validate() const {
+  if (id.empty()) throw FieldError("id", "must not be empty");
+}
+
+void ClaimsFile::validate() const {
+  if (claims.empty()) throw FieldError("claims", "needs at least one claim");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < claims.size(); ++i)
+    if (!ids.insert(claims[i].id).second)
+      throw FieldError("claims[" + std::to_string(i) + "].id", "claim id '" + claims[i].id + "' is given twice");
+}
+
 std::string HoldsRule::describe(int digits) const {
   // digits < 0: every number as the tables write it (format_number), for machine-read reports.
   auto show = [&](double v) { return digits < 0 ? format_number(v) : fixed(v, digits); };
@@ -177,42 +190,25 @@ std::string HoldsRule::describe(int digits) const {
 ClaimsFile load_claims_file(const std::filesystem::path& file, const Tables& tables) {
   YamlReader r(load_yaml_file(file), file.string());
   ClaimsFile out;
+  FieldReader::read_into(r, out);
   out.file = file.string();
-  YamlReader b = r.child("bootstrap", true);
-  out.bootstrap.resamples = static_cast<int>(b.integer("resamples", 1, 1'000'000, 2000));
-  out.bootstrap.seed = static_cast<std::uint64_t>(b.integer("seed", 0, 1LL << 62, 1));
-  out.bootstrap.level = b.number_in("level", 0, 1, 0.95);
-  if (out.bootstrap.level <= 0 || out.bootstrap.level >= 1) b.fail("level", "must lie strictly between 0 and 1");
-  b.finish();
-  out.zero_rule = *enum_from_string<ZeroRule>(r.choice("zero_rule", enum_names<ZeroRule>(), "resolution_floor"));
-  if (r.has("paper_tables")) {
-    const std::filesystem::path p = (file.parent_path() / r.string("paper_tables")).lexically_normal();
-    if (const std::string problem = unreadable_file_reason(p); !problem.empty())
-      r.fail("paper_tables", p.string() + ": " + problem);
-    out.paper_tables = p;
-  }
-  std::vector<YamlReader> claims = r.children("claims");
-  if (claims.empty()) r.fail("claims", "needs at least one claim");
-  std::set<std::string> ids;
-  for (YamlReader& c : claims) {
-    Claim claim;
-    claim.id = c.string("id");
-    if (claim.id.empty()) c.fail("id", "must not be empty");
-    if (!ids.insert(claim.id).second) c.fail("id", "claim id '" + claim.id + "' is given twice");
-    claim.text = c.string("text");
-    if (c.has("aspect")) {
-      claim.aspect = *enum_from_string<ClaimAspect>(c.choice("aspect", enum_names<ClaimAspect>()));
+  // What needs more than the file: the paper's tables it names, and the folder's names.
+  check_at(r, [&] {
+    if (!out.paper_tables_file.empty()) {
+      const std::filesystem::path p = (file.parent_path() / out.paper_tables_file).lexically_normal();
+      if (const std::string problem = unreadable_file_reason(p); !problem.empty())
+        throw FieldError("paper_tables", p.string() + ": " + problem);
+      out.paper_tables = p;
     }
-    claim.kind = find_claim_kind(c.choice("kind", claim_kind_names()));
-    YamlReader parameters = c.child("parameters");
-    claim.parameters = claim.kind->read(parameters, tables);
-    parameters.finish();
-    claim.rule = read_holds_rule(c);
-    claim.required = c.boolean("required");
-    c.finish();
-    out.claims.push_back(std::move(claim));
-  }
-  r.finish();
+    for (std::size_t i = 0; i < out.claims.size(); ++i) {
+      Claim& claim = out.claims[i];
+      try {
+        claim.parameters = resolve_claim_parameters(claim.fields, tables);
+      } catch (const FieldError& e) {
+        throw e.within("claims[" + std::to_string(i) + "].parameters");
+      }
+    }
+  });
   return out;
 }
 
@@ -329,7 +325,7 @@ std::string claims_to_json(const ClaimsReport& report) {
                       {"text", c.text},
                       {"aspect", c.aspect ? nlohmann::json(to_string(*c.aspect)) : nlohmann::json(nullptr)},
                       {"kind", c.kind->name()},
-                      {"parameters", c.kind->to_json(c.parameters)},
+                      {"parameters", FieldWriter::to_json_fields(claim_parameter_fields(c.parameters, c.kind->form()))},
                       {"holds_if", to_string(c.rule.kind)},
                       {"threshold", band ? nlohmann::json(nullptr) : nlohmann::json(c.rule.threshold)},
                       {"band", band ? nlohmann::json({c.rule.low, c.rule.high}) : nlohmann::json(nullptr)},

@@ -96,7 +96,18 @@ class FieldReader {
   void field(const char* key, std::uint64_t& v) {
     v = static_cast<std::uint64_t>(r_.integer(key, 0, LLONG_MAX, static_cast<long long>(std::min<std::uint64_t>(v, LLONG_MAX))));
   }
+  /// An integer inside `range`, whose bounds are integers: checked exactly where it is read.
+  void field(const char* key, std::uint64_t& v, const ValueRange& range) {
+    const long long lo = range.has_low() ? static_cast<long long>(range.low) + (range.low_open ? 1 : 0) : 0;
+    const long long hi = range.has_high() ? static_cast<long long>(range.high) - (range.high_open ? 1 : 0) : LLONG_MAX;
+    v = static_cast<std::uint64_t>(
+        r_.integer(key, lo, hi, static_cast<long long>(std::min<std::uint64_t>(v, static_cast<std::uint64_t>(hi)))));
+  }
   void field(const char* key, std::vector<std::string>& v) { v = r_.strings(key, v); }
+  /// A list of strings that may be left out (nullopt: not given; an empty list is given).
+  void field(const char* key, std::optional<std::vector<std::string>>& v) {
+    if (r_.has(key)) v = r_.strings(key);
+  }
   /// Two numbers, each inside `each`.
   void field(const char* key, std::array<double, 2>& v, const ValueRange& each = {}) {
     const std::vector<double> read = r_.numbers(key, 2, std::vector<double>{v[0], v[1]}, each);
@@ -123,11 +134,17 @@ class FieldReader {
   void field(const char* key, E& v) {
     v = *enum_from_string<E>(r_.choice(key, enum_names<E>(), std::string(to_string(v))));
   }
+  /// An enum that may be left out (nullopt: not given).
+  template <ChoiceEnum E>
+  void field(const char* key, std::optional<E>& v) {
+    if (r_.has(key)) v = *enum_from_string<E>(r_.choice(key, enum_names<E>()));
+  }
   template <CustomField T>
   void field(const char* key, T& v) {
     v.read_field(r_, key);
   }
   /// A key the YAML must give (no default).
+  void required_field(const char* key, bool& v) { v = r_.boolean(key); }
   void required_field(const char* key, std::string& v) { v = r_.string(key); }
   void required_field(const char* key, int& v) { v = static_cast<int>(r_.integer(key, INT_MIN, INT_MAX)); }
   void required_field(const char* key, std::uint64_t& v) { v = static_cast<std::uint64_t>(r_.integer(key, 0, LLONG_MAX)); }
@@ -214,6 +231,13 @@ class FieldWriter {
   void field(const char* key, std::optional<std::vector<double>>& v, const char* absent_word) {
     j_[key] = v ? nlohmann::json(*v) : nlohmann::json(absent_word);
   }
+  void field(const char* key, std::optional<std::vector<std::string>>& v) {
+    j_[key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  }
+  template <ChoiceEnum E>
+  void field(const char* key, std::optional<E>& v) {
+    j_[key] = v ? nlohmann::json(to_string(*v)) : nlohmann::json(nullptr);
+  }
   template <class T>
   void required_field(const char* key, T& v) {
     field(key, v);
@@ -250,6 +274,9 @@ class FieldChecker {
  public:
   void field(const char* key, const double& v, const ValueRange& range) const { check_range(key, v, range); }
   void field(const char* key, const int& v, const ValueRange& range) const { check_range(key, v, range); }
+  void field(const char* key, const std::uint64_t& v, const ValueRange& range) const {
+    check_range(key, static_cast<double>(v), range);  // a bound of 2^53 or more is checked to a double's precision
+  }
   void field(const char* key, const std::array<double, 2>& v, const ValueRange& each) const {
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!each.contains(v[i])) throw FieldError(element(key, i), each.violation(v[i]));
@@ -276,6 +303,12 @@ class FieldChecker {
   }
   void field(const char*, const std::string&, const std::vector<std::string>&) const {}
   void field(const char*, const bool&, const char*, const char*) const {}
+  /// A required key is checked as an optional one.
+  template <class T>
+  void required_field(const char* key, const T& v) const {
+    field(key, v);
+  }
+  void required_field(const char*, const std::string&, const std::vector<std::string>&) const {}
   template <class T>
   void inline_fields(const T& v) const {
     check(v);

@@ -25,10 +25,18 @@
 
 namespace formbench {
 
+/// A claims file's `bootstrap` section.
 struct BootstrapSettings {
-  int resamples = 2000;
+  int resamples = 2000;  ///< per level
   std::uint64_t seed = 1;
-  double level = 0.95;
+  double level = 0.95;   ///< of the central percentile interval
+  void validate() const { check_fields(*this); }
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("resamples", resamples, ValueRange::between(1, 1'000'000));
+    a.field("seed", seed, ValueRange::between(0, 0x1p62));
+    a.field("level", level, ValueRange::above(0).below(1));
+  }
 };
 
 /// When a claim holds: value >= t (at_least), > t (above), <= t (at_most), < t (below), or
@@ -52,6 +60,11 @@ struct HoldsRule {
   bool settled(double lo, double hi, bool verdict) const;
   /// ">= 0.65", "in [0.65, 0.85]" (digits < 0: the numbers as format_number writes them).
   std::string describe(int digits = 2) const;
+  /// A claim's `holds_if` key, a field taking a map ({at_least: t} ... {within: [low, high]}) or
+  /// the first version's word (`holds_if: at_least`) with a sibling `threshold`; required.
+  void read_field(YamlReader& claim, const std::string& key);
+  /// The map form.
+  nlohmann::json write_field() const;
 };
 
 /// What part of a statement of the paper a claim checks: its direction (which method is lower)
@@ -63,21 +76,47 @@ inline std::span<const EnumChoice<ClaimAspect>> enum_choices(ClaimAspect) {
   return kChoices;
 }
 
+/// One element of a claims file's `claims` list.
 struct Claim {
   std::string id, text;
   std::optional<ClaimAspect> aspect;
-  const ClaimKind* kind = nullptr;
-  ClaimParameters parameters;
-  HoldsRule rule;
+  ClaimKindRef kind;
+  ClaimParameterFields fields;  ///< `parameters` as the file gives them (the kind's form)
+  ClaimParameters parameters;   ///< `fields` resolved against the folder (load_claims_file)
+  HoldsRule rule;               ///< `holds_if` (and `threshold`)
   bool required = false;
+
+  void validate() const;  ///< a non-empty id; throws FieldError
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.required_field("id", id);
+    a.required_field("text", text);
+    a.field("aspect", aspect);
+    a.field("kind", kind);  // required: no kind before it is read
+    if (kind) fields.form = kind->form();
+    a.required_field("parameters", fields);
+    a.field("holds_if", rule);
+    a.required_field("required", required);
+  }
 };
 
+/// A claims file (configs/claims/paper.yaml), one field list for its keys.
 struct ClaimsFile {
   std::string file;
   BootstrapSettings bootstrap;
   ZeroRule zero_rule = ZeroRule::kResolutionFloor;    ///< how the tables' relative costs are made
+  std::string paper_tables_file;                      ///< `paper_tables` as written; "" none
   std::optional<std::filesystem::path> paper_tables;  ///< resolved against the claims file's folder
   std::vector<Claim> claims;
+
+  void validate() const;  ///< at least one claim, no id twice; throws FieldError
+  template <class Archive>
+  void serialize(Archive& a) {
+    a.field("bootstrap", bootstrap);
+    a.field("zero_rule", zero_rule);
+    a.field("paper_tables", paper_tables_file);
+    a.field("claims", claims);
+  }
 };
 
 /// Read a claims file and check every name it uses against the folder's (`tables`). Throws
