@@ -90,7 +90,7 @@ int trial_command(const TrialFlags& f) {
     RunSpec spec;
     spec.environment_name = scene.name;
     spec.method_name = m.name;
-    spec.true_cost = request.observed_true_cost.empty() ? kAllTrueCosts : request.observed_true_cost;
+    spec.true_cost = request.observed_true_cost.empty() ? CostSelector::every() : CostSelector::one(request.observed_true_cost);
     spec.seed = seed;
     nlohmann::json out = to_json(make_run_record(spec, result));
     out["kind"] = m.kind;

@@ -24,7 +24,7 @@ namespace {
 
 /// A run of `method` in `env` observing `cost` ("all": scored on every true cost).
 RunRecord run(const std::string& env, const std::string& method, int trial,
-               const std::map<std::string, double>& means, const std::string& cost = kAllTrueCosts) {
+               const std::map<std::string, double>& means, const std::string& cost = kRunEveryTrueCostWord) {
   return test::run_record(env, method, cost, trial, means);
 }
 
@@ -156,7 +156,7 @@ TEST_CASE("claims: on the paper's own tables every claim holds, direction and ma
   // The whole check: every claim holds, and the second opinion agrees with every one.
   const Tables printed = paper_relative_tables(paper());
   std::vector<CellTrials> one_each;
-  for (const TableCell& c : printed.cells) one_each.push_back({{*c.mean}, {0}, kAllTrueCosts, 0});
+  for (const TableCell& c : printed.cells) one_each.push_back({{*c.mean}, {0}, CostSelector::every(), 0});
   ClaimsFile quick = file;
   quick.bootstrap.resamples = 50;
   const ClaimsReport report = check_claims(quick, printed, one_each);
@@ -401,9 +401,9 @@ TEST_CASE("claims: the bootstrap pairs the cells of one trajectory, not those of
   const std::vector<std::string> costs = {"p", "o"}, envs = {"e"}, methods = {"S", "M"};
   const Tables t = build_tables(costs, envs, methods, runs, kFine);
   const std::vector<CellTrials> trials = collect_cell_trials(costs, envs, methods, runs);
-  CHECK(trials[0].run_label == "all");
-  CHECK(trials[1].run_label == "p");
-  CHECK(trials[3].run_label == "o");
+  CHECK(trials[0].runs_true_cost == CostSelector::every());
+  CHECK(trials[1].runs_true_cost == CostSelector::one("p"));
+  CHECK(trials[3].runs_true_cost == CostSelector::one("o"));
   CHECK(trials[0].trial_ids == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7});
   int unpaired = 0;
   for (int k = 0; k < 20; ++k)

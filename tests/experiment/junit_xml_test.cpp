@@ -17,7 +17,7 @@ RunRecord scored_run(const std::string& method, double protection, bool ok = tru
   r.id = "e1__" + method + "__all__t0";
   r.environment = "e1";
   r.method = method;
-  r.true_cost = "all";
+  r.true_cost = CostSelector::every();
   r.status = ok ? RunStatus::kOk : RunStatus::kFailed;
   if (ok) r.means = {{"protection", protection}};
   return r;

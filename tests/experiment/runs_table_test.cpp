@@ -10,7 +10,7 @@ TEST_CASE("runs.csv: a row per run, mean and safety columns from the records, qu
   a.id = "e1__A__all__t0";
   a.environment = "e1";
   a.method = "A";
-  a.true_cost = "all";
+  a.true_cost = CostSelector::every();
   a.trial = 0;
   a.seed = 18446744073709551615ULL;  // a seed uses all 64 bits
   a.means = {{"violation", 0.1}, {"protection", 1.0 / 3}, {"protection_raw", -2.5}};
@@ -18,7 +18,7 @@ TEST_CASE("runs.csv: a row per run, mean and safety columns from the records, qu
   RunRecord b = a;
   b.id = "e1__B__violation__t1";
   b.method = "B";
-  b.true_cost = "violation";
+  b.true_cost = CostSelector::one("violation");
   b.trial = 1;
   b.seed = 42;
   b.status = RunStatus::kFailed;

@@ -37,7 +37,7 @@ Tables redraw(const Tables& t, const std::vector<CellTrials>& trials, const std:
       for (std::size_t c = 0; c < nc; ++c) {
         const CellTrials& from = trials[(c * ne + sources[j]) * nm + m];
         const std::size_t n = from.values.size();
-        const bool paired = from.run_label == kAllTrueCosts;
+        const bool paired = from.runs_true_cost && from.runs_true_cost->is_every();
         const std::vector<std::size_t>* use = &picks;
         if (paired && all_cell) {
           // One trajectory per trial scores every cost: its cells have the same ok trials.
@@ -54,7 +54,7 @@ Tables redraw(const Tables& t, const std::vector<CellTrials>& trials, const std:
         }
         CellTrials& to = drawn[(c * slots + j) * nm + m];
         to.failed = from.failed;
-        to.run_label = from.run_label;
+        to.runs_true_cost = from.runs_true_cost;
         to.values.reserve(n);
         for (std::size_t p : *use) {
           to.values.push_back(from.values[p]);

@@ -303,7 +303,7 @@ ClaimsReport check_claims_on_folder(const std::filesystem::path& folder, const s
     derive_relative_costs(tables);
     std::vector<CellTrials> means;
     for (const TableCell& c : tables.cells)
-      means.push_back(c.mean ? CellTrials{{*c.mean}, {0}, "tables", c.failed} : CellTrials{{}, {}, "tables", c.failed});
+      means.push_back(c.mean ? CellTrials{{*c.mean}, {0}, std::nullopt, c.failed} : CellTrials{{}, {}, std::nullopt, c.failed});
     report = check_claims(file, tables, means, false);
     report.source = "tables";
   }

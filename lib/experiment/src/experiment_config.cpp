@@ -177,7 +177,7 @@ Experiment load_experiment(const fs::path& file, const std::vector<std::string>&
   // Run ids <env>__<method>__<cost>__t<k> become file names (plus ".json.tmp.<pid>.<n>" while
   // written): the longest must fit NAME_MAX (255) with room to spare.
   constexpr std::size_t kMaxRunIdLength = 200;
-  std::size_t env_len = 0, method_len = 0, cost_len = std::string(kAllTrueCosts).size();
+  std::size_t env_len = 0, method_len = 0, cost_len = CostSelector::every().run_word().size();
   for (const Scene& s : e.environments) env_len = std::max(env_len, s.name.size());
   for (const MethodConfig& m : e.methods) method_len = std::max(method_len, m.name.size());
   for (const std::string& c : e.true_costs) cost_len = std::max(cost_len, c.size());
@@ -221,16 +221,20 @@ std::vector<RunSpec> enumerate_runs(const Experiment& e) {
   for (std::size_t ei = 0; ei < e.environments.size(); ++ei)
     for (std::size_t mi = 0; mi < e.methods.size(); ++mi) {
       const MethodConfig& m = e.methods[mi];
-      std::vector<std::string> costs =
-          m.observes_true_cost ? e.true_costs : std::vector<std::string>{kAllTrueCosts};
-      for (const std::string& cost : costs)
+      std::vector<CostSelector> costs;
+      if (m.observes_true_cost)
+        for (const std::string& c : e.true_costs) costs.push_back(CostSelector::one(c));
+      else
+        costs.push_back(CostSelector::every());
+      for (const CostSelector& selector : costs)
         for (int k = 0; k < e.trials; ++k) {
           RunSpec s;
           s.environment = static_cast<int>(ei);
           s.method = static_cast<int>(mi);
           s.environment_name = e.environments[ei].name;
           s.method_name = m.name;
-          s.true_cost = cost;
+          s.true_cost = selector;
+          const std::string cost = selector.run_word();  // as the run's id and seed spell it
           s.trial = k;
           s.id = s.environment_name + "__" + s.method_name + "__" + cost + "__t" + std::to_string(k);
           s.seed = derive_seed(e.seed, {s.environment_name, s.method_name, cost, std::to_string(k)});

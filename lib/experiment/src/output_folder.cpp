@@ -95,7 +95,7 @@ RecordFile inspect_record(const fs::path& folder, const std::string& id, const s
   if (rec.config_digest != digest || rec.id != id) return r;
   if (rec.ok())
     for (const std::string& c : true_costs)
-      if ((rec.true_cost == kAllTrueCosts || rec.true_cost == c) && !rec.mean(c)) return r;
+      if (rec.true_cost.selects(c) && !rec.mean(c)) return r;
   r.state = RecordFile::State::kFinished;
   return r;
 }

@@ -112,7 +112,7 @@ Tables paper_relative_tables(const PaperTables& p) {
   for (std::size_t c = 0; c < costs.size(); ++c)
     for (std::size_t e = 0; e < p.environments.size(); ++e)
       for (std::size_t m = 0; m < p.methods.size(); ++m)
-        trials.push_back(CellTrials{{p.relative[e][c][m]}, {0}, kAllTrueCosts, 0});
+        trials.push_back(CellTrials{{p.relative[e][c][m]}, {0}, CostSelector::every(), 0});
   return tables_from_trials(costs, p.environments, p.methods, trials,
                             RelativeRule::resolution(p.printed_precision, "the printed precision of a relative cost"));
 }

@@ -57,7 +57,7 @@ std::string run_input_digest(const Experiment& e, const RunSpec& spec) {
       {"settings", settings},
       {"steps", e.steps},
       {"seed", spec.seed},
-      {"true_cost", spec.true_cost},
+      {"true_cost", spec.true_cost.run_word()},
       {"build", build_identity()},
   };
   return json_digest(inputs);

@@ -26,9 +26,10 @@ std::map<std::string, double> RunRecord::safety_counters() const {
 }
 
 void RunRecord::validate() const {
-  for (const auto& [key, value] : {std::pair{"id", &id}, std::pair{"environment", &environment},
-                                   std::pair{"method", &method}, std::pair{"true_cost", &true_cost}})
+  for (const auto& [key, value] :
+       {std::pair{"id", &id}, std::pair{"environment", &environment}, std::pair{"method", &method}})
     if (value->empty()) throw std::invalid_argument(std::string(key) + " must not be empty");
+  if (true_cost.is_one("")) throw std::invalid_argument("true_cost must not be empty");
   if (!ok() && reason.empty()) throw std::invalid_argument("reason must say why the run failed");
 }
 

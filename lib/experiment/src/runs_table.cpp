@@ -49,7 +49,7 @@ std::string runs_to_csv(const std::vector<std::string>& true_costs, const std::v
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunRecord& r = runs[i];
     os << csv_field(r.id) << ',' << csv_field(r.environment) << ',' << csv_field(r.method) << ','
-       << csv_field(r.true_cost) << ',' << r.trial << ',' << r.seed << ',' << to_string(r.status) << ','
+       << csv_field(r.true_cost.run_word()) << ',' << r.trial << ',' << r.seed << ',' << to_string(r.status) << ','
        << csv_field(r.reason);
     for (const std::string& name : means) {
       os << ',';

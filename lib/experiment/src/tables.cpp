@@ -88,12 +88,12 @@ std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true
   // so sums are taken in the same order whatever order the runs finished in).
   std::map<std::tuple<std::string, std::string, std::string>, std::map<int, double>> values;
   std::map<std::tuple<std::string, std::string, std::string>, std::set<int>> failed;
-  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> labels;
+  std::map<std::tuple<std::string, std::string, std::string>, std::set<std::string>> labels;  // run words
   for (const RunRecord& r : runs) {
     for (const std::string& c : true_costs) {
-      if (r.true_cost != kAllTrueCosts && r.true_cost != c) continue;
+      if (!r.true_cost.selects(c)) continue;
       const auto key = std::make_tuple(c, r.environment, r.method);
-      labels[key].insert(r.true_cost);
+      labels[key].insert(r.true_cost.run_word());
       if (!r.ok()) {
         failed[key].insert(r.trial);
         continue;
@@ -115,9 +115,9 @@ std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true
             cell.values.push_back(v);
             cell.trial_ids.push_back(k);
           }
-        // Runs of one label per cell (enumerate_runs); a cell mixing labels pairs with no other.
-        if (auto it = labels.find(key); it != labels.end())
-          cell.run_label = it->second.size() == 1 ? *it->second.begin() : "mixed:" + c;
+        // Runs of one true cost per cell (enumerate_runs); a cell mixing them pairs with no other.
+        if (auto it = labels.find(key); it != labels.end() && it->second.size() == 1)
+          cell.runs_true_cost = CostSelector::from_run_word(*it->second.begin());
         out.push_back(std::move(cell));
       }
   return out;
@@ -261,7 +261,7 @@ Tables build_tables(const std::vector<std::string>& true_costs,
   auto scores = [](const RunRecord& r, const TableCell& row) {
     if (!r.ok() || r.method != row.method) return false;
     if (row.environment && r.environment != *row.environment) return false;
-    return r.true_cost == kAllTrueCosts || row.true_cost.selects(r.true_cost);
+    return r.true_cost.is_every() || row.true_cost.selects(r.true_cost.name());
   };
   auto fill = [&](TableCell& row) {
     for (const std::string& name : t.safety_counters) {

@@ -8,7 +8,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const std::string& t
   TrialRequest request;
   request.steps = e.steps;
   request.seed = spec.seed;
-  request.observed_true_cost = spec.true_cost == kAllTrueCosts ? "" : spec.true_cost;
+  request.observed_true_cost = spec.true_cost.is_every() ? "" : spec.true_cost.name();
   request.trace_csv = trace_csv;
   return make_run_record(spec, run_trial(e.environments.at(spec.environment), e.methods.at(spec.method), e.trial,
                                          request));

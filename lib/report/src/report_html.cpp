@@ -564,7 +564,7 @@ class Page {
     os_ << "<h3>FP-AW's weights over time</h3>\n";
     std::string example;
     for (const RunRecord& r : in_.runs.runs)
-      if (example.empty() && r.true_cost != kAllTrueCosts) example = r.id;
+      if (example.empty() && !r.true_cost.is_every()) example = r.id;
     if (example.empty() && !in_.runs.runs.empty()) example = in_.runs.runs.front().id;
     if (in_.traces.empty()) {
       os_ << "<p>The folder has no trace with weights (<code>traces/&lt;run id&gt;.csv</code>). To draw one: "
@@ -610,7 +610,7 @@ class Page {
         << "</dl>\n";
     std::string example;
     for (const RunRecord& r : in_.runs.runs)
-      if (example.empty() && r.true_cost != kAllTrueCosts) example = r.id;
+      if (example.empty() && !r.true_cost.is_every()) example = r.id;
     if (example.empty() && !in_.runs.runs.empty()) example = in_.runs.runs.front().id;
     os_ << "<p><strong>Replay any run</strong> from the manifest alone (its scenes, methods and seed), checked bit for "
            "bit against its record: <code>formbench trial --from "
@@ -624,7 +624,7 @@ class Page {
       const RunRecord& r = in_.runs.runs[k];
       const std::optional<double> wall = k < in_.runs.wall_s.size() ? in_.runs.wall_s[k] : std::nullopt;
       os_ << "<tr><td><code>" << h(r.id) << "</code></td><td>" << h(r.environment) << "</td><td>" << h(r.method)
-          << "</td><td>" << h(r.true_cost) << "</td><td class=\"num\">" << r.trial << "</td><td class=\"num\">" << r.seed
+          << "</td><td>" << h(r.true_cost.run_word()) << "</td><td class=\"num\">" << r.trial << "</td><td class=\"num\">" << r.seed
           << "</td><td>" << (r.ok() ? "ok" : "failed: " + h(r.reason)) << "</td><td class=\"num\" data-sort=\""
           << sort_key(wall) << "\">" << (wall ? fixed_text(*wall, 3) : "n/a") << "</td></tr>\n";
     }

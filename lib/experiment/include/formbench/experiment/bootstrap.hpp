@@ -8,7 +8,7 @@
 //                      takes the data of a drawn environment, so an environment can fill two
 //                      slots), then the trials within each slot as above, independently per slot.
 //
-// Pairing: a run labelled "all" (a method that does not observe the true cost: FP, FS, AF) is one
+// Pairing: a run of CostSelector::every() (a method that observes no true cost: FP, FS, AF) is one
 // trajectory scored on every true cost, so its P, O and V cells of one environment take the same
 // drawn trials. A method observing the true cost (FP-AW) has separate runs per cost, and each
 // cost's trials are drawn on their own. Resample k draws from its own generator, seeded

@@ -14,13 +14,19 @@
 
 #include "formbench/core/fields.hpp"
 #include "formbench/core/schema_version.hpp"
+#include "formbench/experiment/cost_selector.hpp"
 #include "formbench/methods/formation_method.hpp"
 #include "formbench/methods/trial_result.hpp"
 
 namespace formbench {
 
-/// The label of runs whose method does not observe a true cost: scored on every true cost.
-inline constexpr const char* kAllTrueCosts = "all";
+/// A run's true cost (a CostSelector) as a field of its file: its run_word(), "all" for every().
+template <class Archive>
+void run_true_cost_field(Archive& a, const char* key, CostSelector& v) {
+  std::string word = v.run_word();
+  a.required_field(key, word);
+  v = CostSelector::from_run_word(word);
+}
 
 struct RunSpec {
   std::string id;           ///< "<env>__<method>__<true cost or all>__t<k>", a safe file name
@@ -28,16 +34,17 @@ struct RunSpec {
   int method = 0;           ///< index into the experiment's methods
   std::string environment_name;
   std::string method_name;
-  std::string true_cost;    ///< observed true cost, or kAllTrueCosts
+  /// The observed true cost, or every(): a method that observes none, scored on every true cost.
+  CostSelector true_cost;
   int trial = 0;
-  std::uint64_t seed = 0;   ///< derive_seed(master, {environment, method, true_cost, trial})
+  std::uint64_t seed = 0;   ///< derive_seed(master, {environment, method, true_cost.run_word(), trial})
   /// The manifest's entry of the run (the indices are not stored: they follow from the names).
   template <class Archive>
   void serialize(Archive& a) {
     a.required_field("id", id);
     a.required_field("environment", environment_name);
     a.required_field("method", method_name);
-    a.required_field("true_cost", true_cost);
+    run_true_cost_field(a, "true_cost", true_cost);
     a.required_field("trial", trial);
     a.required_field("seed", seed);
   }
@@ -71,7 +78,8 @@ inline constexpr SchemaVersion kRunRecordSchema{"formbench.run", 1, 0};
 
 struct RunRecord {
   // The run (RunSpec's stored fields) and the config that made it.
-  std::string id, environment, method, true_cost;
+  std::string id, environment, method;
+  CostSelector true_cost;  ///< RunSpec::true_cost
   int trial = 0;
   std::uint64_t seed = 0;
   std::string config_digest;  ///< "" until the output folder stamps it (run cache entries have none)
@@ -103,7 +111,7 @@ struct RunRecord {
     a.required_field("id", id);
     a.required_field("environment", environment);
     a.required_field("method", method);
-    a.required_field("true_cost", true_cost);
+    run_true_cost_field(a, "true_cost", true_cost);
     a.required_field("trial", trial);
     a.field("seed", seed);
     a.field("config_digest", config_digest);

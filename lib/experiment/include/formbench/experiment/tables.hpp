@@ -74,14 +74,15 @@ std::string environment_word(const TableCell& row);
 struct CellTrials {
   std::vector<double> values;
   std::vector<int> trial_ids;  ///< the trial index of each value
-  /// The observed true cost of the runs behind the values, or "all": cells of one environment and
-  /// method with the label "all" come from the same trajectories (the bootstrap pairs them).
-  std::string run_label;
+  /// The true cost of every run behind the values (RunRecord::true_cost) when they share one;
+  /// nullopt for a cell mixing them or without runs. Cells of one environment and method whose
+  /// runs are scored on every true cost come from the same trajectories (the bootstrap pairs them).
+  std::optional<CostSelector> runs_true_cost;
   int failed = 0;
 };
 
 /// Per (true cost, environment, method), in the order of Tables::cells, the trials that score it:
-/// a run observing cost c scores only c; an "all" run scores every cost.
+/// a run observing cost c scores only c; a run of CostSelector::every() scores every cost.
 std::vector<CellTrials> collect_cell_trials(const std::vector<std::string>& true_costs,
                                             const std::vector<std::string>& environments,
                                             const std::vector<std::string>& methods,
