@@ -23,7 +23,6 @@ import os
 import re
 import shutil
 import stat
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
