@@ -42,3 +42,28 @@ TEST_CASE("parallel_for rethrows a body's exception after the threads stop", "[c
     CHECK(ran.load() >= 11);
   }
 }
+
+TEST_CASE("parallel_for starts no index once its cancel flag is set", "[core][parallel]") {
+  for (int threads : {1, 3}) {
+    INFO(threads << " threads");
+    std::atomic<bool> cancel{true};
+    std::atomic<int> ran{0};
+    parallel_for(100, threads, [&](std::size_t) { ran.fetch_add(1); }, &cancel);
+    CHECK(ran.load() == 0);
+    // Set by a body: on one thread the next index never starts; on several, only those already
+    // taken run (each worker checks the flag before it takes an index).
+    cancel = false;
+    std::atomic<int> after{0};
+    parallel_for(
+        100, threads,
+        [&](std::size_t k) {
+          if (cancel.load()) after.fetch_add(1);
+          ran.fetch_add(1);
+          if (k == 10) cancel = true;
+        },
+        &cancel);
+    CHECK(ran.load() >= 11);
+    CHECK(after.load() <= threads - 1);
+    if (threads == 1) CHECK(ran.load() == 11);
+  }
+}

@@ -4,13 +4,12 @@
 
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/checksum.hpp"
 #include "formbench/core/output_error.hpp"
+#include "formbench/core/parallel_for.hpp"
 #include "formbench/core/printf_text.hpp"
 
 namespace formbench {
@@ -41,11 +40,8 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
     if (i < already_done.size() && already_done[i]) ++summary.skipped;
     else todo.push_back(i);
   }
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;  // guards summary counters and the progress line
   int done = 0;
-  std::exception_ptr error;  // the first; an OutputError keeps its type (the CLI maps it to exit 4)
-  std::atomic<bool> local_stop{false};
   auto report = [&] {
     if (!options.progress) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
@@ -55,42 +51,32 @@ BatchSummary run_batch(const std::vector<RunSpec>& runs, const std::vector<bool>
                  summary.failed);
     std::fflush(stderr);
   };
-  auto worker = [&] {
-    while (true) {
-      if ((options.stop && options.stop->load()) || local_stop.load()) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= todo.size()) return;
-      const RunSpec& spec = runs[todo[k]];
-      bool failed = false;
-      try {
-        const auto t0 = Clock::now();
-        const RunRecord record = run(spec);
-        const RunTiming timing{spec.id, std::chrono::duration<double>(Clock::now() - t0).count()};
-        failed = !record.ok();
-        write_file_atomically(output_dir / "timing" / (spec.id + ".json"), to_json(timing).dump() + "\n");
-        write_file_atomically(output_dir / "runs" / (spec.id + ".json"), run_record_text(record));
-      } catch (...) {
-        // An output that cannot be written stops the batch (later runs would be lost too), and so
-        // does any other error of the batch itself: a run's own failure is a failed record.
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        local_stop = true;
-        return;
-      }
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      ++summary.ran;
-      if (failed) ++summary.failed;
-      report();
-    }
-  };
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, todo.size()))));
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  // Each run writes only its own files, so the order the workers take runs in changes no byte.
+  // An exception (an output that cannot be written, or any other error of the batch itself: a
+  // run's own failure is a failed record) stops the batch; parallel_for rethrows the first, with
+  // its type (an OutputError is exit 4), once the runs in flight are done.
+  try {
+    parallel_for(
+        todo.size(), std::max(1, options.jobs),
+        [&](std::size_t k) {
+          const RunSpec& spec = runs[todo[k]];
+          const auto t0 = Clock::now();
+          const RunRecord record = run(spec);
+          const RunTiming timing{spec.id, std::chrono::duration<double>(Clock::now() - t0).count()};
+          write_file_atomically(output_dir / "timing" / (spec.id + ".json"), to_json(timing).dump() + "\n");
+          write_file_atomically(output_dir / "runs" / (spec.id + ".json"), run_record_text(record));
+          std::lock_guard<std::mutex> lock(mutex);
+          ++done;
+          ++summary.ran;
+          if (!record.ok()) ++summary.failed;
+          report();
+        },
+        options.stop);
+  } catch (...) {
+    if (options.progress && !todo.empty()) std::fprintf(stderr, "\n");
+    throw;
+  }
   if (options.progress && !todo.empty()) std::fprintf(stderr, "\n");
-  if (error) std::rethrow_exception(error);
   summary.not_started = static_cast<int>(todo.size()) - summary.ran;
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;

@@ -12,14 +12,16 @@
 namespace formbench {
 
 /// `threads` <= 0: one per hardware thread. The first exception thrown by a body is rethrown
-/// after every thread has stopped (the remaining indices are skipped).
+/// after every thread has stopped (the remaining indices are skipped). Once `cancel` (when given)
+/// is set, no index starts (the bodies running finish).
 template <class Body>
-void parallel_for(std::size_t n, int threads, Body&& body) {
+void parallel_for(std::size_t n, int threads, Body&& body, const std::atomic<bool>* cancel = nullptr) {
+  auto cancelled = [cancel] { return cancel && cancel->load(); };
   std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads)
                                     : std::max(1u, std::thread::hardware_concurrency());
   workers = std::min(workers, n);
   if (workers <= 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    for (std::size_t i = 0; i < n && !cancelled(); ++i) body(i);
     return;
   }
   std::atomic<std::size_t> next{0};
@@ -27,7 +29,7 @@ void parallel_for(std::size_t n, int threads, Body&& body) {
   std::exception_ptr first;
   std::mutex guard;
   auto work = [&] {
-    for (std::size_t i; !stop.load(std::memory_order_relaxed) && (i = next.fetch_add(1)) < n;) {
+    for (std::size_t i; !stop.load(std::memory_order_relaxed) && !cancelled() && (i = next.fetch_add(1)) < n;) {
       try {
         body(i);
       } catch (...) {
