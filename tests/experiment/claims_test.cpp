@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "source_dir.hpp"
+#include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
 #include "formbench/core/random.hpp"
 #include "formbench/experiment/bootstrap.hpp"
@@ -623,4 +624,30 @@ TEST_CASE("claims: a claims file's errors name the file, line and field", "[clai
   const std::string tables = error_of("p.yaml", "paper_tables: absent.yaml\n" + head + params + tail, t);
   CHECK(tables.find("p.yaml:1") != std::string::npos);
   CHECK(tables.find("absent.yaml") != std::string::npos);
+}
+
+TEST_CASE("claims: a paper tables file's errors name the file, line and key", "[claims][paper][input]") {
+  const std::string shipped = read_file(kSource / "configs/claims/paper_tables.yaml");
+  auto error = [&](const std::string& name, const std::string& from, const std::string& to) -> std::string {
+    std::string text = shipped;
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    try {
+      load_paper_tables(write_temp(name, text));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // Table 1's env1 row (line 26) one number short, and its env4 row left out.
+  const std::string short_row =
+      error("short.yaml", "env1: [1.00, 1.22, 3.59, 5.69]", "env1: [1.00, 1.22, 3.59]");
+  CHECK(short_row.find("short.yaml:26:") != std::string::npos);
+  CHECK(short_row.find("field 'table1.rows.env1': expected 4 numbers (one per method), got 3") != std::string::npos);
+  const std::string no_row = error("missing.yaml", "    env4: [1.04, 1.00, 4.26, 4.85]\n  total_sum", "  total_sum");
+  CHECK(no_row.find("field 'table1.rows': has no row env4 (one per environment)") != std::string::npos);
+  const std::string unknown = error("label.yaml", "table1:\n  true_cost: P", "table1:\n  true_cost: Q");
+  CHECK(unknown.find("field 'table1.true_cost': 'Q' is not one of the true_costs labels (P, O, V)") != std::string::npos);
+  const std::string precision = error("precision.yaml", "printed_precision: 0.01", "printed_precision: 0");
+  CHECK(precision.find("field 'printed_precision': must be > 0, got 0") != std::string::npos);
 }

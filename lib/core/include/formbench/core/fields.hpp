@@ -149,6 +149,11 @@ class FieldReader {
   void required_field(const char* key, int& v) { v = static_cast<int>(r_.integer(key, INT_MIN, INT_MAX)); }
   void required_field(const char* key, std::uint64_t& v) { v = static_cast<std::uint64_t>(r_.integer(key, 0, LLONG_MAX)); }
   void required_field(const char* key, std::vector<std::string>& v) { v = r_.strings(key); }
+  void required_field(const char* key, std::vector<double>& v) { v = r_.numbers(key); }
+  void required_field(const char* key, double& v, const ValueRange& range) {
+    v = r_.number(key);
+    r_.check_range(key, v, range);
+  }
   void required_field(const char* key, std::string& v, const std::vector<std::string>& choices) {
     v = r_.choice(key, choices);
   }
@@ -242,6 +247,10 @@ class FieldWriter {
   void required_field(const char* key, T& v) {
     field(key, v);
   }
+  template <class T>
+  void required_field(const char* key, T& v, const ValueRange&) {
+    field(key, v);
+  }
   void required_field(const char* key, std::string& v, const std::vector<std::string>&) { j_[key] = v; }
   /// A stored file's schema: always the version this formbench writes.
   void schema(const SchemaVersion& current, int /*oldest_major*/ = 1) { j_["schema"] = current.text(); }
@@ -307,6 +316,10 @@ class FieldChecker {
   template <class T>
   void required_field(const char* key, const T& v) const {
     field(key, v);
+  }
+  template <class T>
+  void required_field(const char* key, const T& v, const ValueRange& range) const {
+    field(key, v, range);
   }
   void required_field(const char*, const std::string&, const std::vector<std::string>&) const {}
   template <class T>
