@@ -1,5 +1,5 @@
 #pragma once
-// BatchRunner: runs a list of RunSpecs on a pool of worker threads. Each finished run is written
+// run_batch: runs a list of RunSpecs on worker threads (parallel_for, formbench/core/parallel_for.hpp). Each finished run is written
 // atomically to runs/<id>.json with its checksum (formbench/core/checksum.hpp; its wall time to
 // timing/<id>.json) the moment it finishes, so a killed batch loses only the runs in flight. Results never depend on the number of workers:
 // every draw comes from the run's own seed.
