@@ -9,9 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "formbench/core/atomic_file.hpp"
 #include "formbench/core/input_error.hpp"
+#include "formbench/core/join.hpp"
+#include "formbench/core/value_range.hpp"
 #include "formbench/report/html.hpp"
 #include "formbench/report/readings.hpp"
 #include "formbench/report/report.hpp"
@@ -196,10 +199,19 @@ TEST_CASE("report: results/paper's page, the paper's own claim values and the or
 
 TEST_CASE("report: a baseline marks exactly the cells compare finds moved", "[report]") {
   const fs::path base = paper_copy("baseline");
-  // One cell moved by 11% in the baseline's tables.csv; its TOTAL row left alone.
-  const std::string csv = read_file(base / "tables.csv");
-  write_file_atomically(base / "tables.csv", replace_once(csv, "protection,env1,FP-AW,0.115101105,0.00884979188,2.71141732",
-                                                          "protection,env1,FP-AW,0.115101105,0.00884979188,3"));
+  // One cell's relative cost moved by 13% in the baseline's tables.csv (whatever the folder's
+  // numbers are); its TOTAL row left alone.
+  std::string csv = read_file(base / "tables.csv");
+  const std::size_t row = csv.find("\nprotection,env1,FP-AW,");
+  REQUIRE(row != std::string::npos);
+  std::vector<std::string> fields;
+  std::istringstream line(csv.substr(row + 1, csv.find('\n', row + 1) - row - 1));
+  for (std::string f; std::getline(line, f, ',');) fields.push_back(f);
+  REQUIRE(fields.size() > 5);  // true_cost,environment,method,mean,std,relative,...
+  const std::string moved_relative = format_value(std::stod(fields[5]) * 1.13);
+  csv = replace_once(csv, join(std::vector<std::string>(fields.begin(), fields.begin() + 6), ","),
+                     join(std::vector<std::string>(fields.begin(), fields.begin() + 5), ",") + "," + moved_relative);
+  write_file_atomically(base / "tables.csv", csv);
   const ReportInput in = read_report_input({kPaperFolder, kClaims, base, 0.05});
   REQUIRE(in.baseline);
   std::vector<std::string> moved;
