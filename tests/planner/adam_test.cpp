@@ -198,15 +198,15 @@ TEST_CASE("the plan carries A at the plan, and start_like gives another planner 
   Eigen::VectorXd weights(5);
   weights << 0.1, 0.4, 0.2, 0.15, 0.15;
   // Every warm start and both kinds of moments: what start_like copies is all that matters.
-  const auto [start, moments] =
-      GENERATE(std::pair{WarmStart::kPreviousPlan, AdamMoments::kReset},
-               std::pair{WarmStart::kPreviousPlanShifted, AdamMoments::kReset},
-               std::pair{WarmStart::kPreviousPlan, AdamMoments::kCarried},
-               std::pair{WarmStart::kPreviousPlanShifted, AdamMoments::kCarried});
+  const auto [start, carried] =
+      GENERATE(std::pair{WarmStart::kPreviousPlan, false},
+               std::pair{WarmStart::kPreviousPlanShifted, false},
+               std::pair{WarmStart::kPreviousPlan, true},
+               std::pair{WarmStart::kPreviousPlanShifted, true});
   FormationPlannerConfig config;
   config.adam.iterations = 30;
   config.adam.warm_start = start;
-  config.adam.moments = moments;
+  config.adam.carry_moments = carried;
   FormationPlanner first(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   FormationPlanner second(config, BasisSet(paper_basis_specs()), Arena{}, 4);
   const Vec2 payload(-0.2, 0.1);
@@ -396,12 +396,12 @@ TEST_CASE("carried moments make two planning calls of k steps one call of 2k ste
   const FarFromPayload problem;
   FormationPlannerConfig config;
   config.adam.iterations = 7;
-  config.adam.moments = AdamMoments::kCarried;
+  config.adam.carry_moments = true;
   FormationPlanner twice = proximity_planner(config);
   problem.plan(twice);
   const Eigen::Matrix2Xd two_calls = problem.plan(twice);
   config.adam.iterations = 14;
-  config.adam.moments = AdamMoments::kReset;
+  config.adam.carry_moments = false;
   FormationPlanner once = proximity_planner(config);
   const Eigen::Matrix2Xd one_call = problem.plan(once);
   CHECK(bitwise_equal(two_calls, one_call));

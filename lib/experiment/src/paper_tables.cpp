@@ -62,13 +62,17 @@ std::vector<std::vector<std::vector<double>>> grouped(const PaperRowGroups& grou
   return out;
 }
 
-}  // namespace
-
-const std::vector<double>* PaperRows::find(const std::string& name) const {
-  for (const auto& [n, values] : rows)
-    if (n == name) return &values;
+// The value stored under `name` in a list of (name, value) pairs kept in file order, or null.
+template <class T>
+const T* find_named(const std::vector<std::pair<std::string, T>>& named, const std::string& name) {
+  for (const auto& [n, value] : named)
+    if (n == name) return &value;
   return nullptr;
 }
+
+}  // namespace
+
+const std::vector<double>* PaperRows::find(const std::string& name) const { return find_named(rows, name); }
 
 void PaperRows::read_field(YamlReader& reader, const std::string& key) {
   YamlReader map = reader.child(key);
@@ -84,11 +88,7 @@ nlohmann::json PaperRows::write_field() const {
   return out;
 }
 
-const PaperRows* PaperRowGroups::find(const std::string& name) const {
-  for (const auto& [n, rows] : groups)
-    if (n == name) return &rows;
-  return nullptr;
-}
+const PaperRows* PaperRowGroups::find(const std::string& name) const { return find_named(groups, name); }
 
 void PaperRowGroups::read_field(YamlReader& reader, const std::string& key) {
   YamlReader map = reader.child(key);

@@ -93,7 +93,7 @@ const FormationPlan& FormationPlanner::plan(const Eigen::Ref<const Eigen::Matrix
   }
   project_into_arena(x_);
   // Carried moments continue from the previous call (its first call starts them at zero).
-  if (config_.adam.moments == AdamMoments::kReset || !has_previous_plan_) adam_.reset(n);
+  if (!config_.adam.carry_moments || !has_previous_plan_) adam_.reset(n);
 
   const Eigen::Map<const Eigen::Matrix2Xd> x_positions(x_.data(), 2, num_agents_);
   double best = std::numeric_limits<double>::infinity();

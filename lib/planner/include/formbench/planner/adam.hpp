@@ -27,15 +27,6 @@ inline std::span<const EnumChoice<WarmStart>> enum_choices(WarmStart) {
   return kChoices;
 }
 
-/// Adam's state at the start of a planning call: zero moments (each call a fresh Adam, as in
-/// Kingma & Ba), or the moments and step count the previous call ended with.
-enum class AdamMoments { kReset, kCarried };
-inline std::span<const EnumChoice<AdamMoments>> enum_choices(AdamMoments) {
-  static constexpr EnumChoice<AdamMoments> kChoices[] = {{AdamMoments::kReset, "reset"},
-                                                         {AdamMoments::kCarried, "carried"}};
-  return kChoices;
-}
-
 struct AdamConfig {
   /// Step size [m per iteration]: 5 mm, below the 6.6 mm a robot drives in one 0.033 s step at
   /// 0.2 m/s, so the plan does not jitter by more than the robots can follow.
@@ -57,8 +48,9 @@ struct AdamConfig {
   int patience = 3;
   /// Where each planning call starts; a warm start carries the optimisation across steps.
   WarmStart warm_start = WarmStart::kPreviousPlan;
-  /// Whether each planning call starts Adam afresh or from the previous call's moments.
-  AdamMoments moments = AdamMoments::kReset;
+  /// Adam's state at the start of a planning call: zero moments and step count (`reset`: each
+  /// call a fresh Adam, as in Kingma & Ba), or those the previous call ended with (`carried`).
+  bool carry_moments = false;
   /// Throws FieldError naming the bad key.
   void validate() const { check_fields(*this); }
   template <class Archive>
@@ -71,7 +63,7 @@ struct AdamConfig {
     a.field("tolerance_m", tolerance_m, kNonNegative.because("0: a fixed count"));
     a.field("patience", patience, ValueRange::at_least(1));
     a.field("warm_start", warm_start);
-    a.field("moments", moments);
+    a.field("moments", carry_moments, "carried", "reset");
   }
 };
 
