@@ -83,6 +83,30 @@ TEST_CASE("tables: CSV layout is fixed and round-trips", "[tables]") {
   CHECK_FALSE(old.find("protection", "e1", "B")->rank.has_value());
 }
 
+TEST_CASE("tables: find_at gives the cell find gives, built or parsed", "[tables]") {
+  // Built tables skip the name check (cells_in_order); a parsed file with a missing cell does not.
+  std::vector<RunRecord> runs = {outcome("e1", "A", "all", 0, 0.25, 1.5), outcome("e1", "B", "all", 0, 0.5, 3.0),
+                                 outcome("e2", "A", "all", 0, 0.1, 2.5), outcome("e2", "B", "all", 0, 0.7, 0.5)};
+  const Tables built = build_tables({"protection", "obstacle"}, {"e1", "e2"}, {"A", "B"}, runs, kOld);
+  CHECK(built.cells_in_order);
+  std::string csv = tables_to_csv(built);
+  const std::string dropped = "obstacle,e1,A,";
+  const std::size_t at = csv.find("\n" + dropped);
+  REQUIRE(at != std::string::npos);
+  csv.erase(at + 1, csv.find('\n', at + 1) - at);
+  const Tables parsed = tables_from_csv(csv);
+  CHECK_FALSE(parsed.cells_in_order);
+  for (const Tables* t : {&built, &parsed})
+    for (std::size_t c = 0; c < 2; ++c)
+      for (std::size_t e = 0; e < 2; ++e)
+        for (std::size_t m = 0; m < 2; ++m) {
+          INFO(c << " " << e << " " << m << (t == &built ? " built" : " parsed"));
+          CHECK(t->find_at(c, e, m) == t->find(t->true_costs[c], t->environments[e], t->methods[m]));
+        }
+  CHECK(parsed.find_at(1, 0, 0) == nullptr);  // the dropped cell
+  CHECK(built.find_at(2, 0, 0) == nullptr);   // out of range
+}
+
 TEST_CASE("tables: safety counters are means over the runs that score each row", "[tables][safety]") {
   // A observes each cost (its own runs per cost), B is one "all" run per trial.
   auto with_safety = [](RunRecord r, long collision, long boundary) {

@@ -72,6 +72,7 @@ std::string environment_word(const TableCell& row) { return row.environment.valu
 const TableCell* Tables::find_at(std::size_t ci, std::size_t ei, std::size_t mi) const {
   if (ci >= true_costs.size() || ei >= environments.size() || mi >= methods.size()) return nullptr;
   const std::size_t k = (ci * environments.size() + ei) * methods.size() + mi;
+  if (cells_in_order) return &cells[k];
   if (k < cells.size()) {
     const TableCell& cell = cells[k];
     if (cell.method == methods[mi] && cell.environment == environments[ei] && cell.true_cost.is_one(true_costs[ci]))
@@ -170,13 +171,13 @@ void derive_relative_costs(Tables& t) {
   // (the claims' bootstrap does that thousands of times): sum by index there, in the same order
   // as the scan by name, which a parsed tables.csv that may lack cells still needs.
   const std::size_t n_costs = t.true_costs.size(), n_envs = t.environments.size();
-  const bool laid_out = t.cells.size() == n_costs * n_envs * n_methods && [&] {
+  const bool laid_out = t.cells_in_order || (t.cells.size() == n_costs * n_envs * n_methods && [&] {
     for (std::size_t k = 0; k < t.cells.size(); ++k)
       if (!t.cells[k].true_cost.is_one(t.true_costs[k / (n_envs * n_methods)]) ||
           t.cells[k].method != t.methods[k % n_methods])
         return false;
     return true;
-  }();
+  }());
   for (std::size_t c = 0; c < n_costs; ++c)
     for (std::size_t m = 0; m < n_methods; ++m) {
       TableCell total{CostSelector::one(t.true_costs[c]), std::nullopt, t.methods[m], {}, {}, 0.0, 0, 0, 0.0, {}, {}};
@@ -219,6 +220,7 @@ Tables tables_from_trials(const std::vector<std::string>& true_costs,
   Tables t{true_costs, environments, methods, {}, {}, {}, {}, rule};
   if (trials.size() != true_costs.size() * environments.size() * methods.size())
     throw std::logic_error("tables_from_trials: one CellTrials per (true cost, environment, method) expected");
+  t.cells.reserve(trials.size());
   std::size_t k = 0;
   for (const std::string& c : true_costs)
     for (const std::string& e : environments)
@@ -238,6 +240,7 @@ Tables tables_from_trials(const std::vector<std::string>& true_costs,
         }
         t.cells.push_back(std::move(cell));
       }
+  t.cells_in_order = true;
   derive_relative_costs(t);
   return t;
 }

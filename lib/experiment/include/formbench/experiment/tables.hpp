@@ -52,6 +52,10 @@ struct Tables {
   std::vector<TableCell> totals;  ///< every environment, per (true cost, method)
   std::vector<TableCell> overall; ///< every true cost and environment, per method
   RelativeRule relative_rule;     ///< how `relative` was derived (unknown for a parsed tables.csv)
+  /// cells holds every (true cost, environment, method) of the three lists, in that order, as
+  /// tables_from_trials builds it: lookups by position need not check the names (the claims'
+  /// bootstrap builds thousands of tables). False for parsed tables, which may lack cells.
+  bool cells_in_order = false;
   /// The cell (find), the total over every environment (find_total) or the overall row
   /// (find_overall), or nullptr.
   const TableCell* find(const std::string& true_cost, const std::string& env,
