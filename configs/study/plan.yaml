@@ -51,8 +51,11 @@ factors:
 
 # The default cell: the readings of configs/methods/ (chosen by scripts/tune.py on the tuning
 # scenes only, among text-consistent readings; results/tuning/tuning.md). Its levels must be
-# levels above.
-default: {neighbours: within_radius 0.5 m, weight_fit: simplex, validation: next_state}
+# levels above. Amended in session 11 (the plan's only change after its runs): the tuning, run
+# again once Adam's fixed count returned (docs/notes/adam_stopping.md), chose the affine fit, so
+# the default cell follows it as this comment defines; it was `weight_fit: simplex` (digest
+# 0c1da4594d7d895c, committed in b7a335a).
+default: {neighbours: within_radius 0.5 m, weight_fit: affine, validation: next_state}
 
 # Each world's fully literal cell: configs/methods/literal/ with the printed simplex fit, `all`
 # neighbours, validation at the plan, zeta 10, weight floor 0.001 and the printed obstacle cost.

@@ -17,9 +17,9 @@ planner:
   adam: {learning_rate: 0.005, iterations: 100, tolerance_m: 0, warm_start: previous_plan, moments: reset}
   arena_margin_m: 0.1
 adaptive_weights:
-  fit: simplex               # tuned (the printed simplex problem, as the literal config)
+  fit: affine                # tuned (literal: simplex, the printed problem); re-tuned with the fixed Adam count
   weights_solver: exact
-  weight_lower_bound: 0.05   # tuned (literal: 0.001)
+  weight_lower_bound: 0.1    # tuned (literal: 0.001); re-tuned with the fixed Adam count
   tau_c: 0.0001
   tau_x_m: 0.005
   tau_e: 0.01
