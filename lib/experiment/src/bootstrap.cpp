@@ -55,11 +55,9 @@ Tables redraw(const Tables& t, const std::vector<CellTrials>& trials, const std:
         CellTrials& to = drawn[(c * slots + j) * nm + m];
         to.failed = from.failed;
         to.runs_true_cost = from.runs_true_cost;
+        // Only the values feed tables_from_trials: the drawn cells carry no trial ids.
         to.values.reserve(n);
-        for (std::size_t p : *use) {
-          to.values.push_back(from.values[p]);
-          if (!from.trial_ids.empty()) to.trial_ids.push_back(from.trial_ids[p]);
-        }
+        for (std::size_t p : *use) to.values.push_back(from.values[p]);
       }
     }
   return tables_from_trials(t.true_costs, slot_names, t.methods, drawn, t.relative_rule);
